@@ -1,0 +1,19 @@
+cmake_minimum_required(VERSION 3.0.2)
+project(explore_msgs)
+
+find_package(catkin REQUIRED COMPONENTS message_generation geometry_msgs nav_msgs std_msgs)
+
+add_message_files(FILES
+  ExplorationStatus.msg
+  Frontier.msg
+  FrontierGain.msg
+  Room.msg
+)
+add_service_files(FILES
+  GetGroundTruth.srv
+  GetNextGoal.srv
+  PredictLayout.srv
+)
+generate_messages(DEPENDENCIES geometry_msgs nav_msgs std_msgs)
+
+catkin_package(CATKIN_DEPENDS message_runtime geometry_msgs nav_msgs std_msgs)
