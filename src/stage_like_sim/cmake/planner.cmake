@@ -1,0 +1,1 @@
+# planner component: targets, install rules and tests (owned by the planner work).

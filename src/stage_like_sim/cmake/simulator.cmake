@@ -1,0 +1,1 @@
+# simulator component: targets, install rules and tests (owned by the simulator work).
