@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.0.2)
+project(partial_map)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp rospy actionlib actionlib_msgs explore_msgs geometry_msgs move_base_msgs nav_msgs std_msgs
+  std_srvs tf2 tf2_geometry_msgs tf2_ros visualization_msgs)
+find_package(Eigen3 REQUIRED)
+
+catkin_python_setup()
+
+# ROS-free exploration library (frontiers, candidates, gains, utility, strategies) + two thin nodes.
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES partial_map_exploration
+  CATKIN_DEPENDS roscpp rospy actionlib actionlib_msgs explore_msgs geometry_msgs move_base_msgs nav_msgs
+    std_msgs std_srvs tf2 tf2_geometry_msgs tf2_ros visualization_msgs
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+endif()
+
+include(cmake/exploration.cmake)  # exploration library + exploration node
+include(cmake/navigator.cmake)    # navigator node + metrics
+include(cmake/experiment.cmake)   # Python experiment runner, aggregation, report
+
+install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -1,0 +1,1 @@
+# experiment component: targets, install rules and tests.

@@ -1,0 +1,1 @@
+# exploration component: targets, install rules and tests.

@@ -1,0 +1,1 @@
+# navigator component: targets, install rules and tests.
