@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.0.2)
 project(explore_msgs)
 
-find_package(catkin REQUIRED COMPONENTS message_generation geometry_msgs nav_msgs std_msgs)
+find_package(catkin REQUIRED COMPONENTS geometry_msgs message_generation nav_msgs std_msgs)
 
 add_message_files(FILES
   ExplorationStatus.msg
@@ -16,4 +16,4 @@ add_service_files(FILES
 )
 generate_messages(DEPENDENCIES geometry_msgs nav_msgs std_msgs)
 
-catkin_package(CATKIN_DEPENDS message_runtime geometry_msgs nav_msgs std_msgs)
+catkin_package(CATKIN_DEPENDS geometry_msgs message_runtime nav_msgs std_msgs)

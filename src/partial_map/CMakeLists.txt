@@ -5,8 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp rospy actionlib actionlib_msgs explore_msgs geometry_msgs move_base_msgs nav_msgs std_msgs
-  std_srvs tf2 tf2_geometry_msgs tf2_ros visualization_msgs)
+  actionlib actionlib_msgs explore_msgs geometry_msgs move_base_msgs nav_msgs roscpp rospy std_msgs std_srvs tf2 tf2_geometry_msgs tf2_ros visualization_msgs)
 find_package(Eigen3 REQUIRED)
 
 catkin_python_setup()
@@ -14,9 +13,8 @@ catkin_python_setup()
 # ROS-free exploration library (frontiers, candidates, gains, utility, strategies) + two thin nodes.
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES partial_map_exploration
-  CATKIN_DEPENDS roscpp rospy actionlib actionlib_msgs explore_msgs geometry_msgs move_base_msgs nav_msgs
-    std_msgs std_srvs tf2 tf2_geometry_msgs tf2_ros visualization_msgs
+  LIBRARIES ${PROJECT_NAME}_exploration
+  CATKIN_DEPENDS actionlib actionlib_msgs explore_msgs geometry_msgs move_base_msgs nav_msgs roscpp rospy std_msgs std_srvs tf2 tf2_geometry_msgs tf2_ros visualization_msgs
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
@@ -29,4 +27,5 @@ include(cmake/exploration.cmake)  # exploration library + exploration node
 include(cmake/navigator.cmake)    # navigator node + metrics
 include(cmake/experiment.cmake)   # Python experiment runner, aggregation, report
 
-install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})

@@ -5,24 +5,23 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp actionlib actionlib_msgs explore_msgs geometry_msgs move_base_msgs nav_msgs rosgraph_msgs
-  sensor_msgs std_msgs std_srvs tf2 tf2_geometry_msgs tf2_ros visualization_msgs)
+  actionlib actionlib_msgs explore_msgs geometry_msgs move_base_msgs nav_msgs roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2 tf2_geometry_msgs tf2_ros visualization_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
 pkg_check_modules(FCL REQUIRED fcl)
+find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
 
 # One ROS-free library per component; the three nodes are thin adapters.
-set(STAGE_LIKE_SIM_LIBRARIES stage_like_sim_world stage_like_sim_slam stage_like_sim_planning)
+set(STAGE_LIKE_SIM_LIBRARIES ${PROJECT_NAME}_world ${PROJECT_NAME}_slam ${PROJECT_NAME}_planning)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${STAGE_LIKE_SIM_LIBRARIES}
-  CATKIN_DEPENDS roscpp actionlib actionlib_msgs explore_msgs geometry_msgs move_base_msgs nav_msgs
-    rosgraph_msgs sensor_msgs std_msgs std_srvs tf2 tf2_geometry_msgs tf2_ros visualization_msgs
+  CATKIN_DEPENDS actionlib actionlib_msgs explore_msgs geometry_msgs move_base_msgs nav_msgs roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2 tf2_geometry_msgs tf2_ros visualization_msgs
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS}
-  ${FCL_INCLUDE_DIRS} /usr/include/stb)
+  ${FCL_INCLUDE_DIRS} ${STB_INCLUDE_DIR})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
@@ -33,4 +32,5 @@ include(cmake/simulator.cmake)   # world loading, ray casting, robot, the simula
 include(cmake/grid_slam.cmake)   # occupancy mapping, scan matching, the grid_slam node
 include(cmake/planner.cmake)     # costmap, A*, local controller, the move_base stand-in
 
-install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})

@@ -1,0 +1,23 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>integration_tests</name>
+  <version>0.1.0</version>
+  <description>
+    Cross-package integration tests of the workspace (rostest), the toolchain check (C++ and Python nodes
+    exchanging an explore_msgs service under simulated time) and the workspace lint.
+  </description>
+  <maintainer email="dev@example.com">Exploration team</maintainer>
+  <license>BSD</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>roscpp</depend>
+  <depend>explore_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>rosgraph_msgs</depend>
+  <test_depend>rospy</test_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>rosunit</test_depend>
+  <test_depend>python3-pytest</test_depend>
+  <test_depend>python3-numpy</test_depend>
+</package>
