@@ -1,0 +1,372 @@
+// ROS adapter for the stage_like_sim simulation (the Stage stand-in, thesis §5.1.2):
+// parameters -> SimulationConfig, the simulation loop paced by wall time with
+// /clock published by this node, messages out, /cmd_vel and services in.
+// All algorithms live in the stage_like_sim_world library.
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <geometry_msgs/Twist.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/LaserScan.h>
+#include <std_msgs/Bool.h>
+#include <std_srvs/Empty.h>
+#include <tf2/LinearMath/Quaternion.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <explore_msgs/GetGroundTruth.h>
+
+#include <atomic>
+#include <cmath>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+
+#include "stage_like_sim/world/simulation.h"
+#include "stage_like_sim/world/world_loader.h"
+
+namespace sls = stage_like_sim;
+
+namespace {
+
+geometry_msgs::Quaternion yawQuaternion(double yaw) {
+  tf2::Quaternion q;
+  q.setRPY(0, 0, yaw);
+  geometry_msgs::Quaternion m;
+  m.x = q.x();
+  m.y = q.y();
+  m.z = q.z();
+  m.w = q.w();
+  return m;
+}
+
+geometry_msgs::Pose toPose(const sls::Pose2D& p) {
+  geometry_msgs::Pose m;
+  m.position.x = p.x;
+  m.position.y = p.y;
+  m.orientation = yawQuaternion(p.yaw);
+  return m;
+}
+
+// ~start_pose: [x, y, yaw] or "x,y,yaw" (yaw in radians); empty or absent = the world's.
+bool readStartPose(const ros::NodeHandle& pnh, sls::Pose2D& out) {
+  XmlRpc::XmlRpcValue v;
+  if (!pnh.getParam("start_pose", v)) return false;
+  std::vector<double> vals;
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeArray) {
+    for (int i = 0; i < v.size(); ++i) {
+      if (v[i].getType() == XmlRpc::XmlRpcValue::TypeInt) vals.push_back(static_cast<int>(v[i]));
+      else if (v[i].getType() == XmlRpc::XmlRpcValue::TypeDouble) vals.push_back(static_cast<double>(v[i]));
+      else throw std::runtime_error("~start_pose must contain numbers");
+    }
+  } else if (v.getType() == XmlRpc::XmlRpcValue::TypeString) {
+    std::string s = static_cast<std::string>(v);
+    for (char& c : s)
+      if (c == ',') c = ' ';
+    std::istringstream in(s);
+    double d;
+    while (in >> d) vals.push_back(d);
+    if (!in.eof()) throw std::runtime_error("~start_pose '" + static_cast<std::string>(v) + "' is not x,y,yaw");
+    if (vals.empty()) return false;
+  } else {
+    throw std::runtime_error("~start_pose must be [x, y, yaw] or \"x,y,yaw\"");
+  }
+  if (vals.size() != 3 && vals.size() != 2) throw std::runtime_error("~start_pose needs x, y and yaw");
+  out = {vals[0], vals[1], vals.size() == 3 ? vals[2] : 0.0};
+  return true;
+}
+
+// Majority class of each block of k x k cells (ties: reachable, then obstacle).
+nav_msgs::OccupancyGrid groundTruthGrid(const sls::GridMap& g, const sls::ReachableArea& ra, double want_res) {
+  const int k = want_res > g.resolution() ? std::max(1, static_cast<int>(std::lround(want_res / g.resolution()))) : 1;
+  nav_msgs::OccupancyGrid m;
+  m.header.frame_id = "world";
+  m.info.resolution = static_cast<float>(g.resolution() * k);
+  m.info.width = (g.width() + k - 1) / k;
+  m.info.height = (g.height() + k - 1) / k;
+  m.info.origin.position.x = g.origin().x;
+  m.info.origin.position.y = g.origin().y;
+  m.info.origin.orientation.w = 1.0;
+  m.data.assign(static_cast<size_t>(m.info.width) * m.info.height, -1);
+  for (unsigned cy = 0; cy < m.info.height; ++cy)
+    for (unsigned cx = 0; cx < m.info.width; ++cx) {
+      int count[3] = {0, 0, 0};
+      for (int y = cy * k; y < std::min<int>(g.height(), (cy + 1) * k); ++y)
+        for (int x = cx * k; x < std::min<int>(g.width(), (cx + 1) * k); ++x) ++count[ra.cells[g.index(x, y)]];
+      int8_t v;
+      if (count[sls::ReachableArea::Reachable] >= count[sls::ReachableArea::Obstacle] &&
+          count[sls::ReachableArea::Reachable] >= count[sls::ReachableArea::Unreachable])
+        v = 0;
+      else if (count[sls::ReachableArea::Obstacle] >= count[sls::ReachableArea::Unreachable])
+        v = 100;
+      else
+        v = -1;
+      m.data[static_cast<size_t>(cy) * m.info.width + cx] = v;
+    }
+  return m;
+}
+
+template <typename T>
+T param(const ros::NodeHandle& pnh, const std::string& name, T fallback) {
+  T v;
+  return pnh.getParam(name, v) ? v : fallback;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "simulator");
+  ros::NodeHandle nh, pnh("~");
+
+  std::string world_path;
+  if (!pnh.getParam("world", world_path) || world_path.empty()) {
+    ROS_FATAL("simulator: parameter ~world (a Stage .world or map_server .yaml) is required");
+    std::cerr << "simulator: parameter ~world is required" << std::endl;
+    return 2;
+  }
+  const double rtf = param(pnh, "real_time_factor", 10.0);
+  const int seed = param(pnh, "seed", 0);
+
+  sls::WorldLoadOptions lo;
+  lo.robot_name = param<std::string>(pnh, "robot_name", "");
+  lo.resolution = param(pnh, "resolution", 0.0);
+  lo.robot_radius = param(pnh, "robot_radius", 0.2);
+  sls::LoadedWorld world;
+  try {
+    sls::Pose2D sp;
+    if (readStartPose(pnh, sp)) lo.start_pose = sp;
+    if (!(lo.robot_radius > 0)) throw std::runtime_error("~robot_radius must be positive");
+    if (rtf < 0) throw std::runtime_error("~real_time_factor must be >= 0");
+    world = sls::loadWorld(world_path, lo);
+  } catch (const std::exception& e) {
+    ROS_FATAL("simulator: refusing world: %s", e.what());
+    std::cerr << "simulator: refusing world: " << e.what() << std::endl;
+    return 1;
+  }
+  for (const auto& w : world.description.warnings) ROS_WARN("simulator: %s", w.c_str());
+
+  // Laser: the named ranger, else the one with the most samples; params override.
+  sls::SimulationConfig cfg;
+  cfg.seed = static_cast<uint64_t>(seed);
+  cfg.robot_radius = lo.robot_radius;
+  const auto& rangers = world.description.robot.rangers;
+  const std::string laser_name = param<std::string>(pnh, "laser_name", "");
+  const sls::RangerSpec* chosen = nullptr;
+  for (const auto& r : rangers) {
+    if (!laser_name.empty() ? r.name == laser_name : (!chosen || r.samples > chosen->samples)) chosen = &r;
+    if (!laser_name.empty() && chosen) break;
+  }
+  if (!laser_name.empty() && !chosen) {
+    ROS_FATAL("simulator: ~laser_name '%s' matches no ranger of robot '%s'", laser_name.c_str(),
+              world.description.robot.name.c_str());
+    return 1;
+  }
+  if (chosen) {
+    cfg.laser.range_min = chosen->range_min;
+    cfg.laser.range_max = chosen->range_max;
+    cfg.laser.fov = chosen->fov;
+    cfg.laser.samples = chosen->samples;
+    cfg.laser.mount = chosen->pose;
+    if (chosen->noise_sigma >= 0) cfg.laser.noise_sigma = chosen->noise_sigma;
+    ROS_INFO("simulator: /scan from ranger '%s' (%s): %d samples, fov %.1f deg, range [%.2f, %.2f] m",
+             chosen->name.c_str(), chosen->where.str().c_str(), chosen->samples, chosen->fov * 180 / M_PI,
+             chosen->range_min, chosen->range_max);
+  } else {
+    ROS_INFO("simulator: the robot has no ranger in the world; using the default laser");
+  }
+  cfg.laser.range_min = param(pnh, "laser_range_min", cfg.laser.range_min);
+  cfg.laser.range_max = param(pnh, "laser_range_max", cfg.laser.range_max);
+  cfg.laser.fov = param(pnh, "laser_fov_deg", cfg.laser.fov * 180.0 / M_PI) * M_PI / 180.0;
+  cfg.laser.samples = param(pnh, "laser_samples", cfg.laser.samples);
+  cfg.laser.noise_sigma = param(pnh, "laser_noise_sigma", cfg.laser.noise_sigma);
+  const double default_laser_rate = 1.0 / world.description.interval_sim;
+  cfg.laser_rate = param(pnh, "laser_rate", default_laser_rate);
+  cfg.odom_rate = param(pnh, "odom_rate", 20.0);
+  cfg.physics_dt = 1.0 / param(pnh, "physics_rate", 100.0);
+  cfg.cmd_vel_timeout = param(pnh, "cmd_vel_timeout", 1.0);
+
+  const auto& rs = world.description.robot;
+  cfg.limits.max_linear_speed = param(pnh, "max_linear_speed", rs.max_linear_speed > 0 ? rs.max_linear_speed : 1.0);
+  cfg.limits.max_angular_speed = param(pnh, "max_angular_speed", rs.max_angular_speed > 0 ? rs.max_angular_speed : M_PI / 2);
+  cfg.limits.max_linear_accel = param(pnh, "max_linear_accel", rs.max_linear_accel > 0 ? rs.max_linear_accel : 1.0);
+  cfg.limits.max_angular_accel = param(pnh, "max_angular_accel", rs.max_angular_accel > 0 ? rs.max_angular_accel : M_PI);
+  std::vector<double> oe = rs.odom_error.size() == 3 ? rs.odom_error : std::vector<double>{0.01, 0.01, 0.02};
+  oe = param(pnh, "odom_error", oe);
+  cfg.odom_noise.sigma_trans = param(pnh, "odom_sigma_trans", cfg.odom_noise.sigma_trans);
+  cfg.odom_noise.sigma_rot = param(pnh, "odom_sigma_rot", cfg.odom_noise.sigma_rot);
+  const double gt_res = param(pnh, "ground_truth_resolution", 0.1);
+  const double clock_rate = param(pnh, "clock_max_wall_rate", 500.0);
+  bool ok = cfg.laser.samples >= 1 && cfg.laser.range_max > cfg.laser.range_min && cfg.laser.range_min >= 0 &&
+            cfg.laser.fov > 0 && cfg.laser.fov <= 2 * M_PI + 1e-9 && cfg.laser_rate > 0 && cfg.odom_rate > 0 &&
+            cfg.physics_dt > 0 && oe.size() == 3 && cfg.limits.max_linear_speed > 0 && cfg.limits.max_angular_speed > 0;
+  if (!ok) {
+    ROS_FATAL("simulator: invalid laser/rate/limit/odom_error parameters (see doc/simulator.md)");
+    return 1;
+  }
+  cfg.odom_noise.error_x = oe[0];
+  cfg.odom_noise.error_y = oe[1];
+  cfg.odom_noise.error_yaw = oe[2];
+
+  sls::Simulation sim(world.grid, world.start, cfg);
+  const auto& reach = sim.reachable();
+  ROS_INFO("simulator: world %s: grid %d x %d at %.3f m, start (%.2f, %.2f, %.1f deg), reachable free area %.1f m^2",
+           world_path.c_str(), sim.grid().width(), sim.grid().height(), sim.grid().resolution(), world.start.x,
+           world.start.y, world.start.yaw * 180 / M_PI, reach.area_m2);
+  explore_msgs::GetGroundTruth::Response gt;
+  gt.reachable = groundTruthGrid(sim.grid(), reach, gt_res);
+  gt.start_pose = toPose(world.start);
+  gt.reachable_area_m2 = reach.area_m2;
+
+  ros::Publisher clock_pub = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  ros::Publisher scan_pub = nh.advertise<sensor_msgs::LaserScan>("/scan", 10);
+  ros::Publisher odom_pub = nh.advertise<nav_msgs::Odometry>("/odom", 20);
+  ros::Publisher gt_pub = nh.advertise<nav_msgs::Odometry>("/base_pose_ground_truth", 20);
+  ros::Publisher stall_pub = nh.advertise<std_msgs::Bool>("/stall", 20);
+  ros::Publisher start_pub = nh.advertise<geometry_msgs::PoseStamped>("/simulator/start_pose", 1, true);
+  tf2_ros::TransformBroadcaster tf_pub;
+  tf2_ros::StaticTransformBroadcaster static_tf;
+
+  std::mutex mtx;
+  std::atomic<bool> paused{false}, reanchor{false};
+  ros::Subscriber cmd_sub = nh.subscribe<geometry_msgs::Twist>("/cmd_vel", 10, [&](const geometry_msgs::TwistConstPtr& m) {
+    if (!std::isfinite(m->linear.x) || !std::isfinite(m->angular.z)) {
+      ROS_WARN_THROTTLE(5.0, "simulator: ignoring a non-finite /cmd_vel");
+      return;
+    }
+    std::lock_guard<std::mutex> lock(mtx);
+    sim.setCommand(m->linear.x, m->angular.z);
+  });
+  ros::ServiceServer pause_srv = nh.advertiseService<std_srvs::Empty::Request, std_srvs::Empty::Response>(
+      "/simulator/pause", [&](std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+        std::lock_guard<std::mutex> lock(mtx);  // a step in progress finishes first
+        paused = true;
+        return true;
+      });
+  ros::ServiceServer resume_srv = nh.advertiseService<std_srvs::Empty::Request, std_srvs::Empty::Response>(
+      "/simulator/resume", [&](std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+        if (paused.exchange(false)) reanchor = true;
+        return true;
+      });
+  ros::ServiceServer gt_srv = nh.advertiseService<explore_msgs::GetGroundTruth::Request, explore_msgs::GetGroundTruth::Response>(
+      "/simulator/ground_truth", [&](explore_msgs::GetGroundTruth::Request&, explore_msgs::GetGroundTruth::Response& res) {
+        res = gt;
+        res.reachable.header.stamp = ros::Time(sim.time());
+        return true;
+      });
+
+  {
+    geometry_msgs::PoseStamped sp;
+    sp.header.frame_id = "world";
+    sp.header.stamp = ros::Time(0.0);
+    sp.pose = toPose(world.start);
+    start_pub.publish(sp);
+    geometry_msgs::TransformStamped laser_tf;
+    laser_tf.header.frame_id = "base_link";
+    laser_tf.child_frame_id = "base_laser";
+    laser_tf.transform.translation.x = cfg.laser.mount.x;
+    laser_tf.transform.translation.y = cfg.laser.mount.y;
+    laser_tf.transform.rotation = yawQuaternion(cfg.laser.mount.yaw);
+    static_tf.sendTransform(laser_tf);
+  }
+
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+
+  sensor_msgs::LaserScan scan;
+  scan.header.frame_id = "base_laser";
+  scan.angle_min = static_cast<float>(cfg.laser.angleMin());
+  scan.angle_max = static_cast<float>(-cfg.laser.angleMin());
+  scan.angle_increment = static_cast<float>(cfg.laser.angleIncrement());
+  scan.time_increment = 0.0f;
+  scan.scan_time = static_cast<float>(1.0 / cfg.laser_rate);
+  scan.range_min = static_cast<float>(cfg.laser.range_min);
+  scan.range_max = static_cast<float>(cfg.laser.range_max);
+
+  ros::WallTime wall_anchor = ros::WallTime::now(), last_clock(0, 0);
+  double sim_anchor = sim.time();
+  const double max_lag = 0.5;  // wall seconds of backlog before the simulator gives up catching up
+  auto publishClock = [&](double t) {
+    rosgraph_msgs::Clock c;
+    c.clock = ros::Time(t);
+    clock_pub.publish(c);
+    last_clock = ros::WallTime::now();
+  };
+  while (ros::ok()) {
+    if (paused) {
+      ros::WallDuration(0.001).sleep();
+      continue;
+    }
+    if (reanchor.exchange(false)) {
+      wall_anchor = ros::WallTime::now();
+      sim_anchor = sim.time();
+    }
+    if (rtf > 0) {
+      const double due = (sim.time() + cfg.physics_dt - sim_anchor) / rtf;  // wall s after the anchor
+      const double now = (ros::WallTime::now() - wall_anchor).toSec();
+      if (due > now) {
+        ros::WallDuration(std::min(due - now, 0.01)).sleep();
+        continue;
+      }
+      if (now - due > max_lag) {
+        ROS_WARN_THROTTLE(10.0, "simulator: cannot keep real_time_factor %.1f; running slower", rtf);
+        wall_anchor = ros::WallTime::now();
+        sim_anchor = sim.time();
+      }
+    }
+    sls::Simulation::Events ev;
+    double t;
+    sls::Pose2D truth, odom;
+    double v, w;
+    bool stall;
+    {
+      std::lock_guard<std::mutex> lock(mtx);
+      if (paused) continue;
+      ev = sim.step();
+      t = sim.time();
+      truth = sim.truePose();
+      odom = sim.odomPose();
+      v = sim.linearVelocity();
+      w = sim.angularVelocity();
+      stall = sim.stalledSinceLastOdom();
+      if (ev.scan) scan.ranges = sim.ranges();
+    }
+    const ros::Time stamp(t);
+    if (ev.scan || ev.odom || (ros::WallTime::now() - last_clock).toSec() >= 1.0 / clock_rate) publishClock(t);
+    if (ev.odom) {
+      nav_msgs::Odometry o;
+      o.header.stamp = stamp;
+      o.header.frame_id = "odom";
+      o.child_frame_id = "base_link";
+      o.pose.pose = toPose(odom);
+      o.twist.twist.linear.x = v;  // the wheel velocities, as Stage reports them
+      o.twist.twist.angular.z = w;
+      odom_pub.publish(o);
+      geometry_msgs::TransformStamped tf;
+      tf.header = o.header;
+      tf.child_frame_id = "base_link";
+      tf.transform.translation.x = odom.x;
+      tf.transform.translation.y = odom.y;
+      tf.transform.rotation = o.pose.pose.orientation;
+      tf_pub.sendTransform(tf);
+      nav_msgs::Odometry g;
+      g.header.stamp = stamp;
+      g.header.frame_id = "world";
+      g.child_frame_id = "base_link";
+      g.pose.pose = toPose(truth);
+      g.twist.twist.linear.x = v;
+      g.twist.twist.angular.z = w;
+      gt_pub.publish(g);
+      std_msgs::Bool b;
+      b.data = stall;
+      stall_pub.publish(b);
+    }
+    if (ev.scan) {
+      scan.header.stamp = stamp;
+      scan_pub.publish(scan);
+    }
+  }
+  spinner.stop();
+  return 0;
+}

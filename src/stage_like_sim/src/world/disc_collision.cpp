@@ -1,0 +1,37 @@
+// Disc footprint vs. obstacle squares (see disc_collision.h).
+#include "stage_like_sim/world/disc_collision.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "stage_like_sim/world/distance_transform.h"
+
+namespace stage_like_sim {
+
+DiscCollisionChecker::DiscCollisionChecker(const GridMap& grid, double radius) : grid_(grid), radius_(radius) {
+  const auto sq = squaredDistanceTransform(grid.cells(), grid.width(), grid.height());
+  clearance_.resize(sq.size());
+  for (size_t i = 0; i < sq.size(); ++i) clearance_[i] = std::sqrt(sq[i]) * static_cast<float>(grid.resolution());
+}
+
+bool DiscCollisionChecker::collides(double x, double y) const {
+  const double r = grid_.resolution();
+  const int cx = grid_.cellX(x), cy = grid_.cellY(y);
+  if (!grid_.inside(cx, cy)) return true;
+  // Fast accept: the point is within r/sqrt(2) of its cell centre and every point of an
+  // obstacle square within r/sqrt(2) of that square's centre.
+  if (clearance_[grid_.index(cx, cy)] >= radius_ + r * M_SQRT2 + 1e-9) return false;
+  const int ix0 = grid_.cellX(x - radius_), ix1 = grid_.cellX(x + radius_);
+  const int iy0 = grid_.cellY(y - radius_), iy1 = grid_.cellY(y + radius_);
+  const double r2 = radius_ * radius_;
+  for (int iy = iy0; iy <= iy1; ++iy)
+    for (int ix = ix0; ix <= ix1; ++ix) {
+      const double sx0 = grid_.origin().x + ix * r, sy0 = grid_.origin().y + iy * r;
+      const double dx = std::max({sx0 - x, 0.0, x - (sx0 + r)});
+      const double dy = std::max({sy0 - y, 0.0, y - (sy0 + r)});
+      if (dx * dx + dy * dy < r2 && grid_.blocked(ix, iy)) return true;
+    }
+  return false;
+}
+
+}  // namespace stage_like_sim
