@@ -29,3 +29,18 @@ install(TARGETS stage_like_sim_world simulator
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/stage_like_sim/world DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION}/stage_like_sim)
 
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_world
+    test/world/test_worldfile_parser.cpp
+    test/world/test_stage_world_loader.cpp
+    test/world/test_bitmap_scaling.cpp
+    test/world/test_map_server_loader.cpp
+    test/world/test_ray_casting.cpp
+    test/world/test_collision.cpp
+    test/world/test_reachable_area.cpp
+    test/world/test_simulation.cpp
+    test/world/test_main.cpp
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/test/world)
+  target_compile_definitions(test_world PRIVATE FIXTURE_DIR="${PROJECT_SOURCE_DIR}/test/world/fixtures")
+  target_link_libraries(test_world stage_like_sim_world)
+endif()

@@ -9,9 +9,17 @@
 namespace stage_like_sim {
 
 DiscCollisionChecker::DiscCollisionChecker(const GridMap& grid, double radius) : grid_(grid), radius_(radius) {
-  const auto sq = squaredDistanceTransform(grid.cells(), grid.width(), grid.height());
-  clearance_.resize(sq.size());
-  for (size_t i = 0; i < sq.size(); ++i) clearance_[i] = std::sqrt(sq[i]) * static_cast<float>(grid.resolution());
+  // Seeds: obstacle cells and a one-cell frame around the grid (outside is blocked).
+  const int w = grid.width(), h = grid.height(), W = w + 2, H = h + 2;
+  std::vector<uint8_t> seeds(static_cast<size_t>(W) * H, 1);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) seeds[static_cast<size_t>(y + 1) * W + x + 1] = grid.occupied(x, y);
+  const auto sq = squaredDistanceTransform(seeds, W, H);
+  clearance_.resize(static_cast<size_t>(w) * h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      clearance_[grid.index(x, y)] =
+          std::sqrt(sq[static_cast<size_t>(y + 1) * W + x + 1]) * static_cast<float>(grid.resolution());
 }
 
 bool DiscCollisionChecker::collides(double x, double y) const {

@@ -14,6 +14,9 @@ Simulation::Simulation(GridMap grid, Pose2D start, const SimulationConfig& confi
   const double substep = 0.5 * std::min(grid_.resolution(), config_.robot_radius);
   robot_ = std::make_unique<DiffDriveRobot>(checker_, start, config_.limits, substep);
   odom_ = std::make_unique<OdometryModel>(config_.odom_noise, rng_);
+  // Sensors fire at multiples of their period: 10 Hz gives scans at 0.1, 0.2, ... s.
+  next_scan_ = 1.0 / config_.laser_rate;
+  next_odom_ = 1.0 / config_.odom_rate;
 }
 
 void Simulation::setCommand(double linear, double angular) {

@@ -138,7 +138,6 @@ GridMap rasterizeWorld(const WorldDescription& w, double res) {
   }
   for (const auto& p : w.polygons)
     for (const auto& q : p.points) grow(q);
-  if (w.has_robot) grow({w.robot.pose.x, w.robot.pose.y});
   if (minx > maxx) throw WorldError(w.source, "the world is empty");
   const int margin = 2;
   Point2D origin{std::floor(minx / res) * res - margin * res, std::floor(miny / res) * res - margin * res};
