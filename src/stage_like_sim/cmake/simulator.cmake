@@ -23,6 +23,9 @@ add_executable(simulator nodes/simulator_node.cpp)
 add_dependencies(simulator ${catkin_EXPORTED_TARGETS})
 target_link_libraries(simulator stage_like_sim_world ${catkin_LIBRARIES})
 
+catkin_install_python(PROGRAMS test/simulator_test_node.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
 install(TARGETS stage_like_sim_world simulator
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -43,4 +46,5 @@ if(CATKIN_ENABLE_TESTING)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/test/world)
   target_compile_definitions(test_world PRIVATE FIXTURE_DIR="${PROJECT_SOURCE_DIR}/test/world/fixtures")
   target_link_libraries(test_world stage_like_sim_world)
+  add_rostest(test/simulator.test DEPENDENCIES simulator)
 endif()
