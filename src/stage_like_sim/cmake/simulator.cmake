@@ -23,7 +23,7 @@ add_executable(simulator nodes/simulator_node.cpp)
 add_dependencies(simulator ${catkin_EXPORTED_TARGETS})
 target_link_libraries(simulator stage_like_sim_world ${catkin_LIBRARIES})
 
-catkin_install_python(PROGRAMS test/simulator_test_node.py
+catkin_install_python(PROGRAMS scripts/benchmark_simulator test/simulator_test_node.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS stage_like_sim_world simulator
