@@ -2,49 +2,50 @@
 
 # ROS-free library: Stage world parsing, bitmaps, ground-truth grid, ray casting,
 # robot, odometry and laser models, reachable area, the simulation loop.
-add_library(stage_like_sim_world
-  src/world/worldfile_tokenizer.cpp
-  src/world/worldfile_parser.cpp
-  src/world/stage_world_loader.cpp
-  src/world/map_server_loader.cpp
+add_library(${PROJECT_NAME}_world
   src/world/bitmap_image.cpp
-  src/world/world_rasterizer.cpp
-  src/world/world_loader.cpp
-  src/world/distance_transform.cpp
-  src/world/disc_collision.cpp
   src/world/diff_drive_robot.cpp
-  src/world/odometry_model.cpp
+  src/world/disc_collision.cpp
+  src/world/distance_transform.cpp
   src/world/laser_model.cpp
+  src/world/map_server_loader.cpp
+  src/world/odometry_model.cpp
   src/world/reachable_area.cpp
-  src/world/simulation.cpp)
-target_link_libraries(stage_like_sim_world ${YAML_CPP_LIBRARIES})
+  src/world/simulation.cpp
+  src/world/stage_world_loader.cpp
+  src/world/world_loader.cpp
+  src/world/world_rasterizer.cpp
+  src/world/worldfile_parser.cpp
+  src/world/worldfile_tokenizer.cpp)
+target_link_libraries(${PROJECT_NAME}_world ${YAML_CPP_LIBRARIES})
 
+# The node: a thin adapter between ROS messages and the library.
 add_executable(simulator nodes/simulator_node.cpp)
 add_dependencies(simulator ${catkin_EXPORTED_TARGETS})
-target_link_libraries(simulator stage_like_sim_world ${catkin_LIBRARIES})
+target_link_libraries(simulator ${PROJECT_NAME}_world ${catkin_LIBRARIES})
 
 catkin_install_python(PROGRAMS scripts/benchmark_simulator test/simulator_test_node.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-install(TARGETS stage_like_sim_world simulator
+install(TARGETS simulator ${PROJECT_NAME}_world
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY include/stage_like_sim/world DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION}/stage_like_sim)
+install(DIRECTORY include/${PROJECT_NAME}/world DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION}/${PROJECT_NAME})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_world
-    test/world/test_worldfile_parser.cpp
-    test/world/test_stage_world_loader.cpp
     test/world/test_bitmap_scaling.cpp
+    test/world/test_collision.cpp
+    test/world/test_main.cpp
     test/world/test_map_server_loader.cpp
     test/world/test_ray_casting.cpp
-    test/world/test_collision.cpp
     test/world/test_reachable_area.cpp
     test/world/test_simulation.cpp
-    test/world/test_main.cpp
+    test/world/test_stage_world_loader.cpp
+    test/world/test_worldfile_parser.cpp
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/test/world)
   target_compile_definitions(test_world PRIVATE FIXTURE_DIR="${PROJECT_SOURCE_DIR}/test/world/fixtures")
-  target_link_libraries(test_world stage_like_sim_world)
+  target_link_libraries(test_world ${PROJECT_NAME}_world)
   add_rostest(test/simulator.test DEPENDENCIES simulator)
 endif()
