@@ -252,6 +252,7 @@ int main(int argc, char** argv) {
   ros::ServiceServer gt_srv = nh.advertiseService<explore_msgs::GetGroundTruth::Request, explore_msgs::GetGroundTruth::Response>(
       "/simulator/ground_truth", [&](explore_msgs::GetGroundTruth::Request&, explore_msgs::GetGroundTruth::Response& res) {
         res = gt;
+        std::lock_guard<std::mutex> lock(mtx);
         res.reachable.header.stamp = ros::Time(sim.time());
         return true;
       });

@@ -48,15 +48,11 @@ LoadedWorld loadWorld(const std::string& path, const WorldLoadOptions& options) 
   if (options.start_pose) {
     out.description.has_robot = true;
     out.description.robot.pose = *options.start_pose;
-    pose_where = {"~start_pose", 0};
+    pose_where = {path + " (~start_pose)", 0};
   }
   const double res = options.resolution > 0 ? options.resolution : out.description.resolution;
   out.grid = rasterizeWorld(out.description, res);
   out.start = out.description.robot.pose;
-  if (pose_where.line == 0) {
-    if (!std::isfinite(out.start.x) || !std::isfinite(out.start.y))
-      throw WorldError(pose_where.file, "robot pose is not a finite number");
-  }
   checkStartPose(out.grid, out.start, options.robot_radius, pose_where);
   return out;
 }

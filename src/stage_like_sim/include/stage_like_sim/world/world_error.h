@@ -10,7 +10,7 @@ namespace stage_like_sim {
 struct SourceLocation {
   std::string file;
   int line = 0;
-  std::string str() const { return file + ":" + std::to_string(line); }
+  std::string str() const { return line > 0 ? file + ":" + std::to_string(line) : file; }
 };
 
 class WorldError : public std::runtime_error {
