@@ -120,6 +120,7 @@ class StageDescriber {
     std::vector<const Entity*> blocks;
     for (const Entity& c : e.children)
       if (c.type == "block") blocks.push_back(&c);
+    const std::vector<std::vector<Point2D>> indexed = indexedPolygons(e);
     if (e.has("bitmap")) {
       const Point2D size = readSize(e, {0, 0});
       if (size.x <= 0) throw WorldError(e.locationOf("bitmap"), "a bitmap model needs a size [x y z]");
@@ -149,9 +150,16 @@ class StageDescriber {
         pb.source = full;
         out_.bitmaps.push_back(std::move(pb));
       }
-    } else if (!blocks.empty()) {
-      std::vector<std::vector<Point2D>> polys;
+    } else if (!blocks.empty() || !indexed.empty()) {
+      std::vector<std::vector<Point2D>> polys = indexed;
       double minx = std::numeric_limits<double>::max(), miny = minx, maxx = -minx, maxy = -minx;
+      for (const auto& poly : polys)
+        for (const auto& p : poly) {
+          minx = std::min(minx, p.x);
+          maxx = std::max(maxx, p.x);
+          miny = std::min(miny, p.y);
+          maxy = std::max(maxy, p.y);
+        }
       for (const Entity* b : blocks) {
         const int n = b->integer("points", 0);
         if (n < 3) throw WorldError(b->locationOf("points"), "a block needs 'points' >= 3");
@@ -169,7 +177,8 @@ class StageDescriber {
         polys.push_back(poly);
       }
       const Point2D size = readSize(e, {maxx - minx, maxy - miny});
-      if (!(maxx > minx) || !(maxy > miny)) throw WorldError(blocks.front()->where, "degenerate block polygon");
+      if (!(maxx > minx) || !(maxy > miny))
+        throw WorldError(blocks.empty() ? e.where : blocks.front()->where, "degenerate block polygon");
       // As for bitmaps, Stage scales the blocks' bounding box to the model size.
       const double sx = size.x / (maxx - minx), sy = size.y / (maxy - miny);
       const double cx = 0.5 * (minx + maxx), cy = 0.5 * (miny + maxy);
@@ -192,6 +201,30 @@ class StageDescriber {
       rect(frame, -hx, -hy, -hx + t, hy, label + " boundary");
       rect(frame, hx - t, -hy, hx, hy, label + " boundary");
     }
+  }
+
+  // Stage 3 `blocks N` + `block[i].points` / `block[i].point[j]` and Stage 2
+  // `polygons N` + `polygon[i].points` / `polygon[i].point[j]`, in model units.
+  std::vector<std::vector<Point2D>> indexedPolygons(const Entity& e) const {
+    std::vector<std::vector<Point2D>> out;
+    for (const std::string kind : {"block", "polygon"}) {
+      const int n = e.integer(kind + "s", 0);
+      if (n < 0) throw WorldError(e.locationOf(kind + "s"), kind + "s must be >= 0");
+      for (int i = 0; i < n; ++i) {
+        const std::string prefix = kind + "[" + std::to_string(i) + "].";
+        const int m = e.integer(prefix + "points", 0);
+        if (m < 3) throw WorldError(e.locationOf(prefix + "points"), prefix + "points must be >= 3");
+        std::vector<Point2D> poly;
+        for (int j = 0; j < m; ++j) {
+          const std::string key = prefix + "point[" + std::to_string(j) + "]";
+          const auto v = e.tuple(key);
+          if (v.size() != 2) throw WorldError(e.locationOf(key), "missing " + key + " [x y]");
+          poly.push_back({len(v[0]), len(v[1])});
+        }
+        out.push_back(poly);
+      }
+    }
+    return out;
   }
 
   void rect(const Pose2D& frame, double x0, double y0, double x1, double y1, const std::string& label) {

@@ -100,6 +100,12 @@ TEST(StageWorldLoader, Stage3SyntaxWithLaserModel) {
   EXPECT_DOUBLE_EQ(w.robot.rangers[0].range_max, 6.0);
   EXPECT_NEAR(w.robot.rangers[0].fov, M_PI, 1e-12);
   EXPECT_NEAR(w.robot.rangers[0].pose.x, 0.05, 1e-12);
+  // The indexed-block triangle (0,0) (1,0) (0,1) scaled to 1 m x 1 m around (5, -3).
+  const GridMap g = loadWorld(kFixtures + "/stage3.world", WorldLoadOptions{}).grid;
+  EXPECT_TRUE(occupiedAt(g, 4.6, -3.4));
+  EXPECT_TRUE(occupiedAt(g, 4.6, -2.6));
+  EXPECT_FALSE(occupiedAt(g, 5.4, -2.6));  // beyond the hypotenuse
+  EXPECT_FALSE(occupiedAt(g, 5.6, -3.4));
 }
 
 static std::string loadError(const std::string& world_text, const std::string& name = "bad.world") {
