@@ -321,9 +321,11 @@ int main(int argc, char** argv) {
     sls::Pose2D truth, odom;
     double v, w;
     bool stall;
+    // The lock covers the step and its publications, so once /simulator/pause has
+    // returned no message of a later step can appear.
+    std::lock_guard<std::mutex> lock(mtx);
+    if (paused) continue;
     {
-      std::lock_guard<std::mutex> lock(mtx);
-      if (paused) continue;
       ev = sim.step();
       t = sim.time();
       truth = sim.truePose();
