@@ -19,6 +19,7 @@
 #include <explore_msgs/GetGroundTruth.h>
 
 #include <atomic>
+#include <future>
 #include <cmath>
 #include <iostream>
 #include <mutex>
@@ -210,14 +211,22 @@ int main(int argc, char** argv) {
   cfg.odom_noise.error_yaw = oe[2];
 
   sls::Simulation sim(world.grid, world.start, cfg);
-  const auto& reach = sim.reachable();
-  ROS_INFO("simulator: world %s: grid %d x %d at %.3f m, start (%.2f, %.2f, %.1f deg), reachable free area %.1f m^2",
-           world_path.c_str(), sim.grid().width(), sim.grid().height(), sim.grid().resolution(), world.start.x,
-           world.start.y, world.start.yaw * 180 / M_PI, reach.area_m2);
-  explore_msgs::GetGroundTruth::Response gt;
-  gt.reachable = groundTruthGrid(sim.grid(), reach, gt_res);
-  gt.start_pose = toPose(world.start);
-  gt.reachable_area_m2 = reach.area_m2;
+  ROS_INFO("simulator: world %s: grid %d x %d at %.3f m, start (%.2f, %.2f, %.1f deg)", world_path.c_str(),
+           sim.grid().width(), sim.grid().height(), sim.grid().resolution(), world.start.x, world.start.y,
+           world.start.yaw * 180 / M_PI);
+  // The ground truth (a flood fill and a distance transform over the whole grid) is
+  // computed in the background so the simulation starts at once; the service waits
+  // for it. Only this task calls sim.reachable(), which reads the immutable grid.
+  std::shared_future<explore_msgs::GetGroundTruth::Response> gt_future =
+      std::async(std::launch::async, [&sim, &world, gt_res]() {
+        const auto& reach = sim.reachable();
+        explore_msgs::GetGroundTruth::Response r;
+        r.reachable = groundTruthGrid(sim.grid(), reach, gt_res);
+        r.start_pose = toPose(world.start);
+        r.reachable_area_m2 = reach.area_m2;
+        ROS_INFO("simulator: reachable free area %.2f m^2", reach.area_m2);
+        return r;
+      }).share();
 
   ros::Publisher clock_pub = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
   ros::Publisher scan_pub = nh.advertise<sensor_msgs::LaserScan>("/scan", 10);
@@ -251,7 +260,7 @@ int main(int argc, char** argv) {
       });
   ros::ServiceServer gt_srv = nh.advertiseService<explore_msgs::GetGroundTruth::Request, explore_msgs::GetGroundTruth::Response>(
       "/simulator/ground_truth", [&](explore_msgs::GetGroundTruth::Request&, explore_msgs::GetGroundTruth::Response& res) {
-        res = gt;
+        res = gt_future.get();
         std::lock_guard<std::mutex> lock(mtx);
         res.reachable.header.stamp = ros::Time(sim.time());
         return true;

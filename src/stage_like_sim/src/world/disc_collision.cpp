@@ -22,24 +22,29 @@ DiscCollisionChecker::DiscCollisionChecker(const GridMap& grid, double radius) :
           std::sqrt(sq[static_cast<size_t>(y + 1) * W + x + 1]) * static_cast<float>(grid.resolution());
 }
 
-bool DiscCollisionChecker::collides(double x, double y) const {
-  const double r = grid_.resolution();
-  const int cx = grid_.cellX(x), cy = grid_.cellY(y);
-  if (!grid_.inside(cx, cy)) return true;
-  // Fast accept: the point is within r/sqrt(2) of its cell centre and every point of an
-  // obstacle square within r/sqrt(2) of that square's centre.
-  if (clearance_[grid_.index(cx, cy)] >= radius_ + r * M_SQRT2 + 1e-9) return false;
-  const int ix0 = grid_.cellX(x - radius_), ix1 = grid_.cellX(x + radius_);
-  const int iy0 = grid_.cellY(y - radius_), iy1 = grid_.cellY(y + radius_);
-  const double r2 = radius_ * radius_;
+bool discOverlapsObstacle(const GridMap& grid, double x, double y, double radius) {
+  const double r = grid.resolution();
+  if (!grid.inside(grid.cellX(x), grid.cellY(y))) return true;
+  const int ix0 = grid.cellX(x - radius), ix1 = grid.cellX(x + radius);
+  const int iy0 = grid.cellY(y - radius), iy1 = grid.cellY(y + radius);
+  const double r2 = radius * radius;
   for (int iy = iy0; iy <= iy1; ++iy)
     for (int ix = ix0; ix <= ix1; ++ix) {
-      const double sx0 = grid_.origin().x + ix * r, sy0 = grid_.origin().y + iy * r;
+      const double sx0 = grid.origin().x + ix * r, sy0 = grid.origin().y + iy * r;
       const double dx = std::max({sx0 - x, 0.0, x - (sx0 + r)});
       const double dy = std::max({sy0 - y, 0.0, y - (sy0 + r)});
-      if (dx * dx + dy * dy < r2 && grid_.blocked(ix, iy)) return true;
+      if (dx * dx + dy * dy < r2 && grid.blocked(ix, iy)) return true;
     }
   return false;
+}
+
+bool DiscCollisionChecker::collides(double x, double y) const {
+  const int cx = grid_.cellX(x), cy = grid_.cellY(y);
+  if (!grid_.inside(cx, cy)) return true;
+  // Fast accept: the point is within res/sqrt(2) of its cell centre and every point of an
+  // obstacle square within res/sqrt(2) of that square's centre.
+  if (clearance_[grid_.index(cx, cy)] >= radius_ + grid_.resolution() * M_SQRT2 + 1e-9) return false;
+  return discOverlapsObstacle(grid_, x, y, radius_);
 }
 
 }  // namespace stage_like_sim

@@ -7,17 +7,27 @@
 
 namespace stage_like_sim {
 
-ReachableArea computeReachableArea(const GridMap& g, double sx, double sy, double radius) {
+ReachableArea computeReachableArea(const GridMap& g, double sx, double sy, double radius,
+                                   const std::vector<float>* clearance_m) {
   const int w = g.width(), h = g.height();
   const double res = g.resolution();
-  // Seeds: obstacle cells and a one-cell frame outside the grid (the world edge).
-  const int W = w + 2, H = h + 2;
-  std::vector<uint8_t> obst(static_cast<size_t>(W) * H, 1);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) obst[static_cast<size_t>(y + 1) * W + x + 1] = g.occupied(x, y);
-  const auto d_obst = squaredDistanceTransform(obst, W, H);
-  const double clear_cells = radius / res + 0.5;
-  auto freeForRobot = [&](int x, int y) { return std::sqrt(d_obst[static_cast<size_t>(y + 1) * W + x + 1]) >= clear_cells; };
+  std::vector<float> own;
+  if (!clearance_m) {
+    // Seeds: obstacle cells and a one-cell frame outside the grid (the world edge).
+    const int W = w + 2, H = h + 2;
+    std::vector<uint8_t> obst(static_cast<size_t>(W) * H, 1);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) obst[static_cast<size_t>(y + 1) * W + x + 1] = g.occupied(x, y);
+    const auto sq = squaredDistanceTransform(obst, W, H);
+    own.resize(static_cast<size_t>(w) * h);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        own[g.index(x, y)] = static_cast<float>(std::sqrt(sq[static_cast<size_t>(y + 1) * W + x + 1]) * res);
+    clearance_m = &own;
+  }
+  const float clear_m = static_cast<float>(radius + 0.5 * res - 1e-6 * res);
+  const std::vector<float>& clearance = *clearance_m;
+  auto freeForRobot = [&](int x, int y) { return clearance[g.index(x, y)] >= clear_m; };
 
   ReachableArea out;
   out.cells.assign(static_cast<size_t>(w) * h, ReachableArea::Unreachable);

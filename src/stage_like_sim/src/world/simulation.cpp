@@ -52,7 +52,7 @@ Simulation::Events Simulation::step() {
 
 const ReachableArea& Simulation::reachable() {
   if (!reachable_)
-    reachable_ = std::make_unique<ReachableArea>(computeReachableArea(grid_, start_.x, start_.y, config_.robot_radius));
+    reachable_ = std::make_unique<ReachableArea>(computeReachableArea(grid_, start_.x, start_.y, config_.robot_radius, &checker_.clearance()));
   return *reachable_;
 }
 

@@ -25,8 +25,7 @@ void checkStartPose(const GridMap& grid, const Pose2D& pose, double radius, cons
       pose.y + radius > o.y + grid.height() * grid.resolution())
     throw WorldError(where, "robot pose (" + std::to_string(pose.x) + ", " + std::to_string(pose.y) +
                                 ") is outside the map");
-  const DiscCollisionChecker checker(grid, radius);
-  if (checker.collides(pose.x, pose.y))
+  if (discOverlapsObstacle(grid, pose.x, pose.y, radius))
     throw WorldError(where, "robot pose (" + std::to_string(pose.x) + ", " + std::to_string(pose.y) +
                                 ") is inside an obstacle (robot radius " + std::to_string(radius) + " m)");
 }

@@ -22,6 +22,8 @@ struct ReachableArea {
   double area_m2 = 0.0;
 };
 
-ReachableArea computeReachableArea(const GridMap& grid, double start_x, double start_y, double robot_radius);
+// `clearance_m`: optional precomputed DiscCollisionChecker::clearance() of the same grid (saves a transform).
+ReachableArea computeReachableArea(const GridMap& grid, double start_x, double start_y, double robot_radius,
+                                   const std::vector<float>* clearance_m = nullptr);
 
 }  // namespace stage_like_sim
