@@ -29,6 +29,10 @@
   <depend>yaml-cpp</depend>
   <depend>libfcl-dev</depend>
   <build_depend>libstb-dev</build_depend>
+  <!-- scripts/benchmark_simulator and the simulator rostest node -->
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-opencv</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
 </package>
