@@ -116,6 +116,7 @@ void rasterizePolygon(GridMap& g, const std::vector<Point2D>& poly) {
 }
 
 GridMap rasterizeWorld(const WorldDescription& w, double res) {
+  if (!(res > 0) || !std::isfinite(res)) throw WorldError(w.source, "grid resolution must be positive");
   double minx = std::numeric_limits<double>::max(), miny = minx, maxx = -minx, maxy = -minx;
   auto grow = [&](const Point2D& p) {
     minx = std::min(minx, p.x);
