@@ -8,6 +8,7 @@ add_library(${PROJECT_NAME}_world
   src/world/disc_collision.cpp
   src/world/distance_transform.cpp
   src/world/laser_model.cpp
+  src/world/laser_selection.cpp
   src/world/map_server_loader.cpp
   src/world/odometry_model.cpp
   src/world/reachable_area.cpp
@@ -37,6 +38,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_world
     test/world/test_bitmap_scaling.cpp
     test/world/test_collision.cpp
+    test/world/test_laser_selection.cpp
     test/world/test_main.cpp
     test/world/test_map_server_loader.cpp
     test/world/test_ray_casting.cpp

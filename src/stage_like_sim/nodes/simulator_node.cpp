@@ -25,6 +25,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "stage_like_sim/world/laser_selection.h"
 #include "stage_like_sim/world/simulation.h"
 #include "stage_like_sim/world/world_loader.h"
 
@@ -154,11 +155,7 @@ int main(int argc, char** argv) {
   cfg.robot_radius = lo.robot_radius;
   const auto& rangers = world.description.robot.rangers;
   const std::string laser_name = param<std::string>(pnh, "laser_name", "");
-  const sls::RangerSpec* chosen = nullptr;
-  for (const auto& r : rangers) {
-    if (!laser_name.empty() ? r.name == laser_name : (!chosen || r.samples > chosen->samples)) chosen = &r;
-    if (!laser_name.empty() && chosen) break;
-  }
+  const sls::RangerSpec* chosen = sls::selectLaser(rangers, laser_name);
   if (!laser_name.empty() && !chosen) {
     ROS_FATAL("simulator: ~laser_name '%s' matches no ranger of robot '%s'", laser_name.c_str(),
               world.description.robot.name.c_str());
