@@ -1,0 +1,80 @@
+// Scan-to-map matching by a multi-resolution correlative search (Olson,
+// "Real-time correlative scan matching", ICRA 2009) around the odometry
+// prediction, on a likelihood field of the map built so far:
+//  1. every rotation of a window around the predicted yaw is tried, with a step
+//     such that the farthest endpoint moves by at most one cell;
+//  2. translations are searched branch-and-bound: blocks of k x k cell offsets
+//     are ranked by an upper bound computed on the max-pooled field, and only
+//     the blocks whose bound beats the best exact score are evaluated cell by cell
+//     (the result is the exact optimum of the fine search, at a fraction of its cost);
+//  3. the best pose is refined to sub-cell accuracy by Gauss-Newton point-to-line
+//     alignment of the endpoints to the wall surfels (mean and normal of the
+//     returns in each wall cell), with a weak prior so directions the walls do not constrain
+//     (along a corridor) stay at the grid-search value.
+// A small penalty on the distance from the prediction resolves ties (corridors)
+// in favour of odometry. A weak match (mean likelihood below min_score, or too
+// few endpoints) is rejected and the caller keeps the odometry prediction.
+#pragma once
+
+#include <vector>
+
+#include "stage_like_sim/slam/laser_scan.h"
+#include "stage_like_sim/slam/likelihood_field.h"
+#include "stage_like_sim/slam/log_odds_grid.h"
+#include "stage_like_sim/slam/pose2d.h"
+#include "stage_like_sim/slam/wall_surfels.h"
+
+namespace stage_like_sim {
+namespace slam {
+
+struct ScanMatcherParams {
+  double linear_window = 0.3;     // half-width of the translation search [m]
+  double angular_window = 0.2;    // half-width of the rotation search [rad]
+  double angular_step = 0.0;      // [rad]; 0 = resolution / farthest endpoint
+  int coarse_block = 4;           // low-resolution block side [cells]
+  double sigma = 0.1;             // likelihood-field standard deviation [m]
+  float occupied_log_odds = 0.0f; // cells above this count as walls (p > 0.5)
+  double prior_weight = 0.05;     // score penalty at the edge of the search window
+  double min_score = 0.25;        // minimum mean likelihood of an accepted match
+  int min_points = 20;            // minimum endpoints to attempt a match
+  double point_spacing = 0.05;    // endpoints closer than this to the previous one are skipped [m]
+  bool refine = true;             // sub-cell point-to-line refinement after the grid search
+  int refine_iterations = 10;     // Gauss-Newton iterations at most
+};
+
+struct ScanMatch {
+  Pose2D pose;              // matched robot pose (the prediction when rejected)
+  double score = 0.0;       // mean likelihood of the endpoints at `pose`, in [0, 1]
+  bool accepted = false;
+  int points = 0;           // endpoints used
+  long long evaluated = 0;  // exact pose evaluations (the cost of the search)
+  long long candidates = 0; // poses the full fine search would have evaluated
+};
+
+class CorrelativeScanMatcher {
+ public:
+  explicit CorrelativeScanMatcher(const ScanMatcherParams& params = ScanMatcherParams());
+
+  // points: endpoints in the robot frame (only hits are used); prediction: robot pose in the map.
+  // surfels: the map's wall surfels for the sub-cell refinement (skipped when null).
+  ScanMatch match(const LogOddsGrid& grid, const WallSurfels* surfels, const std::vector<ScanPoint>& points,
+                  const Pose2D& prediction);
+
+  const ScanMatcherParams& params() const { return params_; }
+
+ private:
+  double penalty(double dx, double dy, double dtheta) const;
+  Pose2D refine(const WallSurfels& surfels, const std::vector<ScanPoint>& pts, const Pose2D& start,
+                double resolution, long long* evaluated) const;
+  double meanLikelihood(const std::vector<ScanPoint>& pts, const Pose2D& pose) const;
+
+  ScanMatcherParams params_;
+  LikelihoodField field_;
+};
+
+// Keeps the hits, dropping each point closer than `spacing` to the last kept one
+// (laser endpoints are dense near the robot; this evens out their weight).
+std::vector<ScanPoint> decimateHits(const std::vector<ScanPoint>& points, double spacing);
+
+}  // namespace slam
+}  // namespace stage_like_sim

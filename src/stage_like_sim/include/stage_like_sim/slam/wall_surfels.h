@@ -1,0 +1,49 @@
+// Sub-cell wall geometry: the first and second moments of the laser endpoints
+// that fell in each cell, i.e. a small 2-D Gaussian per wall cell (the cell
+// model of NDT, Biber & Strasser 2003). Its mean locates the wall inside the cell
+// and its smallest principal axis is the wall normal, which lets the scan matcher
+// refine a pose beyond the grid resolution (point-to-line alignment) where an
+// occupancy or likelihood grid is flat inside a cell. Stored sparsely: only cells
+// that ever received a return have an entry.
+#pragma once
+
+#include <cstdint>
+#include <unordered_map>
+
+#include "stage_like_sim/slam/log_odds_grid.h"
+
+namespace stage_like_sim {
+namespace slam {
+
+struct Surfel {
+  double mean_x = 0.0;  // map frame [m]
+  double mean_y = 0.0;
+  double normal_x = 0.0;  // unit normal of the wall (valid when linear)
+  double normal_y = 0.0;
+  bool linear = false;    // the endpoints spread along a line (a wall), not a blob or corner
+  int hits = 0;
+};
+
+class WallSurfels {
+ public:
+  explicit WallSurfels(double resolution) : resolution_(resolution) {}
+
+  void addHit(double x, double y);
+  // The cell's surfel; false when it has fewer than min_hits endpoints.
+  bool surfel(const CellIndex& c, Surfel* out, int min_hits = 2) const;
+  std::size_t cells() const { return moments_.size(); }
+
+ private:
+  struct Moments {
+    double n = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0, syy = 0.0;  // relative to the cell corner
+  };
+  static std::uint64_t key(const CellIndex& c) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.x)) << 32) | static_cast<std::uint32_t>(c.y);
+  }
+
+  double resolution_;
+  std::unordered_map<std::uint64_t, Moments> moments_;
+};
+
+}  // namespace slam
+}  // namespace stage_like_sim

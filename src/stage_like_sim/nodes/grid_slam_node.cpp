@@ -1,0 +1,255 @@
+// grid_slam node: the gmapping stand-in (thesis §5.2.1). A thin adapter between
+// ROS messages / tf and the ROS-free stage_like_sim::slam::GridSlam library:
+//   in:  /scan (sensor_msgs/LaserScan), tf odom -> base_link, tf base_link -> <laser frame>
+//   out: /map + /map_metadata (latched), tf map -> odom, service dynamic_map (nav_msgs/GetMap)
+// Parameter names follow gmapping where a gmapping parameter means the same thing.
+#include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/GetMap.h>
+#include <nav_msgs/MapMetaData.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
+#include <tf2/LinearMath/Quaternion.h>
+#include <tf2/utils.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
+
+#include "stage_like_sim/slam/grid_slam.h"
+#include "stage_like_sim/slam/occupancy_export.h"
+
+namespace slam = stage_like_sim::slam;
+
+namespace {
+
+slam::Pose2D poseFromTransform(const geometry_msgs::Transform& t) {
+  return slam::Pose2D{t.translation.x, t.translation.y, tf2::getYaw(t.rotation)};
+}
+
+template <typename T>
+T positiveParam(ros::NodeHandle& pnh, const std::string& name, T fallback) {
+  T value = pnh.param<T>(name, fallback);
+  if (!(value > T(0))) {
+    ROS_WARN("grid_slam: ~%s must be > 0, using %g", name.c_str(), static_cast<double>(fallback));
+    value = fallback;
+  }
+  return value;
+}
+
+class GridSlamNode {
+ public:
+  GridSlamNode() : pnh_("~"), tf_listener_(tf_buffer_) {
+    map_frame_ = pnh_.param<std::string>("map_frame", "map");
+    odom_frame_ = pnh_.param<std::string>("odom_frame", "odom");
+    base_frame_ = pnh_.param<std::string>("base_frame", "base_link");
+    const double map_update_interval = positiveParam(pnh_, "map_update_interval", 1.0);
+    transform_publish_period_ = pnh_.param("transform_publish_period", 0.05);
+    tf_timeout_ = positiveParam(pnh_, "tf_timeout", 0.2);
+
+    slam::GridSlamParams p;
+    p.resolution = positiveParam(pnh_, "resolution", p.resolution);
+    p.linear_update = pnh_.param("linear_update", p.linear_update);
+    p.angular_update = pnh_.param("angular_update", p.angular_update);
+    p.temporal_update = pnh_.param("temporal_update", p.temporal_update);
+    p.max_usable_range = pnh_.param("max_usable_range", p.max_usable_range);
+    p.beam.log_odds_hit = static_cast<float>(
+        slam::logOddsFromProbability(probabilityParam("prob_hit", 0.7, 0.5, 1.0)));
+    p.beam.log_odds_miss = static_cast<float>(
+        slam::logOddsFromProbability(probabilityParam("prob_miss", 0.4, 0.0, 0.5)));
+    p.clamp_min = slam::logOddsFromProbability(probabilityParam("prob_clamp_min", 0.12, 0.0, 0.5));
+    p.clamp_max = slam::logOddsFromProbability(probabilityParam("prob_clamp_max", 0.97, 0.5, 1.0));
+    p.matcher.linear_window = pnh_.param("match_linear_window", p.matcher.linear_window);
+    p.matcher.angular_window = pnh_.param("match_angular_window", p.matcher.angular_window);
+    p.matcher.angular_step = pnh_.param("match_angular_step", p.matcher.angular_step);
+    p.matcher.coarse_block = pnh_.param("match_coarse_block", p.matcher.coarse_block);
+    p.matcher.sigma = positiveParam(pnh_, "match_sigma", p.matcher.sigma);
+    p.matcher.min_score = pnh_.param("match_min_score", p.matcher.min_score);
+    p.matcher.min_points = pnh_.param("match_min_points", p.matcher.min_points);
+    p.matcher.point_spacing = pnh_.param("match_point_spacing", p.matcher.point_spacing);
+    p.matcher.prior_weight = pnh_.param("match_prior_weight", p.matcher.prior_weight);
+    p.matcher.refine = pnh_.param("match_refine", p.matcher.refine);
+    export_.occupied_threshold = probabilityParam("occupied_threshold", export_.occupied_threshold, 0.5, 1.0);
+    export_.probabilities = pnh_.param("publish_probabilities", export_.probabilities);
+    slam_.reset(new slam::GridSlam(p));
+
+    map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
+    metadata_pub_ = nh_.advertise<nav_msgs::MapMetaData>("map_metadata", 1, true);
+    map_service_ = nh_.advertiseService("dynamic_map", &GridSlamNode::onGetMap, this);
+    scan_sub_ = nh_.subscribe("scan", 5, &GridSlamNode::onScan, this);
+    map_timer_ = nh_.createTimer(ros::Duration(map_update_interval), &GridSlamNode::onMapTimer, this);
+    if (transform_publish_period_ > 0.0)
+      tf_timer_ = nh_.createTimer(ros::Duration(transform_publish_period_), &GridSlamNode::onTfTimer, this);
+    ROS_INFO("grid_slam: %s -> %s -> %s, resolution %.3f m, updates after %.2f m / %.2f rad, /map every %.2f s",
+             map_frame_.c_str(), odom_frame_.c_str(), base_frame_.c_str(), p.resolution, p.linear_update,
+             p.angular_update, map_update_interval);
+  }
+
+  ~GridSlamNode() {
+    const long long n = slam_->processedScans();
+    ROS_INFO("grid_slam: %lld scans received, %lld dropped before reaching the node, %lld processed, "
+             "%lld matched; %.2f ms mean, %.2f ms max per processed scan",
+             slam_->receivedScans(), dropped_scans_, n, slam_->matchedScans(),
+             n > 0 ? 1e3 * slam_->totalSeconds() / n : 0.0, 1e3 * slam_->maxSeconds());
+  }
+
+ private:
+  double probabilityParam(const std::string& name, double fallback, double lo, double hi) {
+    const double v = pnh_.param(name, fallback);
+    if (v > lo && v < hi) return v;
+    ROS_WARN("grid_slam: ~%s must be in (%g, %g), using %g", name.c_str(), lo, hi, fallback);
+    return fallback;
+  }
+
+  // The laser's mounting on the robot; static, so looked up once per frame id.
+  bool laserPose(const std::string& frame, slam::Pose2D* pose) {
+    const auto it = laser_poses_.find(frame);
+    if (it != laser_poses_.end()) {
+      *pose = it->second;
+      return true;
+    }
+    try {
+      const auto t = tf_buffer_.lookupTransform(base_frame_, frame, ros::Time(0), ros::Duration(tf_timeout_));
+      *pose = poseFromTransform(t.transform);
+      laser_poses_[frame] = *pose;
+      return true;
+    } catch (const tf2::TransformException& e) {
+      ROS_WARN_THROTTLE(5.0, "grid_slam: no transform %s -> %s yet (%s); dropping scans", base_frame_.c_str(),
+                        frame.c_str(), e.what());
+      return false;
+    }
+  }
+
+  void onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
+    if (have_seq_ && msg->header.seq > last_seq_ + 1) dropped_scans_ += msg->header.seq - last_seq_ - 1;
+    last_seq_ = msg->header.seq;
+    have_seq_ = true;
+    if (msg->ranges.empty() || !(msg->range_max > 0.0f) || !std::isfinite(msg->angle_increment)) {
+      ROS_WARN_THROTTLE(5.0, "grid_slam: ignoring a malformed scan (%zu ranges, range_max %f)",
+                        msg->ranges.size(), msg->range_max);
+      return;
+    }
+    slam::Pose2D laser;
+    if (!laserPose(msg->header.frame_id, &laser)) return;
+    geometry_msgs::TransformStamped odom_tf;
+    try {
+      odom_tf = tf_buffer_.lookupTransform(odom_frame_, base_frame_, msg->header.stamp, ros::Duration(tf_timeout_));
+    } catch (const tf2::TransformException& e) {
+      ROS_WARN_THROTTLE(5.0, "grid_slam: no odometry %s -> %s at the scan time (%s); dropping the scan",
+                        odom_frame_.c_str(), base_frame_.c_str(), e.what());
+      return;
+    }
+
+    slam::LaserScan2D scan;
+    scan.angle_min = msg->angle_min;
+    scan.angle_increment = msg->angle_increment;
+    scan.range_min = msg->range_min;
+    scan.range_max = msg->range_max;
+    scan.ranges = msg->ranges;
+
+    std::lock_guard<std::mutex> lock(mutex_);
+    slam_->setLaserPose(laser);
+    const slam::SlamUpdate u = slam_->addScan(scan, poseFromTransform(odom_tf.transform), msg->header.stamp.toSec());
+    if (!u.processed) return;
+    if (slam_->processedScans() > 1 && !u.matched)
+      ROS_DEBUG("grid_slam: scan match rejected (score %.2f, %d points); keeping odometry", u.match.score,
+                u.match.points);
+    if (!first_map_published_) {  // do not make consumers wait a full interval for the first map
+      publishMapLocked();
+      first_map_published_ = true;
+    }
+  }
+
+  void onTfTimer(const ros::TimerEvent&) {
+    slam::Pose2D m2o;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      m2o = slam_->mapToOdom();
+    }
+    geometry_msgs::TransformStamped t;
+    // Future-dated by one period, as gmapping does, so lookups at "now" never need to extrapolate.
+    t.header.stamp = ros::Time::now() + ros::Duration(transform_publish_period_);
+    t.header.frame_id = map_frame_;
+    t.child_frame_id = odom_frame_;
+    t.transform.translation.x = m2o.x;
+    t.transform.translation.y = m2o.y;
+    tf2::Quaternion q;
+    q.setRPY(0.0, 0.0, m2o.theta);
+    t.transform.rotation.x = q.x();
+    t.transform.rotation.y = q.y();
+    t.transform.rotation.z = q.z();
+    t.transform.rotation.w = q.w();
+    tf_broadcaster_.sendTransform(t);
+  }
+
+  void onMapTimer(const ros::TimerEvent&) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (slam_->grid().version() != published_version_) publishMapLocked();
+  }
+
+  void fillMapLocked(nav_msgs::OccupancyGrid* msg) {
+    const slam::OccupancyGridData d = slam::exportOccupancy(slam_->grid(), export_);
+    msg->header.stamp = ros::Time::now();
+    msg->header.frame_id = map_frame_;
+    msg->info.map_load_time = msg->header.stamp;
+    msg->info.resolution = static_cast<float>(d.resolution);
+    msg->info.width = static_cast<unsigned>(d.width);
+    msg->info.height = static_cast<unsigned>(d.height);
+    msg->info.origin.position.x = d.origin_x;
+    msg->info.origin.position.y = d.origin_y;
+    msg->info.origin.orientation.w = 1.0;
+    msg->data = d.data;
+  }
+
+  void publishMapLocked() {
+    nav_msgs::OccupancyGrid msg;
+    fillMapLocked(&msg);
+    published_version_ = slam_->grid().version();
+    map_pub_.publish(msg);
+    metadata_pub_.publish(msg.info);
+  }
+
+  bool onGetMap(nav_msgs::GetMap::Request&, nav_msgs::GetMap::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!slam_->grid().hasKnownCells()) return false;  // like gmapping: no map yet
+    fillMapLocked(&res.map);
+    return true;
+  }
+
+  ros::NodeHandle nh_;
+  ros::NodeHandle pnh_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  tf2_ros::TransformBroadcaster tf_broadcaster_;
+  ros::Publisher map_pub_, metadata_pub_;
+  ros::ServiceServer map_service_;
+  ros::Subscriber scan_sub_;
+  ros::Timer map_timer_, tf_timer_;
+
+  std::string map_frame_, odom_frame_, base_frame_;
+  double transform_publish_period_ = 0.05;
+  double tf_timeout_ = 0.2;
+  slam::ExportParams export_;
+  std::unique_ptr<slam::GridSlam> slam_;
+  std::map<std::string, slam::Pose2D> laser_poses_;
+  std::mutex mutex_;
+  std::uint64_t published_version_ = 0;
+  bool first_map_published_ = false;
+  bool have_seq_ = false;
+  std::uint32_t last_seq_ = 0;
+  long long dropped_scans_ = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "grid_slam");
+  GridSlamNode node;
+  ros::spin();
+  return 0;
+}

@@ -1,0 +1,53 @@
+#include "stage_like_sim/slam/wall_surfels.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace stage_like_sim {
+namespace slam {
+
+namespace {
+// Endpoints spread less than this across the wall than along it form a line.
+constexpr double kLinearEigenRatio = 0.15;
+}  // namespace
+
+void WallSurfels::addHit(double x, double y) {
+  const CellIndex c{static_cast<int>(std::floor(x / resolution_)), static_cast<int>(std::floor(y / resolution_))};
+  const double lx = x - c.x * resolution_, ly = y - c.y * resolution_;
+  Moments& m = moments_[key(c)];
+  m.n += 1.0;
+  m.sx += lx;
+  m.sy += ly;
+  m.sxx += lx * lx;
+  m.sxy += lx * ly;
+  m.syy += ly * ly;
+}
+
+bool WallSurfels::surfel(const CellIndex& c, Surfel* out, int min_hits) const {
+  const auto it = moments_.find(key(c));
+  if (it == moments_.end() || it->second.n < min_hits) return false;
+  const Moments& m = it->second;
+  const double mx = m.sx / m.n, my = m.sy / m.n;
+  const double cxx = m.sxx / m.n - mx * mx, cxy = m.sxy / m.n - mx * my, cyy = m.syy / m.n - my * my;
+  out->mean_x = c.x * resolution_ + mx;
+  out->mean_y = c.y * resolution_ + my;
+  out->hits = static_cast<int>(m.n);
+  // Eigen-decomposition of the symmetric 2x2 covariance in closed form.
+  const double tr = cxx + cyy, det = cxx * cyy - cxy * cxy;
+  const double disc = std::sqrt(std::max(0.0, tr * tr / 4.0 - det));
+  const double l_max = tr / 2.0 + disc, l_min = tr / 2.0 - disc;
+  out->linear = l_max > 1e-8 && l_min < kLinearEigenRatio * l_max;
+  // Eigenvector of l_min: (cxy, l_min - cxx), or the axis when the covariance is diagonal.
+  double nx = cxy, ny = l_min - cxx;
+  if (std::hypot(nx, ny) < 1e-12) {
+    nx = cxx <= cyy ? 1.0 : 0.0;
+    ny = cxx <= cyy ? 0.0 : 1.0;
+  }
+  const double norm = std::hypot(nx, ny);
+  out->normal_x = nx / norm;
+  out->normal_y = ny / norm;
+  return true;
+}
+
+}  // namespace slam
+}  // namespace stage_like_sim

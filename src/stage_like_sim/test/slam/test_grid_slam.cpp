@@ -1,0 +1,159 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <vector>
+
+#include "stage_like_sim/slam/grid_slam.h"
+#include "synthetic_world.h"
+
+using namespace stage_like_sim::slam;
+using stage_like_sim::slam::testing::LaserConfig;
+using stage_like_sim::slam::testing::makeOfficeWorld;
+using stage_like_sim::slam::testing::SyntheticWorld;
+
+namespace {
+// Ground-truth poses at 10 Hz of a robot turning on the spot then driving straight between waypoints.
+std::vector<Pose2D> trajectory(const std::vector<std::pair<double, double>>& waypoints, double v, double w) {
+  const double dt = 0.1;
+  std::vector<Pose2D> out{Pose2D{waypoints[0].first, waypoints[0].second, 0.0}};
+  for (std::size_t i = 1; i < waypoints.size(); ++i) {
+    Pose2D p = out.back();
+    const double tx = waypoints[i].first, ty = waypoints[i].second;
+    const double heading = std::atan2(ty - p.y, tx - p.x);
+    while (std::abs(normalizeAngle(heading - p.theta)) > 1e-9) {
+      const double d = normalizeAngle(heading - p.theta);
+      p.theta = normalizeAngle(p.theta + std::max(-w * dt, std::min(w * dt, d)));
+      out.push_back(p);
+    }
+    while (std::hypot(tx - p.x, ty - p.y) > 1e-9) {
+      const double step = std::min(v * dt, std::hypot(tx - p.x, ty - p.y));
+      p.x += step * std::cos(p.theta);
+      p.y += step * std::sin(p.theta);
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
+struct SlamRun {
+  std::vector<double> slam_errors;
+  double final_odom_error = 0.0;
+  GridSlam slam;
+  explicit SlamRun(const GridSlamParams& p) : slam(p) {}
+};
+
+// Runs SLAM along the trajectory with odometry that over-reports distance by 3 %
+// and rotation by 4 %, plus white noise: a drift of metres over the run.
+void drive(const SyntheticWorld& world, const std::vector<Pose2D>& truth, SlamRun* run) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  LaserConfig laser;
+  Pose2D odom = truth.front();
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (i > 0) {
+      Pose2D inc = between(truth[i - 1], truth[i]);
+      inc.x = inc.x * 1.03 + 0.002 * noise(rng);
+      inc.y = inc.y * 1.03 + 0.002 * noise(rng);
+      inc.theta = inc.theta * 1.04 + 0.002 * noise(rng);
+      odom = compose(odom, inc);
+    }
+    run->slam.addScan(world.scan(truth[i], laser, &rng), odom, 0.1 * i);
+    const Pose2D est = run->slam.robotPose(odom);
+    run->slam_errors.push_back(std::hypot(est.x - truth[i].x, est.y - truth[i].y));
+  }
+  run->final_odom_error = std::hypot(odom.x - truth.back().x, odom.y - truth.back().y);
+}
+
+const std::vector<std::pair<double, double>> kTour = {{0, 0},      {2.5, 0},  {2.5, 3},  {2.5, 0},
+                                                      {9.5, 0},    {9.5, -3}, {9.5, 0},  {12.5, 0},
+                                                      {12.5, 0.1}, {2.5, 0},  {2.5, -2.5}, {4.0, -2.5},
+                                                      {2.5, -2.5}, {2.5, 0},  {0.5, 0}};
+}  // namespace
+
+// The map and the pose stay consistent with the ground truth while odometry drifts away.
+TEST(GridSlam, CorrectsOdometryDriftAndBuildsAConsistentMap) {
+  const SyntheticWorld world = makeOfficeWorld();
+  const auto truth = trajectory(kTour, 0.5, 0.8);
+  SlamRun run{GridSlamParams()};
+  drive(world, truth, &run);
+
+  const double mean = std::accumulate(run.slam_errors.begin(), run.slam_errors.end(), 0.0) / run.slam_errors.size();
+  const double max = *std::max_element(run.slam_errors.begin(), run.slam_errors.end());
+  EXPECT_GT(run.final_odom_error, 0.5) << "the test needs odometry that drifts";
+  EXPECT_LT(run.slam_errors.back(), 0.08);
+  EXPECT_LT(mean, 0.05);
+  EXPECT_LT(max, 0.12);
+  RecordProperty("mean_error_m", std::to_string(mean));
+  RecordProperty("max_error_m", std::to_string(max));
+
+  // >= 95 % of the occupied cells lie within one cell of a true wall.
+  const LogOddsGrid& g = run.slam.grid();
+  int occupied = 0, aligned = 0;
+  for (int y = g.knownMin().y; y <= g.knownMax().y; ++y)
+    for (int x = g.knownMin().x; x <= g.knownMax().x; ++x) {
+      const CellIndex c{x, y};
+      if (g.logOdds(c) < logOddsFromProbability(0.65)) continue;
+      double cx, cy;
+      g.cellCenter(c, &cx, &cy);
+      ++occupied;
+      if (world.distanceToWall(cx, cy) <= 1.5 * g.resolution()) ++aligned;
+    }
+  ASSERT_GT(occupied, 500);
+  EXPECT_GE(static_cast<double>(aligned) / occupied, 0.95) << aligned << " of " << occupied;
+  // The map grew past its first allocation to the whole 16 x 10 m building.
+  EXPECT_GE((g.knownMax().x - g.knownMin().x + 1) * g.resolution(), 15.5);
+  EXPECT_GE((g.knownMax().y - g.knownMin().y + 1) * g.resolution(), 9.5);
+}
+
+// linearUpdate / angularUpdate: a scan is processed only after enough motion, so a
+// robot that stands still costs nothing, and the number of updates follows the path.
+TEST(GridSlam, ProcessesScansOnlyAfterMotionThresholds) {
+  const SyntheticWorld world = makeOfficeWorld();
+  GridSlamParams params;
+  params.linear_update = 0.5;
+  params.angular_update = 0.5;
+  GridSlam slam(params);
+  LaserConfig laser;
+  EXPECT_TRUE(slam.addScan(world.scan(Pose2D{}, laser, nullptr), Pose2D{}, 0.0).processed);
+  for (int i = 1; i <= 50; ++i) EXPECT_FALSE(slam.addScan(world.scan(Pose2D{}, laser, nullptr), Pose2D{}, 0.1 * i).processed);
+  // 0.1 m per scan along x: every fifth scan is processed.
+  int processed = 0;
+  for (int i = 1; i <= 40; ++i) {
+    const Pose2D p{0.1 * i, 0.0, 0.0};
+    if (slam.addScan(world.scan(p, laser, nullptr), p, 5.0 + 0.1 * i).processed) ++processed;
+  }
+  EXPECT_GE(processed, 6);
+  EXPECT_LE(processed, 9);
+  EXPECT_EQ(slam.receivedScans(), 91);
+  EXPECT_EQ(slam.processedScans(), 1 + processed);
+}
+
+TEST(GridSlam, MapToOdomStartsAsIdentityAndCarriesTheCorrection) {
+  const SyntheticWorld world = makeOfficeWorld();
+  GridSlam slam;
+  LaserConfig laser;
+  slam.addScan(world.scan(Pose2D{}, laser, nullptr), Pose2D{}, 0.0);
+  EXPECT_DOUBLE_EQ(slam.mapToOdom().x, 0.0);
+  EXPECT_DOUBLE_EQ(slam.mapToOdom().theta, 0.0);
+  // The robot really moved 0.3 m, odometry says 0.45 m: the correction pulls it back.
+  const Pose2D truth{0.3, 0.0, 0.0}, odom{0.45, 0.0, 0.0};
+  const SlamUpdate u = slam.addScan(world.scan(truth, laser, nullptr), odom, 1.0);
+  ASSERT_TRUE(u.processed);
+  ASSERT_TRUE(u.matched);
+  EXPECT_NEAR(slam.robotPose(odom).x, 0.3, 0.03);
+  EXPECT_NEAR(slam.mapToOdom().x, -0.15, 0.03);
+}
+
+TEST(GridSlam, IgnoresEmptyAndInvalidScans) {
+  GridSlam slam;
+  LaserScan2D bad;
+  bad.range_max = 10.0;
+  bad.ranges = {std::nanf(""), -1.0f};
+  EXPECT_FALSE(slam.addScan(bad, Pose2D{}, 0.0).processed);
+  LaserScan2D empty;
+  EXPECT_FALSE(slam.addScan(empty, Pose2D{}, 0.1).processed);
+  EXPECT_FALSE(slam.grid().hasKnownCells());
+}
