@@ -1,0 +1,21 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>world_generator</name>
+  <version>0.1.0</version>
+  <description>
+    Seeded floor-plan generator of office/school buildings (thesis §6.1.1 environment classes) with
+    ground-truth room segmentation, writers for Stage 4 worlds and map_server maps, and importers from
+    map_server maps and HouseExpo floor plans. The bundled worlds live in the workspace's worlds/ folder.
+  </description>
+  <maintainer email="dev@example.com">Exploration team</maintainer>
+  <license>BSD</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <buildtool_depend>python3-setuptools</buildtool_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-opencv</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-shapely</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <test_depend>python3-pytest</test_depend>
+</package>

@@ -1,0 +1,34 @@
+"""Ground-truth room segmentation: the 16-bit label PNG and ``<name>_rooms.json`` (BRIEF contract)."""
+import json
+from typing import Dict, List, Optional
+
+import cv2
+import numpy as np
+
+
+def room_entries(regions) -> List[Dict]:
+    out = []
+    for r in regions:
+        ring = [[round(x, 3), round(y, 3)] for x, y in list(r.polygon.exterior.coords)[:-1]]
+        out.append({"id": int(r.id), "kind": r.kind, "polygon": ring, "area_m2": round(r.polygon.area, 2)})
+    return out
+
+
+def document(name: str, resolution: float, origin, rooms: List[Dict], extra: Optional[Dict] = None) -> Dict:
+    doc = {"world": name, "resolution": resolution, "origin": [round(origin[0], 4), round(origin[1], 4)],
+           "rooms": rooms}
+    doc.update(extra or {})
+    return doc
+
+
+def write_json(path: str, doc: Dict) -> None:
+    with open(path, "w") as f:
+        json.dump(doc, f, indent=1)
+        f.write("\n")
+
+
+def write_labels(path: str, labels: np.ndarray) -> None:
+    if labels.dtype != np.uint16:
+        raise ValueError("the room-label image must be uint16, got %s" % labels.dtype)
+    if not cv2.imwrite(path, labels, [cv2.IMWRITE_PNG_COMPRESSION, 9]):
+        raise IOError("cannot write %s" % path)
