@@ -23,7 +23,9 @@ install(TARGETS stage_like_sim_slam
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 install(TARGETS grid_slam RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY include/stage_like_sim/slam DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION}/stage_like_sim)
+
+catkin_install_python(PROGRAMS scripts/evaluate_slam test/slam/grid_slam_rostest.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 
 if(CATKIN_ENABLE_TESTING)
@@ -39,4 +41,5 @@ if(CATKIN_ENABLE_TESTING)
   if(TARGET test_slam_library)
     target_link_libraries(test_slam_library stage_like_sim_slam)
   endif()
+  add_rostest(test/grid_slam.test DEPENDENCIES grid_slam simulator)
 endif()

@@ -4,6 +4,7 @@
 //   out: /map + /map_metadata (latched), tf map -> odom, service dynamic_map (nav_msgs/GetMap)
 // Parameter names follow gmapping where a gmapping parameter means the same thing.
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -90,12 +91,15 @@ class GridSlamNode {
              p.angular_update, map_update_interval);
   }
 
-  ~GridSlamNode() {
+  // Cost summary (also the figures doc/grid_slam.md quotes), logged when the node stops.
+  void logSummary() {
+    std::lock_guard<std::mutex> lock(mutex_);
     const long long n = slam_->processedScans();
     ROS_INFO("grid_slam: %lld scans received, %lld dropped before reaching the node, %lld processed, "
              "%lld matched; %.2f ms mean, %.2f ms max per processed scan",
              slam_->receivedScans(), dropped_scans_, n, slam_->matchedScans(),
              n > 0 ? 1e3 * slam_->totalSeconds() / n : 0.0, 1e3 * slam_->maxSeconds());
+    std::fflush(stdout);
   }
 
  private:
@@ -174,6 +178,9 @@ class GridSlamNode {
     geometry_msgs::TransformStamped t;
     // Future-dated by one period, as gmapping does, so lookups at "now" never need to extrapolate.
     t.header.stamp = ros::Time::now() + ros::Duration(transform_publish_period_);
+    // Under a fast /clock two timer events can see the same time; tf2 rejects repeated stamps.
+    if (t.header.stamp <= last_tf_stamp_) return;
+    last_tf_stamp_ = t.header.stamp;
     t.header.frame_id = map_frame_;
     t.child_frame_id = odom_frame_;
     t.transform.translation.x = m2o.x;
@@ -239,6 +246,7 @@ class GridSlamNode {
   std::map<std::string, slam::Pose2D> laser_poses_;
   std::mutex mutex_;
   std::uint64_t published_version_ = 0;
+  ros::Time last_tf_stamp_;
   bool first_map_published_ = false;
   bool have_seq_ = false;
   std::uint32_t last_seq_ = 0;
@@ -251,5 +259,6 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "grid_slam");
   GridSlamNode node;
   ros::spin();
+  node.logSummary();
   return 0;
 }

@@ -31,7 +31,7 @@ int BeamUpdater::integrate(LogOddsGrid& grid, const Pose2D& laser_pose, const st
   for (std::size_t i = 0; i < points.size(); ++i) {
     const CellIndex end = grid.cellOf(ex[i], ey[i]);
     const bool hit = points[i].hit;
-    if (hit && surfels) surfels->addHit(ex[i], ey[i]);
+    if (hit && surfels) surfels->addHit(ex[i], ey[i], laser_pose.x, laser_pose.y);
     traverseSegment(laser_pose.x, laser_pose.y, ex[i], ey[i], res, [&](const CellIndex& c) {
       unsigned char& m = mark(c);
       if (hit && c == end) m = 2;

@@ -73,6 +73,9 @@ Pose2D CorrelativeScanMatcher::refine(const WallSurfels& surfels, const std::vec
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
           if (!surfels.surfel(CellIndex{cell.x + dx, cell.y + dy}, &sf)) continue;
+          // Only surfaces seen from this side: the robot (its laser is within centimetres) is on
+          // the side of the wall the endpoint's ray came from.
+          if (sf.view_x * (pose.x - sf.mean_x) + sf.view_y * (pose.y - sf.mean_y) <= 0.0) continue;
           const double d2 = (qx - sf.mean_x) * (qx - sf.mean_x) + (qy - sf.mean_y) * (qy - sf.mean_y);
           if (d2 < best_d2) {
             best_d2 = d2;

@@ -11,7 +11,7 @@ namespace {
 constexpr double kLinearEigenRatio = 0.15;
 }  // namespace
 
-void WallSurfels::addHit(double x, double y) {
+void WallSurfels::addHit(double x, double y, double sensor_x, double sensor_y) {
   const CellIndex c{static_cast<int>(std::floor(x / resolution_)), static_cast<int>(std::floor(y / resolution_))};
   const double lx = x - c.x * resolution_, ly = y - c.y * resolution_;
   Moments& m = moments_[key(c)];
@@ -21,6 +21,11 @@ void WallSurfels::addHit(double x, double y) {
   m.sxx += lx * lx;
   m.sxy += lx * ly;
   m.syy += ly * ly;
+  const double vx = sensor_x - x, vy = sensor_y - y, norm = std::hypot(vx, vy);
+  if (norm > 1e-9) {
+    m.svx += vx / norm;
+    m.svy += vy / norm;
+  }
 }
 
 bool WallSurfels::surfel(const CellIndex& c, Surfel* out, int min_hits) const {
@@ -44,8 +49,11 @@ bool WallSurfels::surfel(const CellIndex& c, Surfel* out, int min_hits) const {
     ny = cxx <= cyy ? 0.0 : 1.0;
   }
   const double norm = std::hypot(nx, ny);
-  out->normal_x = nx / norm;
-  out->normal_y = ny / norm;
+  out->view_x = m.svx / m.n;
+  out->view_y = m.svy / m.n;
+  const double side = nx * out->view_x + ny * out->view_y < 0.0 ? -1.0 : 1.0;
+  out->normal_x = side * nx / norm;
+  out->normal_y = side * ny / norm;
   return true;
 }
 

@@ -4,7 +4,10 @@
 // and its smallest principal axis is the wall normal, which lets the scan matcher
 // refine a pose beyond the grid resolution (point-to-line alignment) where an
 // occupancy or likelihood grid is flat inside a cell. Stored sparsely: only cells
-// that ever received a return have an entry.
+// that ever received a return have an entry. Each surfel also remembers from which
+// side its wall was seen (the mean direction from the endpoints back to the
+// sensor), so the matcher does not pair a return from one face of a thin wall
+// with the surfel of the other face.
 #pragma once
 
 #include <cstdint>
@@ -18,8 +21,10 @@ namespace slam {
 struct Surfel {
   double mean_x = 0.0;  // map frame [m]
   double mean_y = 0.0;
-  double normal_x = 0.0;  // unit normal of the wall (valid when linear)
+  double normal_x = 0.0;  // unit normal of the wall, pointing to the side it was seen from
   double normal_y = 0.0;
+  double view_x = 0.0;    // mean unit direction from the endpoints to the sensor
+  double view_y = 0.0;
   bool linear = false;    // the endpoints spread along a line (a wall), not a blob or corner
   int hits = 0;
 };
@@ -28,7 +33,8 @@ class WallSurfels {
  public:
   explicit WallSurfels(double resolution) : resolution_(resolution) {}
 
-  void addHit(double x, double y);
+  // An endpoint at (x, y) seen from a sensor at (sensor_x, sensor_y).
+  void addHit(double x, double y, double sensor_x, double sensor_y);
   // The cell's surfel; false when it has fewer than min_hits endpoints.
   bool surfel(const CellIndex& c, Surfel* out, int min_hits = 2) const;
   std::size_t cells() const { return moments_.size(); }
@@ -36,6 +42,7 @@ class WallSurfels {
  private:
   struct Moments {
     double n = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0, syy = 0.0;  // relative to the cell corner
+    double svx = 0.0, svy = 0.0;  // sum of unit directions to the sensor
   };
   static std::uint64_t key(const CellIndex& c) {
     return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.x)) << 32) | static_cast<std::uint32_t>(c.y);
