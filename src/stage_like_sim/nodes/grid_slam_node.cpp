@@ -51,7 +51,7 @@ class GridSlamNode {
     base_frame_ = pnh_.param<std::string>("base_frame", "base_link");
     const double map_update_interval = positiveParam(pnh_, "map_update_interval", 1.0);
     transform_publish_period_ = pnh_.param("transform_publish_period", 0.05);
-    tf_timeout_ = positiveParam(pnh_, "tf_timeout", 0.2);
+    tf_timeout_ = positiveParam(pnh_, "tf_timeout", 0.5);
 
     slam::GridSlamParams p;
     p.resolution = positiveParam(pnh_, "resolution", p.resolution);
@@ -94,6 +94,11 @@ class GridSlamNode {
   // Cost summary (also the figures doc/grid_slam.md quotes), logged when the node stops.
   void logSummary() {
     std::lock_guard<std::mutex> lock(mutex_);
+    logSummaryLocked();
+  }
+
+ private:
+  void logSummaryLocked() {
     const long long n = slam_->processedScans();
     ROS_INFO("grid_slam: %lld scans received, %lld dropped before reaching the node, %lld processed, "
              "%lld matched; %.2f ms mean, %.2f ms max per processed scan",
@@ -102,7 +107,6 @@ class GridSlamNode {
     std::fflush(stdout);
   }
 
- private:
   double probabilityParam(const std::string& name, double fallback, double lo, double hi) {
     const double v = pnh_.param(name, fallback);
     if (v > lo && v < hi) return v;
@@ -197,6 +201,11 @@ class GridSlamNode {
   void onMapTimer(const ros::TimerEvent&) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (slam_->grid().version() != published_version_) publishMapLocked();
+    const ros::Time now = ros::Time::now();
+    if (now >= next_summary_) {  // once a simulated minute: what SLAM costs so far
+      if (!next_summary_.isZero()) logSummaryLocked();
+      next_summary_ = now + ros::Duration(60.0);
+    }
   }
 
   void fillMapLocked(nav_msgs::OccupancyGrid* msg) {
@@ -240,13 +249,14 @@ class GridSlamNode {
 
   std::string map_frame_, odom_frame_, base_frame_;
   double transform_publish_period_ = 0.05;
-  double tf_timeout_ = 0.2;
+  double tf_timeout_ = 0.5;
   slam::ExportParams export_;
   std::unique_ptr<slam::GridSlam> slam_;
   std::map<std::string, slam::Pose2D> laser_poses_;
   std::mutex mutex_;
   std::uint64_t published_version_ = 0;
   ros::Time last_tf_stamp_;
+  ros::Time next_summary_;
   bool first_map_published_ = false;
   bool have_seq_ = false;
   std::uint32_t last_seq_ = 0;
