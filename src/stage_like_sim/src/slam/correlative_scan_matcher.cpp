@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <unordered_map>
 
 #include <Eigen/Dense>
 
@@ -20,14 +22,33 @@ struct Candidate {
 std::vector<ScanPoint> decimateHits(const std::vector<ScanPoint>& points, double spacing) {
   std::vector<ScanPoint> kept;
   kept.reserve(points.size());
-  const double s2 = spacing * spacing;
+  if (!(spacing > 0.0)) {
+    for (const ScanPoint& p : points)
+      if (p.hit) kept.push_back(p);
+    return kept;
+  }
+  // Voxel filter: the centroid of the hits in each spacing x spacing square. Order-independent on
+  // purpose: keeping "the first point of each cluster" in scan order shifts the kept points the way
+  // the laser sweeps, which turned the whole map by ~0.002 rad over a run.
+  std::unordered_map<std::uint64_t, std::size_t> index;
+  std::vector<int> counts;
   for (const ScanPoint& p : points) {
     if (!p.hit) continue;
-    if (!kept.empty()) {
-      const double dx = p.x - kept.back().x, dy = p.y - kept.back().y;
-      if (dx * dx + dy * dy < s2) continue;
+    const auto ix = static_cast<std::int32_t>(std::floor(p.x / spacing));
+    const auto iy = static_cast<std::int32_t>(std::floor(p.y / spacing));
+    const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(ix)) << 32) |
+                              static_cast<std::uint32_t>(iy);
+    const auto it = index.emplace(key, kept.size());
+    if (it.second) {
+      kept.push_back(p);
+      counts.push_back(1);
+    } else {
+      ScanPoint& q = kept[it.first->second];
+      int& n = counts[it.first->second];
+      q.x += (p.x - q.x) / (n + 1);
+      q.y += (p.y - q.y) / (n + 1);
+      ++n;
     }
-    kept.push_back(p);
   }
   return kept;
 }

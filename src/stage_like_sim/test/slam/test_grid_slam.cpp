@@ -83,9 +83,9 @@ TEST(GridSlam, CorrectsOdometryDriftAndBuildsAConsistentMap) {
   const double mean = std::accumulate(run.slam_errors.begin(), run.slam_errors.end(), 0.0) / run.slam_errors.size();
   const double max = *std::max_element(run.slam_errors.begin(), run.slam_errors.end());
   EXPECT_GT(run.final_odom_error, 0.5) << "the test needs odometry that drifts";
-  EXPECT_LT(run.slam_errors.back(), 0.08);
-  EXPECT_LT(mean, 0.05);
-  EXPECT_LT(max, 0.12);
+  EXPECT_LT(run.slam_errors.back(), 0.05);
+  EXPECT_LT(mean, 0.03);
+  EXPECT_LT(max, 0.06);
   RecordProperty("mean_error_m", std::to_string(mean));
   RecordProperty("max_error_m", std::to_string(max));
 

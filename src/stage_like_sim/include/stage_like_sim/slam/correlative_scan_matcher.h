@@ -37,7 +37,8 @@ struct ScanMatcherParams {
   double prior_weight = 0.05;     // score penalty at the edge of the search window
   double min_score = 0.25;        // minimum mean likelihood of an accepted match
   int min_points = 20;            // minimum endpoints to attempt a match
-  double point_spacing = 0.05;    // endpoints closer than this to the previous one are skipped [m]
+  double point_spacing = 0.0;     // voxel size of an endpoint filter [m]; 0 = every endpoint (default:
+                                  // any thinning measurably biased the heading, see doc/grid_slam.md)
   bool refine = true;             // sub-cell point-to-line refinement after the grid search
   int refine_iterations = 10;     // Gauss-Newton iterations at most
 };
@@ -72,8 +73,8 @@ class CorrelativeScanMatcher {
   LikelihoodField field_;
 };
 
-// Keeps the hits, dropping each point closer than `spacing` to the last kept one
-// (laser endpoints are dense near the robot; this evens out their weight).
+// Keeps the hits, one per spacing x spacing square (their centroid): laser endpoints are
+// dense near the robot, this evens out their weight and the matching cost.
 std::vector<ScanPoint> decimateHits(const std::vector<ScanPoint>& points, double spacing);
 
 }  // namespace slam
