@@ -116,6 +116,7 @@ void rasterizePolygon(GridMap& g, const std::vector<Point2D>& poly) {
 }
 
 GridMap rasterizeWorld(const WorldDescription& w, double res) {
+  if (!(res > 0) || !std::isfinite(res)) throw WorldError(w.source, "grid resolution must be positive");
   double minx = std::numeric_limits<double>::max(), miny = minx, maxx = -minx, maxy = -minx;
   auto grow = [&](const Point2D& p) {
     minx = std::min(minx, p.x);
@@ -138,7 +139,6 @@ GridMap rasterizeWorld(const WorldDescription& w, double res) {
   }
   for (const auto& p : w.polygons)
     for (const auto& q : p.points) grow(q);
-  if (w.has_robot) grow({w.robot.pose.x, w.robot.pose.y});
   if (minx > maxx) throw WorldError(w.source, "the world is empty");
   const int margin = 2;
   Point2D origin{std::floor(minx / res) * res - margin * res, std::floor(miny / res) * res - margin * res};
