@@ -12,10 +12,12 @@ import sys
 import tempfile
 import unittest
 
+import rosgraph
 import rospy
 import rostest
 import tf2_ros
 from nav_msgs.msg import OccupancyGrid
+from sensor_msgs.msg import LaserScan
 
 
 class GridSlamAccuracy(unittest.TestCase):
@@ -85,6 +87,27 @@ class GridSlamAccuracy(unittest.TestCase):
         tf2_ros.TransformListener(buf)
         t = buf.lookup_transform('map', 'odom', rospy.Time(0), rospy.Duration(5.0))
         self.assertEqual(t.header.frame_id, 'map')
+
+    def test_6_survives_malformed_scans(self):
+        pub = rospy.Publisher('/scan', LaserScan, queue_size=10)
+        rospy.sleep(1.0)
+        bad = [LaserScan(),  # no ranges, range_max 0
+               LaserScan(angle_increment=float('nan'), range_max=10.0, ranges=[1.0] * 10),
+               LaserScan(range_max=10.0, angle_increment=0.01, ranges=[float('nan'), -1.0, float('inf')] * 100)]
+        bad[2].header.frame_id = 'no_such_frame'  # tf cannot place this laser
+        for m in bad * 5:
+            m.header.stamp = rospy.Time.now()
+            pub.publish(m)
+            rospy.sleep(0.05)
+        rospy.sleep(1.0)
+        pub.unregister()
+        # Still registered and still serving tf and the map.
+        rosgraph.Master('/grid_slam_rostest').lookupNode('/grid_slam')
+        buf = tf2_ros.Buffer()
+        tf2_ros.TransformListener(buf)
+        self.assertTrue(buf.can_transform('map', 'odom', rospy.Time(0), rospy.Duration(5.0)))
+        m = rospy.wait_for_message('/map', OccupancyGrid, timeout=10.0)
+        self.assertGreater(m.info.width, 0)
 
 
 if __name__ == '__main__':
