@@ -10,6 +10,8 @@ catkin_package()
 
 catkin_install_python(PROGRAMS
   scripts/generate
+  scripts/import_map
+  scripts/import_houseexpo
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)

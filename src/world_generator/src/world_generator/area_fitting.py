@@ -28,7 +28,7 @@ def initial_length(params: BuildingParams, target_m2: float) -> float:
     return target_m2 / band
 
 
-def fit_area(params: BuildingParams, seed: int, target_m2: float, tolerance: float = 0.02,
+def fit_area(params: BuildingParams, seed: int, target_m2: float, tolerance: float = 0.01,
              resolution: float = 0.05, max_iter: int = 14):
     """(params with the fitted length, plan, raster, area) closest to ``target_m2``."""
     exponent = 0.5 if params.shape == "loop" else 1.0

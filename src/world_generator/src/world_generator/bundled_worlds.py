@@ -10,7 +10,7 @@ from .building_layout import BuildingParams
 
 # name -> (target free area m^2, seed, parameters, description)
 RECIPES = OrderedDict([
-    ("small", (200.0, 11, BuildingParams("low", "straight", room_width=(4.5, 6.5), room_depth=(4.5, 5.5),
+    ("small", (200.0, 11, BuildingParams("low", "straight", room_width=(5.5, 8.0), room_depth=(4.5, 5.5),
                                          extra_door_prob=0.0), "fast tests: one corridor, rooms both sides")),
     ("default", (750.0, 21, BuildingParams("medium", "L", rows=(2, 1)),
                  "main job: L corridor, rooms behind rooms on one side")),

@@ -70,10 +70,12 @@ def l_shape(length: float, width: float, depths: Tuple[Sequence[float], Sequence
     l1, l2 = length * split, length * (1.0 - split)
     a = (0.0, 0.0, l1, width)
     b = (l1 - width, width, l1, width + l2)
+    # Only the outer side of the turn is extended into the corner; the inner rows stop at
+    # the other corridor, so the outline has no step when the two sides differ in depth.
     rows = _side_rows(a, "x", -1, depths[0], 0, False, True) + \
-        _side_rows(a, "x", +1, depths[1], 0, False, True) + \
+        _side_rows(a, "x", +1, depths[1], 0, False, False) + \
         _side_rows(b, "y", +1, depths[0], 1, True, False) + \
-        _side_rows(b, "y", -1, depths[1], 1, True, False)
+        _side_rows(b, "y", -1, depths[1], 1, False, False)
     return Skeleton([CorridorSpec(a, "x", 0), CorridorSpec(b, "y", 0)], rows)
 
 
@@ -85,8 +87,8 @@ def t_shape(length: float, width: float, depths: Tuple[Sequence[float], Sequence
     a = (0.0, 0.0, l1, width)
     b = (xm, width, xm + width, width + l2)
     rows = _side_rows(a, "x", -1, depths[0], 0, False, False) + \
-        _side_rows(b, "y", -1, depths[1], 1, True, False) + \
-        _side_rows(b, "y", +1, depths[1], 1, True, False) + \
+        _side_rows(b, "y", -1, depths[1], 1, False, False) + \
+        _side_rows(b, "y", +1, depths[1], 1, False, False) + \
         _side_rows(a, "x", +1, depths[1], 0, False, False)
     return Skeleton([CorridorSpec(a, "x", 0), CorridorSpec(b, "y", 1)], rows)
 

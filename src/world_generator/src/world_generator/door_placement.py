@@ -11,6 +11,7 @@ import math
 from typing import Dict, List, Tuple
 
 import numpy as np
+from shapely import STRtree
 from shapely.geometry import LineString
 from shapely.ops import linemerge
 
@@ -53,14 +54,16 @@ def shared_segments(a: Region, b: Region):
 
 def adjacency(regions: List[Region]) -> Dict[Tuple[int, int], list]:
     """Straight shared-boundary pieces of every touching pair (ids ordered)."""
+    tree = STRtree([r.polygon for r in regions])
     adj = {}
     for i, a in enumerate(regions):
-        for b in regions[i + 1:]:
-            if not a.polygon.buffer(0.01).intersects(b.polygon):
+        for j in tree.query(a.polygon.buffer(0.01)):
+            if j <= i:
                 continue
+            b = regions[int(j)]
             segs = shared_segments(a, b)
             if sum(math.dist(p, q) for p, q in segs) > 0.3:
-                adj[(a.id, b.id)] = segs
+                adj[(a.id, b.id) if a.id < b.id else (b.id, a.id)] = segs
     return adj
 
 

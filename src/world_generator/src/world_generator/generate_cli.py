@@ -15,6 +15,7 @@ from .building_layout import COMPLEXITIES, BuildingParams
 from .bundled_worlds import RECIPES
 from .corridor_skeletons import SHAPES
 from .generated_world import generate
+from .world_validation import validate
 
 
 def parse_args(argv):
@@ -75,6 +76,10 @@ def main(argv=None) -> int:
             world = generate(name, params, seed, area, args.resolution)
         except (ValueError, RuntimeError) as e:
             print("generate: %s: %s" % (name, e), file=sys.stderr)
+            return 1
+        problems = validate(world, area)
+        if problems:
+            print("generate: %s failed validation:\n  %s" % (name, "\n  ".join(problems)), file=sys.stderr)
             return 1
         comment = "%s (class %s, seed %d)%s" % (name, params.complexity, seed, ": " + desc if desc else "")
         world_bundle.write(out_dir, world, comment=comment)

@@ -21,10 +21,21 @@ def document(name: str, resolution: float, origin, rooms: List[Dict], extra: Opt
     return doc
 
 
+def dumps(doc: Dict) -> str:
+    """JSON with one room (and one door) per line: small files that still diff well."""
+    lines = []
+    for key, value in doc.items():
+        if isinstance(value, list) and value and isinstance(value[0], dict):
+            items = ",\n".join("  " + json.dumps(v, separators=(",", ":")) for v in value)
+            lines.append("%s: [\n%s\n ]" % (json.dumps(key), items))
+        else:
+            lines.append("%s: %s" % (json.dumps(key), json.dumps(value, separators=(",", ":"))))
+    return "{\n " + ",\n ".join(lines) + "\n}\n"
+
+
 def write_json(path: str, doc: Dict) -> None:
     with open(path, "w") as f:
-        json.dump(doc, f, indent=1)
-        f.write("\n")
+        f.write(dumps(doc))
 
 
 def write_labels(path: str, labels: np.ndarray) -> None:

@@ -4,6 +4,7 @@ import math
 
 import cv2
 import numpy as np
+from shapely.geometry import Polygon
 
 KIND_TINT = {"corridor": (200, 200, 200), "hall": (120, 200, 255), "room": None}
 
@@ -20,20 +21,21 @@ def render(bitmap: np.ndarray, labels: np.ndarray, rooms, origin, resolution, st
     img = palette[labels]
     img[bitmap < 128] = (0, 0, 0)
     scale = min(1.0, max_px / float(max(h, w)))
-    img = cv2.resize(img, (max(1, int(w * scale)), max(1, int(h * scale))), interpolation=cv2.INTER_AREA)
+    img = cv2.resize(img, (max(1, int(w * scale)), max(1, int(h * scale))), interpolation=cv2.INTER_NEAREST)
 
     def to_px(x, y):
         return (int((x - origin[0]) / resolution * scale), int((h - (y - origin[1]) / resolution) * scale))
     for r in rooms:
-        xs = [p[0] for p in r["polygon"]]
-        ys = [p[1] for p in r["polygon"]]
-        u, v = to_px(sum(xs) / len(xs), sum(ys) / len(ys))
+        if len(r["polygon"]) < 3:
+            continue
+        inside = Polygon(r["polygon"]).representative_point()
+        u, v = to_px(inside.x, inside.y)
         cv2.putText(img, str(r["id"]), (u - 6, v + 4), cv2.FONT_HERSHEY_SIMPLEX, 0.35, (40, 40, 40), 1, cv2.LINE_AA)
     x, y, yaw = start_pose
     p0 = to_px(x, y)
     p1 = to_px(x + 1.5 * math.cos(yaw), y + 1.5 * math.sin(yaw))
-    cv2.circle(img, p0, max(3, int(0.4 / resolution * scale)), (0, 0, 255), -1)
-    cv2.arrowedLine(img, p0, p1, (0, 0, 255), 2, tipLength=0.4)
+    cv2.circle(img, p0, max(2, int(0.2 / resolution * scale)), (0, 0, 255), -1)
+    cv2.arrowedLine(img, p0, p1, (0, 0, 255), 2, tipLength=0.35)
     return img
 
 

@@ -9,13 +9,12 @@ import math
 from dataclasses import dataclass
 from typing import Tuple
 
-import cv2
 import numpy as np
+from matplotlib.path import Path as MplPath
 
 from .floor_plan import FloorPlan
 
 FREE, WALL = 255, 0
-SHIFT = 4  # cv2 fixed-point bits: sub-pixel accurate polygon edges
 
 
 @dataclass
@@ -43,23 +42,42 @@ class Raster:
                 self.origin[1] + (h - row - 0.5) * self.resolution)
 
 
-def _to_px(coords, origin, height_px, resolution):
-    """World ring -> cv2 fixed-point pixel coordinates (pixel centres at integers)."""
+def _ring_mask(coords, origin, height_px, resolution, shape):
+    """Pixels whose centres lie inside the ring, within the ring's bounding box.
+
+    Point-in-polygon on pixel centres (matplotlib's Path) is exact and symmetric; cv2.fillPoly
+    would also fill the pixel past every right and bottom edge, thickening walls by a pixel.
+    """
     pts = np.asarray(coords, dtype=float)[:, :2]
-    u = (pts[:, 0] - origin[0]) / resolution - 0.5
-    v = height_px - (pts[:, 1] - origin[1]) / resolution - 0.5
-    return np.round(np.stack([u, v], axis=1) * (1 << SHIFT)).astype(np.int32)
+    u = (pts[:, 0] - origin[0]) / resolution            # pixel-edge coordinates (col)
+    v = height_px - (pts[:, 1] - origin[1]) / resolution  # (row), row 0 at the top
+    c0, c1 = max(int(np.floor(u.min())), 0), min(int(np.ceil(u.max())), shape[1])
+    r0, r1 = max(int(np.floor(v.min())), 0), min(int(np.ceil(v.max())), shape[0])
+    if c1 <= c0 or r1 <= r0:
+        return None
+    cc, rr = np.meshgrid(np.arange(c0, c1) + 0.5, np.arange(r0, r1) + 0.5)
+    inside = MplPath(np.stack([u, v], axis=1)).contains_points(np.stack([cc.ravel(), rr.ravel()], axis=1))
+    return (slice(r0, r1), slice(c0, c1)), inside.reshape(cc.shape)
 
 
-def _fill(img, polygon, value, origin, height_px, resolution):
+def fill_polygon(img, polygon, value, origin, height_px, resolution):
+    """Set the pixels of ``img`` whose centres are inside ``polygon`` (holes excluded) to ``value``."""
     if polygon.is_empty:
         return
     for poly in getattr(polygon, "geoms", [polygon]):
-        cv2.fillPoly(img, [_to_px(poly.exterior.coords, origin, height_px, resolution)], value,
-                     lineType=cv2.LINE_8, shift=SHIFT)
+        ext = _ring_mask(poly.exterior.coords, origin, height_px, resolution, img.shape)
+        if ext is None:
+            continue
+        window, mask = ext
         for hole in poly.interiors:
-            cv2.fillPoly(img, [_to_px(hole.coords, origin, height_px, resolution)], 0,
-                         lineType=cv2.LINE_8, shift=SHIFT)
+            h = _ring_mask(hole.coords, origin, height_px, resolution, img.shape)
+            if h is None:
+                continue
+            (hr, hc), hmask = h
+            sub = mask[hr.start - window[0].start:hr.stop - window[0].start,
+                       hc.start - window[1].start:hc.stop - window[1].start]
+            sub &= ~hmask
+        img[window][mask] = value
 
 
 def wall_polygons(plan: FloorPlan):
@@ -93,12 +111,12 @@ def rasterize(plan: FloorPlan, resolution: float = 0.05) -> Raster:
 
     labels = np.zeros((height, width), np.uint16)
     for r in plan.regions:
-        _fill(labels, r.polygon, int(r.id), origin, height, resolution)
+        fill_polygon(labels, r.polygon, int(r.id), origin, height, resolution)
     wall_mask = np.zeros((height, width), np.uint8)
     for w in walls:
-        _fill(wall_mask, w, 1, origin, height, resolution)
+        fill_polygon(wall_mask, w, 1, origin, height, resolution)
     for d in door_polygons(plan, resolution):
-        _fill(wall_mask, d, 0, origin, height, resolution)
+        fill_polygon(wall_mask, d, 0, origin, height, resolution)
     bitmap = np.full((height, width), FREE, np.uint8)
     bitmap[wall_mask > 0] = WALL
     labels[wall_mask > 0] = 0

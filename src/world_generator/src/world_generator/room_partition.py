@@ -36,12 +36,13 @@ def polygons_of(geom) -> List[Polygon]:
 
 
 def cut_positions(lo: float, hi: float, wmin: float, wmax: float, rng: np.random.Generator) -> List[float]:
-    """Cut coordinates from lo to hi with spacings in [wmin, wmax]; the last gap absorbs the rest."""
+    """Cut coordinates from lo to hi with spacings in [wmin, wmax] (when hi - lo >= wmin)."""
     cuts, pos = [lo], lo
-    while True:
+    while hi - pos > wmax:
         w = snap(rng.uniform(wmin, wmax))
         if hi - (pos + w) < wmin:
-            break
+            # Too little would be left for a last room: split what remains in two.
+            w = snap((hi - pos) / 2.0)
         pos += w
         cuts.append(pos)
     cuts.append(hi)
