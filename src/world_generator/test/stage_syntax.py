@@ -2,7 +2,8 @@
 numbers, ( ) blocks and [ ] tuples. Enough to check what the writer emits is well formed."""
 import re
 
-TOKEN = re.compile(r'\s*(?:(#[^\n]*)|("[^"]*")|([()\[\]])|([^\s()\[\]"#]+))')
+# Stage allows indexed property names such as point[3]; they are one token.
+TOKEN = re.compile(r'\s*(?:(#[^\n]*)|("[^"]*")|([A-Za-z_][\w.]*\[\d+\])|([()\[\]])|([^\s()\[\]"#]+))')
 
 
 def tokenize(text):
@@ -16,7 +17,7 @@ def tokenize(text):
         pos = m.end()
         if m.group(1):
             continue
-        out.append(m.group(2) or m.group(3) or m.group(4))
+        out.append(m.group(2) or m.group(3) or m.group(4) or m.group(5))
     return out
 
 

@@ -12,19 +12,23 @@ from .free_space import FOUR
 WALL, FREE = 0, 255
 
 
-def crop_to_walls(bitmap: np.ndarray, labels: np.ndarray, origin: Tuple[float, float], resolution: float):
+def crop_to_walls(bitmap: np.ndarray, labels: np.ndarray, origin: Tuple[float, float], resolution: float,
+                  keep_m: float = 0.3):
     """Crop (or frame) so wall pixels lie on all four borders; returns bitmap, labels, origin, notes.
 
-    Free pixels on the original border would let the robot drive off the map, so such a map
-    gets a one-pixel wall frame (and a note saying so).
+    The crop keeps ``keep_m`` of wall around the free space's bounding box and drops the
+    rest (e.g. the unknown outside of a SLAM map). Free pixels on the image border would
+    let the robot drive off the map, so such a map gets a one-pixel wall frame.
     """
     notes = []
-    wall = bitmap == WALL
-    if not wall.any():
-        raise ValueError("the map has no occupied pixel at all")
-    rows, cols = np.flatnonzero(wall.any(axis=1)), np.flatnonzero(wall.any(axis=0))
-    r0, r1, c0, c1 = rows[0], rows[-1] + 1, cols[0], cols[-1] + 1
-    h = bitmap.shape[0]
+    free = bitmap == FREE
+    if not free.any():
+        raise ValueError("the map has no free pixel")
+    m = max(1, int(math.ceil(keep_m / resolution - 1e-9)))
+    rows, cols = np.flatnonzero(free.any(axis=1)), np.flatnonzero(free.any(axis=0))
+    h, w = bitmap.shape
+    r0, r1 = max(rows[0] - m, 0), min(rows[-1] + 1 + m, h)
+    c0, c1 = max(cols[0] - m, 0), min(cols[-1] + 1 + m, w)
     bitmap, labels = bitmap[r0:r1, c0:c1].copy(), labels[r0:r1, c0:c1].copy()
     origin = (origin[0] + c0 * resolution, origin[1] + (h - r1) * resolution)
     border = np.concatenate([bitmap[0], bitmap[-1], bitmap[:, 0], bitmap[:, -1]])
@@ -32,7 +36,7 @@ def crop_to_walls(bitmap: np.ndarray, labels: np.ndarray, origin: Tuple[float, f
         bitmap = np.pad(bitmap, 1, constant_values=WALL)
         labels = np.pad(labels, 1, constant_values=0)
         origin = (origin[0] - resolution, origin[1] - resolution)
-        notes.append("free or unknown pixels touched the image border: added a one-pixel wall frame")
+        notes.append("free pixels touched the image border: added a one-pixel wall frame")
     return bitmap, labels, origin, notes
 
 
