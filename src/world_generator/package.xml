@@ -18,4 +18,9 @@
   <exec_depend>python3-shapely</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <test_depend>python3-pytest</test_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>rospy</test_depend>
+  <test_depend>explore_msgs</test_depend>
+  <test_depend>sensor_msgs</test_depend>
+  <test_depend>stage_like_sim</test_depend>
 </package>

@@ -1,6 +1,7 @@
 """``rosrun world_generator generate``: seeded, reproducible building worlds.
 
     generate --bundled all|NAME[,NAME] [--worlds-dir DIR]     regenerate bundled worlds
+    generate --table [--worlds-dir DIR]                       the worlds/README.md table
     generate --name N --class low|medium|high --shape straight|L|T|loop --seed S
              [--area M2 | --length M] [--rows A,B] [--halls N] [--nonconvex N]
              [--oblique P] [--chamfers N] [--rotate DEG] --out DIR
@@ -16,6 +17,7 @@ from .bundled_worlds import RECIPES
 from .corridor_skeletons import SHAPES
 from .generated_world import generate
 from .world_validation import validate
+from .worlds_table import markdown
 
 
 def parse_args(argv):
@@ -23,6 +25,8 @@ def parse_args(argv):
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--bundled", help="regenerate bundled worlds: 'all' or comma-separated names (%s)"
                     % ", ".join(RECIPES))
+    ap.add_argument("--table", action="store_true",
+                    help="print the worlds/README.md table of the bundled worlds and exit")
     ap.add_argument("--worlds-dir", help="where bundled worlds go (default: the repository's worlds/)")
     ap.add_argument("--name", help="world name (files <name>.world, <name>.png, ...)")
     ap.add_argument("--class", dest="complexity", choices=COMPLEXITIES, default="low")
@@ -41,13 +45,20 @@ def parse_args(argv):
     ap.add_argument("--resolution", type=float, default=0.05, help="bitmap resolution [m/px]")
     ap.add_argument("--out", help="output folder (the world's files go in OUT/<name>/)")
     args = ap.parse_args(argv)
-    if not args.bundled and not (args.name and args.out):
+    if not args.table and not args.bundled and not (args.name and args.out):
         ap.error("give --bundled, or --name and --out")
     return args
 
 
 def main(argv=None) -> int:
     args = parse_args(sys.argv[1:] if argv is None else argv)
+    if args.table:
+        try:
+            print(markdown(args.worlds_dir))
+        except (IOError, KeyError) as e:
+            print("generate: cannot read the bundled worlds: %s" % e, file=sys.stderr)
+            return 1
+        return 0
     jobs = []
     if args.bundled:
         names = list(RECIPES) if args.bundled == "all" else args.bundled.split(",")
