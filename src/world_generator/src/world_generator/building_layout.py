@@ -8,8 +8,8 @@ The same parameters and seed always give the same plan (one numpy Generator, con
 in a fixed order).
 """
 import math
-from dataclasses import asdict, dataclass, field
-from typing import List, Optional, Tuple
+from dataclasses import asdict, dataclass
+from typing import List, Tuple
 
 import numpy as np
 from shapely.geometry import Polygon, box
@@ -59,33 +59,21 @@ def _start_pose(corridor: Tuple[float, float, float, float], axis: str) -> Tuple
     return ((x0 + x1) / 2.0, snap(y0 + 0.25 * (y1 - y0)), math.pi / 2.0)
 
 
-def _absorb_orphans(cells: List[Cell], regions: List[Region], orphans: List[int]) -> bool:
-    """Merge every room no door could reach into its neighbour with the longest shared wall."""
-    changed = False
-    by_id = {r.id: i for i, r in enumerate(regions)}
-    for oid in orphans:
-        ci = by_id[oid] - 1 - regions_corridor_count(regions)
-        if ci < 0 or ci >= len(cells):
-            continue
-        best, best_len = None, 0.0
-        for j, c in enumerate(cells):
-            if j != ci:
-                length = shared_length(c.polygon, cells[ci].polygon)
-                if length > best_len:
-                    best, best_len = j, length
-        if best is not None:
-            union = clean(unary_union([cells[ci].polygon, cells[best].polygon]))
-            if isinstance(union, Polygon):
-                cells[best] = Cell(union.simplify(0.005), cells[best].row, cells[best].kind)
-                del cells[ci]
-                return True
-        del cells[ci]
-        return True
-    return changed
-
-
-def regions_corridor_count(regions: List[Region]) -> int:
-    return sum(1 for r in regions if r.kind == CORRIDOR)
+def _absorb_orphan(cells: List[Cell], n_corridors: int, orphan_id: int) -> None:
+    """Merge a room no door could reach into its neighbour with the longest shared wall
+    (or drop it when it touches nothing, e.g. a sliver left by a chamfer)."""
+    ci = orphan_id - 1 - n_corridors  # regions are the corridors, then the cells in order
+    best, best_len = None, 0.0
+    for j, c in enumerate(cells):
+        if j != ci:
+            length = shared_length(c.polygon, cells[ci].polygon)
+            if length > best_len:
+                best, best_len = j, length
+    if best is not None:
+        union = clean(unary_union([cells[ci].polygon, cells[best].polygon]))
+        if isinstance(union, Polygon):
+            cells[best] = Cell(union.simplify(0.005), cells[best].row, cells[best].kind)
+    del cells[ci]
 
 
 def generate_plan(params: BuildingParams, seed: int) -> FloorPlan:
@@ -114,9 +102,10 @@ def generate_plan(params: BuildingParams, seed: int) -> FloorPlan:
             if params.center == "courtyard" and piece.area > 40.0:
                 continue  # left outside the building: exterior walls surround it
             cells.append(Cell(piece, 2, HALL if params.center == "hall" and piece.area > 40.0 else ROOM))
+    # Slivers merge into a neighbour; untouched cells keep their row and kind.
     merged = merge_small([c.polygon for c in cells], params.min_room_area, params.min_room_width)
-    kinds = {id(c.polygon): c for c in cells}
-    cells = [kinds[id(p)] if id(p) in kinds else Cell(p, 0) for p in merged]
+    by_identity = {id(c.polygon): c for c in cells}
+    cells = [by_identity.get(id(p), Cell(p, 0)) for p in merged]
 
     if params.complexity == "high":
         irregular_rooms.make_halls(cells, rng, params.halls)
@@ -124,7 +113,7 @@ def generate_plan(params: BuildingParams, seed: int) -> FloorPlan:
     if params.chamfers:
         footprint = unary_union(corridor_polys + [c.polygon for c in cells])
         outline = Polygon(footprint.exterior) if isinstance(footprint, Polygon) else footprint.convex_hull
-        cut = irregular_rooms.chamfer_corners([], outline.simplify(0.01), rng, params.chamfers)
+        cut = irregular_rooms.chamfer_corners(outline.simplify(0.01), rng, params.chamfers)
         cells = irregular_rooms.apply_cut(cells, cut)
 
     # Walls and doors; rooms no door can reach are merged into a neighbour and we retry.
@@ -135,7 +124,7 @@ def generate_plan(params: BuildingParams, seed: int) -> FloorPlan:
         walls, doors, orphans = place_walls_and_doors(regions, door_rng, params.extra_door_prob)
         if not orphans:
             break
-        _absorb_orphans(cells, regions, orphans)
+        _absorb_orphan(cells, len(corridor_polys), orphans[0])
     else:
         raise RuntimeError("could not connect every room with doors (seed %d)" % seed)
 

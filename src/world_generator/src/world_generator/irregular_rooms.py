@@ -79,7 +79,7 @@ def make_nonconvex(cells: List[Cell], rng: np.random.Generator, count: int) -> i
     return made
 
 
-def chamfer_corners(polygons: List[Polygon], footprint: Polygon, rng: np.random.Generator, count: int,
+def chamfer_corners(footprint: Polygon, rng: np.random.Generator, count: int,
                     leg=(3.0, 6.0)) -> Polygon:
     """Cut ``count`` convex corners of the footprint with 45-degree-ish oblique outer walls.
 

@@ -8,6 +8,7 @@ robot disc from the start, every door clear by more than the robot's diameter + 
 from typing import List
 
 import numpy as np
+from scipy import ndimage
 from shapely.geometry import Point, Polygon
 
 from .free_space import footprint_reachable, reachable_mask
@@ -29,7 +30,6 @@ def check_start(world, robot_radius: float = ROBOT_RADIUS) -> List[str]:
         return ["start pose %s is outside the image" % (world.start_pose,)]
     if not world.free[r, c]:
         return ["start pose %s is inside a wall" % (world.start_pose,)]
-    from scipy import ndimage
     clearance = ndimage.distance_transform_edt(world.free)[r, c] * world.resolution
     if clearance <= robot_radius:
         return ["start pose %s has %.2f m clearance, less than the robot radius" % (world.start_pose, clearance)]
@@ -47,28 +47,33 @@ def check_labels(world) -> List[str]:
     stray = sorted(set(np.unique(world.labels).tolist()) - ids - {0})
     if stray:
         problems.append("label values %s have no room in the JSON" % stray[:10])
+    boxes = ndimage.find_objects(world.labels.astype(np.int32))
+    h = world.bitmap.shape[0]
     for room in world.rooms:
-        ys, xs = np.nonzero(world.labels == room["id"])
-        if len(xs) == 0:
-            problems.append("room %d has no pixel in the label image" % room["id"])
+        k = int(room["id"])
+        window = boxes[k - 1] if 0 < k <= len(boxes) else None
+        if window is None:
+            problems.append("room %d has no pixel in the label image" % k)
             continue
+        ys, xs = np.nonzero(world.labels[window] == k)
+        ys, xs = ys + window[0].start, xs + window[1].start
         # Alignment: the label pixels' centres must lie in (or within a pixel of) the room polygon.
         poly = Polygon(room["polygon"]).buffer(world.resolution * 1.5)
         pick = np.linspace(0, len(xs) - 1, min(len(xs), 50)).astype(int)
-        h = world.bitmap.shape[0]
         outside = sum(1 for i in pick if not poly.contains(Point(
             world.origin[0] + (xs[i] + 0.5) * world.resolution,
             world.origin[1] + (h - ys[i] - 0.5) * world.resolution)))
         if outside:
             problems.append("room %d: %d of %d sampled label pixels lie outside its polygon" % (
-                room["id"], outside, len(pick)))
+                k, outside, len(pick)))
     return problems
 
 
 def check_reachability(world, robot_radius: float = ROBOT_RADIUS) -> List[str]:
     reach = footprint_reachable(world.free, world.start_pixel(), world.resolution, robot_radius)
+    reached = set(np.unique(world.labels[reach]).tolist())
     return ["room %d (%s) is not reachable from the start by the robot" % (r["id"], r["kind"])
-            for r in world.rooms if not (reach & (world.labels == r["id"])).any()]
+            for r in world.rooms if int(r["id"]) not in reached]
 
 
 def door_clear_width(world, door, free=None) -> float:
