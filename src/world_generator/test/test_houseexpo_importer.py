@@ -45,6 +45,12 @@ def test_overlapping_boxes_the_smaller_room_wins(tmp_path):
     assert world.labels[r, c] == toilet["id"]
 
 
+def test_a_self_crossing_contour_is_repaired(tmp_path):
+    bowtie = dict(HOUSE, verts=[[0, 0], [6, 4], [6, 0], [0, 4]], room_category={}, room_num=0)
+    world, _ = import_houseexpo(write(tmp_path, bowtie), "bowtie")
+    assert world.free_area_m2() == pytest.approx(6.0, abs=0.5)  # one of the two 6 m2 triangles
+
+
 def test_cli_and_world_files(tmp_path):
     assert import_houseexpo_main([write(tmp_path, HOUSE), "--out", str(tmp_path / "out"), "--resolution", "0.1"]) == 0
     world = world_bundle.read(str(tmp_path / "out" / "house"))

@@ -17,7 +17,8 @@ import math
 from typing import Optional, Tuple
 
 import numpy as np
-from shapely.geometry import Polygon, box
+from shapely.geometry import MultiPolygon, Polygon, box
+from shapely.ops import unary_union
 from shapely.validation import make_valid
 
 from .imported_world import FREE, WALL, auto_start_pose, crop_to_walls
@@ -73,7 +74,9 @@ def import_houseexpo(path: str, name: str, resolution: float = 0.05, pad: float 
                      start: Optional[Tuple[float, float, float]] = None) -> Tuple[WorldData, list]:
     """A world from a HouseExpo JSON file; returns it and notes for the user."""
     house = read_houseexpo(path)
-    free_poly = make_valid(Polygon(house["verts"]))
+    # A self-touching or self-crossing contour is repaired; only its polygonal parts are free space.
+    repaired = make_valid(Polygon(house["verts"]))
+    free_poly = unary_union([g for g in getattr(repaired, "geoms", [repaired]) if isinstance(g, (Polygon, MultiPolygon))])
     if free_poly.is_empty or free_poly.area < 1.0:
         raise HouseExpoError("%s: the contour encloses less than 1 m^2" % path)
     x0, y0, x1, y1 = free_poly.bounds

@@ -60,7 +60,7 @@ define disc_robot position
   gui_nose 1
   localization "odom"
   odom_error [ 0.01 0.01 0.0 0.01 ]
-  sick_like( pose [ 0.0 0.0 -0.1 0.0 ] )
+  sick_like( pose [ 0.0 0.0 0.0 0.0 ] )
 )
 
 define floorplan model
