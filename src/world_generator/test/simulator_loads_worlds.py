@@ -13,6 +13,7 @@ import json
 import math
 import os
 import subprocess
+import tempfile
 import threading
 import time
 import unittest
@@ -45,11 +46,23 @@ class SimulatorLoadsWorlds(unittest.TestCase):
             doc = json.load(f)
         with self.lock:
             self.scans.clear()
+        # stderr to a file, not a pipe: a chatty simulator must never block on a full pipe.
+        errors = tempfile.TemporaryFile()
         proc = subprocess.Popen(["rosrun", "stage_like_sim", "simulator", "__name:=simulator",
                                  "_world:=" + os.path.join(folder, name + ".world"), "_real_time_factor:=0"],
-                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+                                stdout=subprocess.DEVNULL, stderr=errors)
         try:
-            rospy.wait_for_service("/simulator/ground_truth", timeout=60.0)
+            deadline = time.time() + 60.0
+            while True:
+                if proc.poll() is not None:
+                    errors.seek(0)
+                    self.fail("%s: the simulator refused the world (exit %d): %s" % (
+                        name, proc.returncode, errors.read().decode(errors="replace")[-600:]))
+                try:
+                    rospy.wait_for_service("/simulator/ground_truth", timeout=0.5)
+                    break
+                except rospy.ROSException:
+                    self.assertLess(time.time(), deadline, "%s: no /simulator/ground_truth within 60 s" % name)
             gt = rospy.ServiceProxy("/simulator/ground_truth", GetGroundTruth)()
             x, y, yaw = doc["start_pose"]
             self.assertAlmostEqual(gt.start_pose.position.x, x, delta=0.01, msg=name)
@@ -81,6 +94,7 @@ class SimulatorLoadsWorlds(unittest.TestCase):
             except subprocess.TimeoutExpired:
                 proc.kill()
                 proc.wait()
+            errors.close()
             # The next simulator must not find this one's service still registered.
             deadline = time.time() + 15.0
             while time.time() < deadline:
