@@ -111,7 +111,9 @@ def read(path: str) -> WorldData:
 
 
 def find_bundled(name: str, worlds_dir: Optional[str] = None) -> str:
-    """Folder of bundled world ``name`` (``$EXPLORE_WS/worlds`` or the repository's worlds/)."""
+    """Folder of bundled world ``name``: in ``worlds_dir``, else ``$EXPLORE_WORLDS``, else
+    ``$EXPLORE_WS/worlds`` (set by env.sh), else the worlds/ of the repository this module is in."""
     base = worlds_dir or os.environ.get("EXPLORE_WORLDS") or \
+        (os.path.join(os.environ["EXPLORE_WS"], "worlds") if os.environ.get("EXPLORE_WS") else None) or \
         os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "..", "worlds")
     return os.path.join(os.path.abspath(base), name)
