@@ -1,0 +1,31 @@
+# Defaults of every map_analyzer parameter (README table). Lengths in m, areas in m^2.
+occupied_threshold: 65
+speckle_max_area: 0.03
+wall_closing: 0.1
+canny_blur_sigma: 0.1
+canny_low: 50.0
+canny_high: 150.0
+hough_rho: 0.1
+hough_theta_deg: 0.5
+hough_vote_length: 0.8
+hough_min_line_length: 0.5
+hough_max_line_gap: 0.3
+segment_min_support: 0.8
+meanshift_bandwidth_deg: 8.0
+direction_min_fraction: 0.03
+spatial_cluster_distance: 0.9
+min_wall_length: 0.8
+extent_margin: 1.0
+face_overlap_threshold: 0.5
+room_dbscan_eps: 0.3
+min_room_area: 1.0
+frontier_threshold: 5
+prediction_steps: 2
+prediction_max_candidates: 40
+prediction_beam_width: 6
+prediction_max_added_faces: 12
+k_upsilon: 1.0
+k_psi: 1.0
+k_omega: 0.5
+early_stop_threshold: 1.0
+

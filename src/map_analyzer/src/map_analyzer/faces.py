@@ -1,0 +1,156 @@
+"""Step 5 (thesis §4.3.1): faces of the arrangement of representative lines, and their edges.
+
+The representative lines are clipped to the working extent (bounding box of the known cells
+plus a margin, inside the grid), noded together with the extent's border and polygonized with
+shapely. Faces of a line arrangement in a box are convex polygons without holes.
+
+Every face boundary is split into elementary edges (between consecutive nodes). An edge shared
+by two faces is an adjacency; each edge knows the representative line it lies on (or -1 for the
+extent border) and how much of it is covered by observed wall segments of that line.
+"""
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+import shapely
+from shapely.geometry import box
+
+
+@dataclass
+class Arrangement:
+    polygons: list           # shapely Polygons, grid metres
+    areas: np.ndarray        # (F,) m^2
+    labels: np.ndarray       # (H, W) int32 face id per cell, -1 outside the extent
+    edge_a: np.ndarray       # (E, 2) first endpoint
+    edge_b: np.ndarray       # (E, 2) second endpoint
+    edge_length: np.ndarray  # (E,)
+    edge_line: np.ndarray    # (E,) index of the WallLine, -1 on the extent border
+    edge_covered: np.ndarray # (E,) length covered by observed walls
+    edge_faces: np.ndarray   # (E, 2) faces on both sides, -1 if none
+    face_edges: list         # per face, array of edge ids
+    extent: tuple            # (xmin, ymin, xmax, ymax)
+
+    @property
+    def n_faces(self):
+        return len(self.polygons)
+
+    def coverage(self):
+        """Fraction of each edge covered by walls (the weight w(o, o') of §4.3.1)."""
+        return np.where(self.edge_length > 0, self.edge_covered / np.maximum(self.edge_length, 1e-12), 0.0)
+
+    def neighbours(self):
+        """List of (face, face, edge) triples for interior edges."""
+        inner = np.flatnonzero((self.edge_faces[:, 0] >= 0) & (self.edge_faces[:, 1] >= 0))
+        return self.edge_faces[inner, 0], self.edge_faces[inner, 1], inner
+
+
+def working_extent(img_known, resolution, margin):
+    rows, cols = np.nonzero(img_known)
+    h, w = img_known.shape
+    if rows.size == 0:
+        return (0.0, 0.0, w * resolution, h * resolution)
+    xmin = max(0.0, cols.min() * resolution - margin)
+    ymin = max(0.0, rows.min() * resolution - margin)
+    xmax = min(w * resolution, (cols.max() + 1) * resolution + margin)
+    ymax = min(h * resolution, (rows.max() + 1) * resolution + margin)
+    return (xmin, ymin, xmax, ymax)
+
+
+def build_arrangement(lines, extent, shape, resolution):
+    xmin, ymin, xmax, ymax = extent
+    frame = box(xmin, ymin, xmax, ymax)
+    diag = np.hypot(xmax - xmin, ymax - ymin) + 1.0
+    cx, cy = 0.5 * (xmin + xmax), 0.5 * (ymin + ymax)
+    geoms = [frame.exterior]
+    for ln in lines:
+        n, u = ln.normal, ln.direction
+        # Point of the line closest to the extent centre, then +-diag along it.
+        c = np.array([cx, cy])
+        p = c + (ln.offset - c @ n) * n
+        seg = shapely.clip_by_rect(shapely.linestrings([p - diag * u, p + diag * u]), xmin, ymin, xmax, ymax)
+        if not seg.is_empty and seg.length > 1e-9:
+            geoms.append(seg)
+    noded = shapely.union_all(geoms)
+    parts = shapely.get_parts(noded)
+    faces = [f for f in shapely.get_parts(shapely.polygonize(parts)) if f.area > 1e-10]
+    return _edges_and_raster(faces, lines, extent, shape, resolution)
+
+
+def _edges_and_raster(faces, lines, extent, shape, resolution):
+    key_to_edge = {}
+    ea, eb, ef = [], [], []
+    face_edges = []
+    for fi, poly in enumerate(faces):
+        ring = np.asarray(poly.exterior.coords)
+        ids = []
+        for a, b in zip(ring[:-1], ring[1:]):
+            ka = (round(a[0], 6), round(a[1], 6))
+            kb = (round(b[0], 6), round(b[1], 6))
+            if ka == kb:
+                continue
+            key = (ka, kb) if ka < kb else (kb, ka)
+            e = key_to_edge.get(key)
+            if e is None:
+                e = len(ea)
+                key_to_edge[key] = e
+                ea.append(a)
+                eb.append(b)
+                ef.append([fi, -1])
+            else:
+                ef[e][1] = fi
+            ids.append(e)
+        face_edges.append(np.array(ids, dtype=int))
+    edge_a = np.array(ea).reshape(-1, 2)
+    edge_b = np.array(eb).reshape(-1, 2)
+    edge_faces = np.array(ef, dtype=int).reshape(-1, 2)
+    length = np.hypot(*(edge_b - edge_a).T) if len(ea) else np.zeros(0)
+    edge_line = np.full(len(ea), -1, dtype=int)
+    covered = np.zeros(len(ea))
+    if lines and len(ea):
+        mid = 0.5 * (edge_a + edge_b)
+        normals = np.array([ln.normal for ln in lines])           # (L, 2)
+        offsets = np.array([ln.offset for ln in lines])
+        dist = np.abs(mid @ normals.T - offsets[None, :])           # (E, L)
+        d = (edge_b - edge_a) / np.maximum(length, 1e-12)[:, None]
+        along = np.abs(d @ normals.T)                                # ~0 when parallel
+        dist = np.where(along < 1e-4, dist, np.inf)
+        best = np.argmin(dist, axis=1)
+        ok = dist[np.arange(len(ea)), best] < 1e-4
+        edge_line[ok] = best[ok]
+        for li in np.unique(edge_line[ok]):
+            sel = np.flatnonzero(edge_line == li)
+            u = lines[li].direction
+            covered[sel] = lines[li].covered_length(edge_a[sel] @ u, edge_b[sel] @ u)
+        covered = np.minimum(covered, length)
+    labels = np.full(shape, -1, dtype=np.int32)
+    scale = 16.0 / resolution  # 4 fractional bits for fillPoly
+    for fi, poly in enumerate(faces):
+        ring = np.asarray(poly.exterior.coords)[:-1]
+        pts = np.round(ring * scale - 8.0).astype(np.int32)  # -0.5 px: pixel centres
+        cv2.fillPoly(labels, [pts], int(fi), lineType=cv2.LINE_8, shift=4)
+    areas = np.array([f.area for f in faces])
+    return Arrangement(faces, areas, labels, edge_a, edge_b, length, edge_line, covered,
+                       edge_faces, face_edges, extent)
+
+
+def classify_faces(arr, contour_mask, threshold, resolution):
+    """Internal faces: more than `threshold` of the face inside the contour (§4.3.1).
+
+    The overlap is measured on cells (face raster against the filled contour mask), which is
+    exact up to a cell and costs one bincount for all faces. Faces smaller than a cell use the
+    contour cell under their centroid.
+    """
+    f = arr.n_faces
+    lab = arr.labels.ravel()
+    valid = lab >= 0
+    total = np.bincount(lab[valid], minlength=f).astype(float)
+    inside = np.bincount(lab[valid], weights=contour_mask.ravel()[valid].astype(float), minlength=f)
+    frac = np.where(total > 0, inside / np.maximum(total, 1), 0.0)
+    tiny = np.flatnonzero(total == 0)
+    if tiny.size:
+        c = shapely.centroid(np.asarray(arr.polygons, dtype=object)[tiny])
+        xy = shapely.get_coordinates(c)
+        r = np.clip((xy[:, 1] / resolution).astype(int), 0, contour_mask.shape[0] - 1)
+        q = np.clip((xy[:, 0] / resolution).astype(int), 0, contour_mask.shape[1] - 1)
+        frac[tiny] = contour_mask[r, q]
+    return frac > threshold, frac

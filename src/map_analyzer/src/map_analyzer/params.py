@@ -1,0 +1,81 @@
+"""Parameters of the layout pipeline (thesis §4.3, defaults from SPEC §3 / thesis §6.2).
+
+Every length is in metres and every area in square metres; the pipeline converts them to
+cells with the map resolution, so the same parameters work at any resolution.
+"""
+from dataclasses import dataclass, fields, asdict
+
+
+@dataclass
+class LayoutParams:
+    # Grid -> image (§4.3.1): occupancy value from which a cell is a wall.
+    occupied_threshold: int = 65
+    # Isolated occupied blobs smaller than this are speckle (gmapping noise), not walls [m^2].
+    speckle_max_area: float = 0.03
+    # Morphological closing radius of the wall image before Canny [m] (0 = none).
+    wall_closing: float = 0.1
+    # Gaussian blur of the wall image before Canny, sigma [m] (0 = none).
+    canny_blur_sigma: float = 0.1
+    # Canny hysteresis thresholds on the 8-bit wall image (grey levels).
+    canny_low: float = 50.0
+    canny_high: float = 150.0
+    # Probabilistic Hough (§4.3.1): distance resolution [m], angle resolution [deg],
+    # minimum edge support for a line [m], minimum segment length [m], largest gap bridged [m].
+    hough_rho: float = 0.1
+    hough_theta_deg: float = 0.5
+    hough_vote_length: float = 0.8
+    hough_min_line_length: float = 0.5
+    hough_max_line_gap: float = 0.3
+    # A segment is kept when at least this fraction of it lies within a cell of a wall cell.
+    segment_min_support: float = 0.8
+    # Angular clustering (§4.3.1): MeanShift bandwidth on wall directions [deg].
+    meanshift_bandwidth_deg: float = 8.0
+    # Directions carrying less than this fraction of the total wall length are dropped.
+    direction_min_fraction: float = 0.03
+    # Spatial clustering (§4.3.1): largest distance between parallel lines of one wall [m]
+    # (thesis: 0.9 m, about a doorway).
+    spatial_cluster_distance: float = 0.9
+    # A wall (spatial cluster) whose segments cover less than this is dropped [m].
+    min_wall_length: float = 0.8
+    # Faces are built in the bounding box of the known cells grown by this margin [m].
+    extent_margin: float = 1.0
+    # A face is internal when this fraction of it lies inside the contour (§4.3.1).
+    face_overlap_threshold: float = 0.5
+    # DBSCAN (§4.3.1) on the wall-coverage distance between adjacent faces: faces whose
+    # common edge is covered by walls for at most this fraction are in one room.
+    room_dbscan_eps: float = 0.3
+    # Rooms with less observed free area than this are discarded as slivers [m^2].
+    min_room_area: float = 1.0
+    # Algorithm 5 (§4.3.2): frontier points needed in a face to make it partial (points).
+    frontier_threshold: int = 5
+    # Geometric prediction (§4.3.4): adjacency steps for candidate faces, beam search bound.
+    prediction_steps: int = 2
+    prediction_max_candidates: int = 40
+    prediction_beam_width: int = 6
+    prediction_max_added_faces: int = 12
+    # Weights of Phi = kU*Upsilon - kP*Psi - kO*Omega (Eq. 4.6).
+    k_upsilon: float = 1.0
+    k_psi: float = 1.0
+    k_omega: float = 0.5
+    # Early stop (§4.4): every partial room's external area below this [m^2].
+    early_stop_threshold: float = 1.0
+
+    @classmethod
+    def names(cls):
+        return [f.name for f in fields(cls)]
+
+    @classmethod
+    def from_dict(cls, values):
+        """Build from a dict (e.g. ROS params); unknown keys are an error so typos are caught."""
+        unknown = set(values) - set(cls.names())
+        if unknown:
+            raise ValueError("unknown layout parameter(s): %s" % ", ".join(sorted(unknown)))
+        defaults = cls()
+        kwargs = {}
+        for f in fields(cls):
+            if f.name in values:
+                kwargs[f.name] = type(getattr(defaults, f.name))(values[f.name])
+        return cls(**kwargs)
+
+    def to_dict(self):
+        return asdict(self)

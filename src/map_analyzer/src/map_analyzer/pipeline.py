@@ -1,0 +1,163 @@
+"""The whole layout pipeline of thesis §4.3 (one function per step in the other modules).
+
+predict_layout(grid, frontiers, params) -> LayoutResult, with per-step wall-clock timings.
+Frontiers are given in the map frame; bad input raises MapError with a one-line reason.
+"""
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import angular_clustering, areas, contour, faces, geometric_prediction, grid_image
+from . import partial_rooms, representative_lines, room_clustering, spatial_clustering, wall_segments
+from .face_graph import FaceGraph
+from .frontier_assignment import FrontierCounts
+from .grid_map import MapError
+from .params import LayoutParams
+from .room import Room
+
+
+@dataclass
+class Frontier:
+    id: int
+    points: np.ndarray  # (N, 2) map frame [m]
+
+
+@dataclass
+class LayoutResult:
+    rooms: list
+    contour: object                 # largest contour polygon, grid frame (None if none)
+    gains: dict                     # frontier id -> m^2
+    early_stop: bool
+    timing: dict                    # step -> seconds, and "total"
+    segments: np.ndarray = None
+    lines: list = None
+    arrangement: object = None
+    internal: np.ndarray = None
+    frontier_ids: list = field(default_factory=list)
+    frontier_cells: list = field(default_factory=list)
+
+
+class _Clock:
+    def __init__(self):
+        self.t0 = self.t = time.perf_counter()
+        self.timing = {}
+
+    def lap(self, name):
+        now = time.perf_counter()
+        self.timing[name] = self.timing.get(name, 0.0) + now - self.t
+        self.t = now
+
+    def done(self):
+        self.timing["total"] = time.perf_counter() - self.t0
+        return self.timing
+
+
+def frontier_cells_of(grid, frontiers):
+    """Map-frame frontier points -> per-frontier (rows, cols); raises MapError when outside/NaN."""
+    cells, ids = [], []
+    for fr in frontiers:
+        pts = np.asarray(fr.points, dtype=float).reshape(-1, 2)
+        if not np.all(np.isfinite(pts)):
+            raise MapError("frontier %d has a non-finite point" % fr.id)
+        r, c = grid.cells_of(grid.from_map(pts))
+        if not np.all(grid.inside(r, c)):
+            raise MapError("frontier %d has points outside the map" % fr.id)
+        cells.append((r, c))
+        ids.append(int(fr.id))
+    if len(set(ids)) != len(ids):
+        raise MapError("frontier ids are not unique")
+    return cells, ids
+
+
+def predict_layout(grid, frontiers=(), params=None):
+    p = params or LayoutParams()
+    clock = _Clock()
+    cells, ids = frontier_cells_of(grid, frontiers)
+    res = grid.resolution
+    img = grid_image.grid_to_image(grid.data, p.occupied_threshold)
+    free = img == grid_image.FREE
+    if not free.any():
+        raise MapError("map has no free cells")
+    img = grid_image.remove_speckle(img, int(p.speckle_max_area / (res * res)))
+    unknown = img == grid_image.UNKNOWN
+    clock.lap("grid_to_image")
+
+    segs = wall_segments.detect_wall_segments(img, res, p)
+    clock.lap("wall_segments")
+    mask, polys = contour.explored_contour(img, res)
+    clock.lap("contour")
+
+    if len(segs):
+        seg_len = np.hypot(*(segs[:, 2:4] - segs[:, 0:2]).T)
+        a_lab, a_cent = angular_clustering.cluster_directions(
+            angular_clustering.segment_directions(segs), p.meanshift_bandwidth_deg, seg_len)
+        a_lab = angular_clustering.drop_minor_directions(a_lab, seg_len, p.direction_min_fraction)
+    else:
+        a_lab, a_cent = np.zeros(0, dtype=int), np.zeros(0)
+    clock.lap("angular_clustering")
+    w_lab, w_ang = spatial_clustering.spatial_clusters(segs, a_lab, a_cent, p.spatial_cluster_distance)
+    clock.lap("spatial_clustering")
+    lines = representative_lines.representative_lines(segs, w_lab, w_ang, a_cent, p.min_wall_length)
+    clock.lap("representative_lines")
+
+    extent = faces.working_extent(~unknown, res, p.extent_margin)
+    arr = faces.build_arrangement(lines, extent, img.shape, res)
+    internal, _ = faces.classify_faces(arr, mask, p.face_overlap_threshold, res)
+    clock.lap("faces")
+
+    groups = room_clustering.cluster_rooms(arr, internal, p.room_dbscan_eps)
+    free_per_face = np.bincount(arr.labels[free & (arr.labels >= 0)], minlength=arr.n_faces) * res * res
+    rooms = [Room(faces=set(g.tolist())) for g in groups if free_per_face[g].sum() >= p.min_room_area]
+    clock.lap("room_clustering")
+
+    counts = FrontierCounts(arr, cells)
+    face_front, _ = counts.assign(p.frontier_threshold)
+    graph = FaceGraph(arr)
+    partial_rooms.identify_partial_rooms(rooms, face_front, counts)
+    partial_rooms.extend_with_frontier_faces(rooms, face_front, graph, p.room_dbscan_eps)
+    clock.lap("partial_rooms")
+
+    geometric_prediction.predict_rooms(rooms, arr, graph, p)
+    clock.lap("geometric_prediction")
+
+    unk_pf, out_pf = areas.face_cell_counts(arr, unknown, mask)
+    areas.fill_room_geometry(rooms, arr, unk_pf, out_pf, res)
+    gains = areas.frontier_gains(rooms, ids)
+    stop = areas.early_stop(rooms, p.early_stop_threshold)
+    clock.lap("areas")
+    return LayoutResult(rooms=rooms, contour=polys[0] if polys else None, gains=gains, early_stop=stop,
+                        timing=clock.done(), segments=segs, lines=lines, arrangement=arr,
+                        internal=internal, frontier_ids=ids, frontier_cells=cells)
+
+
+def polygon_rings(poly):
+    """Exterior ring(s) of a Polygon or MultiPolygon as (N, 2) arrays without the closing point."""
+    if poly is None or poly.is_empty:
+        return []
+    geoms = getattr(poly, "geoms", [poly])
+    return [np.asarray(g.exterior.coords)[:-1] for g in sorted(geoms, key=lambda g: -g.area)]
+
+
+def main_ring(poly):
+    rings = polygon_rings(poly)
+    return rings[0] if rings else np.zeros((0, 2))
+
+
+def finite_params(params):
+    for k, v in params.to_dict().items():
+        if isinstance(v, float) and not math.isfinite(v):
+            raise MapError("parameter %s is not finite" % k)
+
+
+def auto_frontiers(grid, params=None):
+    """Frontiers detected on the map itself (for the offline tool), ids 0..n-1, largest first."""
+    from .frontier_detection import detect_frontiers
+    p = params or LayoutParams()
+    img = grid_image.grid_to_image(grid.data, p.occupied_threshold)
+    out = []
+    for k, (r, c) in enumerate(detect_frontiers(img == grid_image.FREE, img == grid_image.UNKNOWN)):
+        centres = np.column_stack([(c + 0.5) * grid.resolution, (r + 0.5) * grid.resolution])
+        out.append(Frontier(k, grid.to_map(centres)))
+    return out

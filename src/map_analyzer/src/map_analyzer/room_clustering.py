@@ -1,0 +1,56 @@
+"""Step 6 (thesis §4.3.1): rooms by DBSCAN over internal faces.
+
+The distance between two adjacent internal faces is the wall-coverage weight of their common
+edge, w(o, o') = (length of the edge covered by observed wall segments) / (edge length): a
+well-covered edge means a wall separates them. Non-adjacent faces have no distance (a sparse
+precomputed matrix, so DBSCAN only sees adjacencies and memory stays linear in the faces).
+With min_samples = 1 every face is a core point, so a room is a set of faces linked by
+edges with coverage at most eps.
+"""
+import warnings
+
+import numpy as np
+from scipy.sparse import csr_matrix
+from sklearn.cluster import DBSCAN
+from sklearn.exceptions import EfficiencyWarning
+from sklearn.neighbors import sort_graph_by_row_values
+
+_EPS0 = 1e-6  # explicit zero distances must stay stored entries of the sparse matrix
+
+
+def face_pair_coverage(arr, allowed):
+    """Aggregate edges per adjacent face pair among `allowed` faces.
+
+    Returns (i, j, coverage) with i < j, coverage = covered length / shared length.
+    """
+    fa, fb, e = arr.neighbours()
+    keep = allowed[fa] & allowed[fb]
+    fa, fb, e = fa[keep], fb[keep], e[keep]
+    i, j = np.minimum(fa, fb), np.maximum(fa, fb)
+    if i.size == 0:
+        return i, j, np.zeros(0)
+    key = i * arr.n_faces + j
+    uniq, inv = np.unique(key, return_inverse=True)
+    length = np.bincount(inv, arr.edge_length[e])
+    cov = np.bincount(inv, arr.edge_covered[e])
+    return uniq // arr.n_faces, uniq % arr.n_faces, np.where(length > 0, cov / np.maximum(length, 1e-12), 0.0)
+
+
+def cluster_rooms(arr, internal, eps):
+    """Return a list of face-id arrays, one per room (internal faces only)."""
+    idx = np.flatnonzero(internal)
+    if idx.size == 0:
+        return []
+    i, j, w = face_pair_coverage(arr, internal)
+    pos = np.full(arr.n_faces, -1)
+    pos[idx] = np.arange(idx.size)
+    n = idx.size
+    rows = np.concatenate([pos[i], pos[j]])
+    cols = np.concatenate([pos[j], pos[i]])
+    data = np.concatenate([w, w]) + _EPS0
+    dist = sort_graph_by_row_values(csr_matrix((data, (rows, cols)), shape=(n, n)), warn_when_not_sorted=False)
+    with warnings.catch_warnings():
+        # sklearn re-checks the (already sorted) graph and may still warn; it is only advice.
+        warnings.simplefilter("ignore", EfficiencyWarning)
+        labels = DBSCAN(eps=eps + _EPS0, min_samples=1, metric="precomputed").fit_predict(dist)
+    return [idx[labels == k] for k in range(labels.max() + 1)]

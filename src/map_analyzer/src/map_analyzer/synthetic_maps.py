@@ -1,0 +1,165 @@
+"""Synthetic floor plans with ground truth, for tests and benchmarks.
+
+A plan is a set of room polygons (free space, world metres) and door rectangles; walls are
+the rooms' borders, `wall` thick. It is rendered to an occupancy grid (row 0 at the bottom,
+like nav_msgs/OccupancyGrid) at any rotation, optionally with gmapping-like noise (broken
+walls, speckle, walls a cell thicker or thinner), together with the room label image.
+`explore_mask` imitates a partial exploration (the part of the free space nearest to a start
+cell, plus the walls bordering it).
+"""
+from collections import deque
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+import shapely
+from shapely import affinity
+from shapely.geometry import box
+
+
+@dataclass
+class FloorPlan:
+    rooms: list                      # shapely Polygons (room interiors incl. half walls)
+    doors: list = field(default_factory=list)
+    wall: float = 0.2
+
+
+def corridor_office(n_per_side=4, room_w=4.0, room_d=5.0, corridor=2.0, door=0.9, wall=0.2):
+    """One corridor along x with n rooms on each side, each with a door on the corridor."""
+    length = n_per_side * room_w
+    rooms = [box(0, room_d, length, room_d + corridor)]  # corridor is room 1
+    doors = []
+    for side in (0, 1):
+        y0 = 0 if side == 0 else room_d + corridor
+        for k in range(n_per_side):
+            rooms.append(box(k * room_w, y0, (k + 1) * room_w, y0 + room_d))
+            cx = k * room_w + room_w / 2
+            yd = room_d if side == 0 else room_d + corridor
+            doors.append(box(cx - door / 2, yd - wall, cx + door / 2, yd + wall))
+    return FloorPlan(rooms, doors, wall)
+
+
+def grid_office(nx, ny, room_w=6.0, room_d=5.0, corridor=2.4, door=1.0, wall=0.2):
+    """Blocks of corridor_office stacked: ny corridors, 2*nx rooms each, linked by a spine."""
+    rooms, doors = [], []
+    block_h = 2 * room_d + corridor
+    spine_w = corridor
+    for j in range(ny):
+        b = corridor_office(nx, room_w, room_d, corridor, door, wall)
+        dy = j * (block_h + wall)
+        for r in b.rooms:
+            rooms.append(affinity.translate(r, spine_w, dy))
+        for d in b.doors:
+            doors.append(affinity.translate(d, spine_w, dy))
+        # Corridor to spine opening.
+        yc = dy + room_d + corridor / 2
+        doors.append(box(spine_w - wall, yc - door / 2, spine_w + wall, yc + door / 2))
+    total_h = ny * block_h + (ny - 1) * wall
+    rooms.insert(0, box(0, 0, spine_w, total_h))
+    return FloorPlan(rooms, doors, wall)
+
+
+def _fill(canvas, geom, value, res, shift_xy):
+    for g in getattr(geom, "geoms", [geom]):
+        if g.is_empty or g.geom_type != "Polygon":
+            continue
+        ext = (np.asarray(g.exterior.coords) - shift_xy) / res * 16.0 - 8.0
+        cv2.fillPoly(canvas, [np.round(ext).astype(np.int32)], value, shift=4)
+        for hole in g.interiors:
+            h = (np.asarray(hole.coords) - shift_xy) / res * 16.0 - 8.0
+            cv2.fillPoly(canvas, [np.round(h).astype(np.int32)], 0, shift=4)
+
+
+def render(plan, res=0.1, rotation_deg=0.0, margin=1.0):
+    """Return (occupancy int8 (H, W), labels int32 (H, W), rooms as rotated polygons in grid metres)."""
+    allrooms = shapely.union_all(plan.rooms)
+    centre = allrooms.centroid
+    rot = lambda g: affinity.rotate(g, rotation_deg, origin=centre)
+    rooms = [rot(r) for r in plan.rooms]
+    doors = [rot(d) for d in plan.doors]
+    outline = rot(allrooms.buffer(plan.wall / 2, join_style="mitre"))
+    xmin, ymin, xmax, ymax = outline.bounds
+    shift = np.array([xmin - margin, ymin - margin])
+    w = int(np.ceil((xmax - xmin + 2 * margin) / res))
+    h = int(np.ceil((ymax - ymin + 2 * margin) / res))
+    occ = np.zeros((h, w), dtype=np.uint8)       # 0 unknown, 1 wall, 2 free
+    lab = np.zeros((h, w), dtype=np.int32)
+    tmp = np.zeros((h, w), dtype=np.uint8)
+    inners = [r.buffer(-plan.wall / 2, join_style="mitre") for r in rooms]
+    walls = shapely.difference(outline, shapely.union_all(inners + doors))
+    for k, inner in enumerate(inners, start=1):
+        tmp[:] = 0
+        _fill(tmp, inner, 1, res, shift)
+        occ[tmp > 0] = 2
+        lab[tmp > 0] = k
+    for d in doors:
+        tmp[:] = 0
+        _fill(tmp, shapely.intersection(d, outline), 1, res, shift)
+        occ[tmp > 0] = 2
+    # Walls last, as one polygon, so a thin rotated wall stays a connected band of cells.
+    tmp[:] = 0
+    _fill(tmp, walls, 1, res, shift)
+    occ[tmp > 0] = 1
+    lab[tmp > 0] = 0
+    data = np.full((h, w), -1, dtype=np.int8)
+    data[occ == 1] = 100
+    data[occ == 2] = 0
+    moved = [affinity.translate(r, -shift[0], -shift[1]) for r in rooms]
+    return data, lab, moved
+
+
+def add_gmapping_noise(data, rng, broken=0.08, speckle=0.002, jitter=0.3):
+    """Broken walls (runs of wall cells become unknown), speckle in free space, ragged walls."""
+    out = data.copy()
+    wall = out == 100
+    free = out == 0
+    # Ragged walls: some wall cells next to free space grow by one cell, some shrink.
+    grow = cv2.dilate(wall.astype(np.uint8), np.ones((3, 3), np.uint8)).astype(bool) & free
+    out[grow & (rng.random(out.shape) < jitter * 0.5)] = 100
+    # Broken walls: short gaps of 1-3 cells along walls.
+    ys, xs = np.nonzero(wall)
+    n_gaps = int(broken * ys.size / 4)
+    pick = rng.choice(ys.size, size=min(n_gaps, ys.size), replace=False) if ys.size else []
+    for i in pick:
+        r = int(rng.integers(1, 3))
+        out[max(0, ys[i] - r):ys[i] + r, max(0, xs[i] - r):xs[i] + r][
+            data[max(0, ys[i] - r):ys[i] + r, max(0, xs[i] - r):xs[i] + r] == 100] = -1
+    # Speckle: isolated occupied cells in free space, and unknown holes.
+    sp = free & (rng.random(out.shape) < speckle)
+    out[sp] = 100
+    holes = free & (rng.random(out.shape) < speckle)
+    out[holes] = -1
+    return out
+
+
+def explore_mask(data, start_rc, fraction, wall_reach=2):
+    """Keep the `fraction` of free cells nearest (BFS, 4-connected) to `start_rc` plus the
+    walls within `wall_reach` cells of them; everything else becomes unknown."""
+    free = data == 0
+    h, w = data.shape
+    total = int(free.sum())
+    target = int(round(fraction * total))
+    seen = np.zeros_like(free)
+    r0, c0 = start_rc
+    if not free[r0, c0]:
+        raise ValueError("start cell is not free")
+    q = deque([(r0, c0)])
+    seen[r0, c0] = True
+    count = 0
+    while q and count < target:
+        r, c = q.popleft()
+        count += 1
+        for dr, dc in ((1, 0), (-1, 0), (0, 1), (0, -1)):
+            rr, cc = r + dr, c + dc
+            if 0 <= rr < h and 0 <= cc < w and free[rr, cc] and not seen[rr, cc]:
+                seen[rr, cc] = True
+                q.append((rr, cc))
+    known_free = seen.copy()
+    for r, c in q:  # queued but not expanded: beyond the target
+        known_free[r, c] = False
+    k = 2 * wall_reach + 1
+    near = cv2.dilate(known_free.astype(np.uint8), np.ones((k, k), np.uint8)).astype(bool)
+    out = np.full_like(data, -1)
+    out[known_free] = 0
+    out[near & (data == 100)] = 100
+    return out
