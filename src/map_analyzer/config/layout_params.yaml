@@ -8,13 +8,14 @@ canny_high: 150.0
 hough_rho: 0.1
 hough_theta_deg: 0.5
 hough_vote_length: 0.8
-hough_min_line_length: 0.5
+hough_min_line_length: 0.3
 hough_max_line_gap: 0.3
 segment_min_support: 0.8
 meanshift_bandwidth_deg: 8.0
 direction_min_fraction: 0.03
 spatial_cluster_distance: 0.9
 min_wall_length: 0.8
+door_width: 2.0
 extent_margin: 1.0
 face_overlap_threshold: 0.5
 room_dbscan_eps: 0.3

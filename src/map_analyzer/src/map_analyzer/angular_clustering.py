@@ -32,7 +32,9 @@ def cluster_directions(angles, bandwidth_deg, weights=None):
         labels = np.zeros(1, dtype=int)
     else:
         bw = 2.0 * math.sin(math.radians(min(bandwidth_deg, 45.0)))
-        labels = MeanShift(bandwidth=bw, bin_seeding=angles.size > 200).fit_predict(pts)
+        # Bin seeding starts one mean-shift climb per occupied bandwidth-sized bin instead of
+        # one per segment: the same modes, a hundred times fewer climbs on large maps.
+        labels = MeanShift(bandwidth=bw, bin_seeding=True, cluster_all=True).fit_predict(pts)
     k = labels.max() + 1
     sx = np.bincount(labels, weights * pts[:, 0], minlength=k)
     sy = np.bincount(labels, weights * pts[:, 1], minlength=k)

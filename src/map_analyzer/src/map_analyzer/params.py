@@ -24,7 +24,7 @@ class LayoutParams:
     hough_rho: float = 0.1
     hough_theta_deg: float = 0.5
     hough_vote_length: float = 0.8
-    hough_min_line_length: float = 0.5
+    hough_min_line_length: float = 0.3
     hough_max_line_gap: float = 0.3
     # A segment is kept when at least this fraction of it lies within a cell of a wall cell.
     segment_min_support: float = 0.8
@@ -37,6 +37,9 @@ class LayoutParams:
     spatial_cluster_distance: float = 0.9
     # A wall (spatial cluster) whose segments cover less than this is dropped [m].
     min_wall_length: float = 0.8
+    # Gaps in a wall up to this width between two free-standing jambs are doorways and count
+    # as wall for room separation [m] (Hough segments stop ~0.2 m short of each jamb).
+    door_width: float = 2.0
     # Faces are built in the bounding box of the known cells grown by this margin [m].
     extent_margin: float = 1.0
     # A face is internal when this fraction of it lies inside the contour (§4.3.1).

@@ -99,7 +99,8 @@ def predict_layout(grid, frontiers=(), params=None):
     clock.lap("angular_clustering")
     w_lab, w_ang = spatial_clustering.spatial_clusters(segs, a_lab, a_cent, p.spatial_cluster_distance)
     clock.lap("spatial_clustering")
-    lines = representative_lines.representative_lines(segs, w_lab, w_ang, a_cent, p.min_wall_length)
+    lines = representative_lines.representative_lines(segs, w_lab, w_ang, a_cent, p.min_wall_length,
+                                                      p.door_width, img == grid_image.OCCUPIED, res)
     clock.lap("representative_lines")
 
     extent = faces.working_extent(~unknown, res, p.extent_margin)

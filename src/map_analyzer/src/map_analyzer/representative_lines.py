@@ -7,6 +7,13 @@ the weighted 25th and 75th percentiles) is used: as robust as the median to a fe
 segments, and it puts a two-sided wall's line on the wall's centre. Each line also keeps the union of its segments'
 projections (the stretches where a wall was observed), used for the wall-coverage weight
 w(o, o') of §4.3.1 and for Upsilon in §4.3.4.
+
+Gaps in a wall no wider than a door (`door_width`) whose two ends are free-standing jambs
+count as covered: a doorway in a wall is still the boundary between two rooms. A jamb has
+free space on both sides of the wall next to it; where a gap ends on a perpendicular wall
+(a room wall whose line crosses a corridor), the gap is open space and stays uncovered. Without this, an edge of the face arrangement that
+happens to lie in a doorway has zero coverage, and DBSCAN (single linkage through such an
+edge) merges the two rooms; the thesis's pure coverage weight has that weakness.
 """
 from dataclasses import dataclass, field
 
@@ -50,6 +57,37 @@ def _weighted_midhinge(values, weights):
     return 0.5 * (q(0.25) + q(0.75))
 
 
+def _is_jamb(point, normal, direction, occ, resolution, probe=0.4, half=0.3):
+    """True when there is no wall cell beside `point` on either side of its line."""
+    h, w = occ.shape
+    ks = np.linspace(-half, half, 7)
+    for side in (-1.0, 1.0):
+        pts = point[None, :] + side * probe * normal[None, :] + ks[:, None] * direction[None, :]
+        c = np.floor(pts[:, 0] / resolution).astype(int)
+        r = np.floor(pts[:, 1] / resolution).astype(int)
+        ok = (r >= 0) & (r < h) & (c >= 0) & (c < w)
+        if occ[r[ok], c[ok]].any():
+            return False
+    return True
+
+
+def close_doorways(iv, alpha, offset, max_gap, occ, resolution):
+    """Merge consecutive covered intervals separated by a doorway (see the module doc)."""
+    if len(iv) < 2 or max_gap <= 0 or occ is None:
+        return iv
+    u = np.array([np.cos(alpha), np.sin(alpha)])
+    n = line_normal(alpha)
+    out = [list(iv[0])]
+    for a, b in iv[1:]:
+        gap_lo = out[-1][1]
+        if a - gap_lo <= max_gap and _is_jamb(gap_lo * u + offset * n, n, u, occ, resolution) \
+                and _is_jamb(a * u + offset * n, n, u, occ, resolution):
+            out[-1][1] = max(out[-1][1], b)
+        else:
+            out.append([a, b])
+    return np.array(out)
+
+
 def _union(intervals):
     if len(intervals) == 0:
         return np.zeros((0, 2))
@@ -63,7 +101,8 @@ def _union(intervals):
     return np.array(out)
 
 
-def representative_lines(segments, wall_labels, wall_angle_ids, centres, min_wall_length):
+def representative_lines(segments, wall_labels, wall_angle_ids, centres, min_wall_length, door_width=0.0,
+                         occ=None, resolution=0.1):
     """Build the WallLine of every wall cluster whose covered length reaches min_wall_length."""
     lines = []
     if len(segments) == 0:
@@ -82,5 +121,6 @@ def representative_lines(segments, wall_labels, wall_angle_ids, centres, min_wal
         iv = _union(np.sort(t, axis=1))
         covered = float((iv[:, 1] - iv[:, 0]).sum())
         if covered >= min_wall_length:
-            lines.append(WallLine(alpha, offset, iv, covered))
+            lines.append(WallLine(alpha, offset, close_doorways(iv, alpha, offset, door_width, occ, resolution),
+                                  covered))
     return lines

@@ -132,31 +132,35 @@ def add_gmapping_noise(data, rng, broken=0.08, speckle=0.002, jitter=0.3):
     return out
 
 
-def explore_mask(data, start_rc, fraction, wall_reach=2):
-    """Keep the `fraction` of free cells nearest (BFS, 4-connected) to `start_rc` plus the
-    walls within `wall_reach` cells of them; everything else becomes unknown."""
+def bfs_order(data, start_rc):
+    """Free cells reachable from start_rc (4-connected), in breadth-first order: (rows, cols)."""
     free = data == 0
     h, w = data.shape
-    total = int(free.sum())
-    target = int(round(fraction * total))
-    seen = np.zeros_like(free)
     r0, c0 = start_rc
     if not free[r0, c0]:
         raise ValueError("start cell is not free")
-    q = deque([(r0, c0)])
+    seen = np.zeros_like(free)
     seen[r0, c0] = True
-    count = 0
-    while q and count < target:
+    order = [(r0, c0)]
+    q = deque(order)
+    while q:
         r, c = q.popleft()
-        count += 1
-        for dr, dc in ((1, 0), (-1, 0), (0, 1), (0, -1)):
-            rr, cc = r + dr, c + dc
+        for rr, cc in ((r + 1, c), (r - 1, c), (r, c + 1), (r, c - 1)):
             if 0 <= rr < h and 0 <= cc < w and free[rr, cc] and not seen[rr, cc]:
                 seen[rr, cc] = True
+                order.append((rr, cc))
                 q.append((rr, cc))
-    known_free = seen.copy()
-    for r, c in q:  # queued but not expanded: beyond the target
-        known_free[r, c] = False
+    arr = np.array(order)
+    return arr[:, 0], arr[:, 1]
+
+
+def explore_mask(data, start_rc, fraction, wall_reach=2, order=None):
+    """Keep the `fraction` of the free cells reachable from `start_rc` that are nearest to it
+    (breadth-first), plus the walls within `wall_reach` cells of them; the rest is unknown."""
+    rows, cols = bfs_order(data, start_rc) if order is None else order
+    n = int(round(fraction * rows.size))
+    known_free = np.zeros(data.shape, bool)
+    known_free[rows[:n], cols[:n]] = True
     k = 2 * wall_reach + 1
     near = cv2.dilate(known_free.astype(np.uint8), np.ones((k, k), np.uint8)).astype(bool)
     out = np.full_like(data, -1)
