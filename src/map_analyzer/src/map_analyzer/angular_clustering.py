@@ -21,7 +21,8 @@ def cluster_directions(angles, bandwidth_deg, weights=None):
     """Cluster angles (radians, any range, modulo pi).
 
     Returns (labels (N,), cluster angles (K,) in [0, pi)); each cluster angle is the
-    length-weighted circular mean of its members' doubled angles, halved.
+    weighted circular mean of its members' doubled angles, halved. The pipeline weighs by
+    squared length: a segment's angle error from its pixel-rounded endpoints falls as 1/length.
     """
     angles = np.asarray(angles, dtype=float)
     if angles.size == 0:

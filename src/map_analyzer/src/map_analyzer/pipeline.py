@@ -92,7 +92,7 @@ def predict_layout(grid, frontiers=(), params=None):
     if len(segs):
         seg_len = np.hypot(*(segs[:, 2:4] - segs[:, 0:2]).T)
         a_lab, a_cent = angular_clustering.cluster_directions(
-            angular_clustering.segment_directions(segs), p.meanshift_bandwidth_deg, seg_len)
+            angular_clustering.segment_directions(segs), p.meanshift_bandwidth_deg, seg_len ** 2)
         a_lab = angular_clustering.drop_minor_directions(a_lab, seg_len, p.direction_min_fraction)
     else:
         a_lab, a_cent = np.zeros(0, dtype=int), np.zeros(0)

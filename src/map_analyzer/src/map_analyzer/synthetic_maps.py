@@ -59,7 +59,7 @@ def grid_office(nx, ny, room_w=6.0, room_d=5.0, corridor=2.4, door=1.0, wall=0.2
     return FloorPlan(rooms, doors, wall)
 
 
-def _fill(canvas, geom, value, res, shift_xy):
+def _fill(canvas, geom, value, res, shift_xy, outline=False):
     for g in getattr(geom, "geoms", [geom]):
         if g.is_empty or g.geom_type != "Polygon":
             continue
@@ -68,6 +68,12 @@ def _fill(canvas, geom, value, res, shift_xy):
         for hole in g.interiors:
             h = (np.asarray(hole.coords) - shift_xy) / res * 16.0 - 8.0
             cv2.fillPoly(canvas, [np.round(h).astype(np.int32)], 0, shift=4)
+        if outline:
+            # fillPoly includes boundary pixels, so filling the holes eats into a thin wall band
+            # and leaves it dotted; redrawing every ring keeps the band connected.
+            for ring in [g.exterior] + list(g.interiors):
+                r = (np.asarray(ring.coords) - shift_xy) / res * 16.0 - 8.0
+                cv2.polylines(canvas, [np.round(r).astype(np.int32)], True, value, 1, cv2.LINE_8, shift=4)
 
 
 def render(plan, res=0.1, rotation_deg=0.0, margin=1.0):
@@ -98,7 +104,7 @@ def render(plan, res=0.1, rotation_deg=0.0, margin=1.0):
         occ[tmp > 0] = 2
     # Walls last, as one polygon, so a thin rotated wall stays a connected band of cells.
     tmp[:] = 0
-    _fill(tmp, walls, 1, res, shift)
+    _fill(tmp, walls, 1, res, shift, outline=True)
     occ[tmp > 0] = 1
     lab[tmp > 0] = 0
     data = np.full((h, w), -1, dtype=np.int8)

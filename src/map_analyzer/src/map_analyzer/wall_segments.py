@@ -38,6 +38,7 @@ def detect_wall_segments(img, resolution, params):
         return np.zeros((0, 4))
     seg = lines.reshape(-1, 4).astype(float) - 1.0  # undo the border
     seg = seg[segment_support(seg, occ) >= params.segment_min_support]
+    seg = refine_segments(seg, edges[1:-1, 1:-1])
     # Pixel (col, row) centre -> grid-frame metres.
     return (seg + 0.5) * resolution
 
@@ -60,4 +61,38 @@ def segment_support(seg_px, occ):
         x = np.clip(np.round(s[0] + t * (s[2] - s[0])).astype(int), 0, w - 1)
         y = np.clip(np.round(s[1] + t * (s[3] - s[1])).astype(int), 0, h - 1)
         out[i] = near[y, x].mean()
+    return out
+
+
+def refine_segments(seg_px, edges, band=3, max_turn_deg=1.5):
+    """Least-squares refit of every segment to the Canny edge pixels within `band` pixels of it.
+
+    HoughLinesP may start a segment on one face of a wall and end it on the other (the two
+    Canny edges of a wall are 2-3 pixels apart), which tilts a 15 deg wall by ~0.7 deg, i.e.
+    20 cm over 16 m. A robust orthogonal regression (cv2.fitLine, Huber) over the edge pixels
+    of both faces within `band` pixels removes that tilt. Endpoints are projected onto the
+    refitted line. A refit turning the segment by more than `max_turn_deg` is rejected: near a
+    junction the band also holds the edges of the crossing wall.
+    """
+    cos_max = np.cos(np.radians(max_turn_deg))
+    out = seg_px.copy()
+    h, w = edges.shape
+    for i, (x1, y1, x2, y2) in enumerate(seg_px):
+        c0 = int(max(0, min(x1, x2) - band - 1)); c1 = int(min(w, max(x1, x2) + band + 2))
+        r0 = int(max(0, min(y1, y2) - band - 1)); r1 = int(min(h, max(y1, y2) + band + 2))
+        roi = np.zeros((r1 - r0, c1 - c0), np.uint8)
+        cv2.line(roi, (int(round(x1)) - c0, int(round(y1)) - r0), (int(round(x2)) - c0, int(round(y2)) - r0),
+                 1, 2 * band + 1)
+        ys, xs = np.nonzero(roi & (edges[r0:r1, c0:c1] > 0))
+        if xs.size < 3:
+            continue
+        vx, vy, px, py = cv2.fitLine(np.column_stack([xs + c0, ys + r0]).astype(np.float32),
+                                     cv2.DIST_HUBER, 0, 0.01, 0.01).ravel()
+        d = np.array([vx, vy])
+        p0 = np.array([px, py])
+        s_dir = np.array([x2 - x1, y2 - y1])
+        if abs(d @ s_dir) < cos_max * np.linalg.norm(s_dir):
+            continue
+        for k, e in ((0, np.array([x1, y1])), (2, np.array([x2, y2]))):
+            out[i, k:k + 2] = p0 + d * float((e - p0) @ d)
     return out
