@@ -33,14 +33,30 @@ def cluster_directions(angles, bandwidth_deg, weights=None):
         labels = np.zeros(1, dtype=int)
     else:
         bw = 2.0 * math.sin(math.radians(min(bandwidth_deg, 45.0)))
-        # Bin seeding starts one mean-shift climb per occupied bandwidth-sized bin instead of
-        # one per segment: the same modes, a hundred times fewer climbs on large maps.
-        labels = MeanShift(bandwidth=bw, bin_seeding=True, cluster_all=True).fit_predict(pts)
+        # Seeds: the peaks of the weighted direction histogram, so MeanShift climbs from a
+        # dozen starts instead of one per segment (or per bin); it still finds the modes.
+        seeds = _histogram_peaks(angles, weights, bandwidth_deg)
+        labels = MeanShift(bandwidth=bw, seeds=seeds, cluster_all=True).fit_predict(pts)
+        labels = np.unique(labels, return_inverse=True)[1]
     k = labels.max() + 1
     sx = np.bincount(labels, weights * pts[:, 0], minlength=k)
     sy = np.bincount(labels, weights * pts[:, 1], minlength=k)
     centres = np.mod(0.5 * np.arctan2(sy, sx), math.pi)
     return labels, centres
+
+
+def _histogram_peaks(angles, weights, bandwidth_deg, max_peaks=12):
+    """Seeds on the doubled-angle circle at the local maxima of a 1-deg direction histogram."""
+    deg = np.mod(np.degrees(angles), 180.0)
+    hist = np.bincount(np.floor(deg).astype(int) % 180, weights, minlength=180)
+    k = max(1, int(round(bandwidth_deg / 2)))
+    kernel = np.ones(2 * k + 1)
+    smooth = np.convolve(np.r_[hist[-k:], hist, hist[:k]], kernel, mode="valid")
+    peak = (smooth >= np.roll(smooth, 1)) & (smooth > np.roll(smooth, -1)) & (smooth > 0)
+    idx = np.flatnonzero(peak)
+    idx = idx[np.argsort(-smooth[idx])][:max_peaks]
+    a = np.radians(idx + 0.5)
+    return np.column_stack([np.cos(2 * a), np.sin(2 * a)])
 
 
 def drop_minor_directions(labels, weights, min_fraction):

@@ -20,7 +20,8 @@ def face_cell_counts(arr, img_unknown, contour_mask):
 
 
 def room_polygon(arr, faces):
-    poly = shapely.union_all(np.asarray([arr.polygons[f] for f in faces], dtype=object))
+    # Faces tile the plane without overlap: the coverage union is exact and much faster.
+    poly = shapely.coverage_union_all(np.asarray([arr.polygons[f] for f in faces], dtype=object))
     # Faces are exact tiles; merging them can leave collinear vertices at old nodes.
     return poly.simplify(1e-6)
 

@@ -77,32 +77,33 @@ def build_arrangement(lines, extent, shape, resolution):
 
 
 def _edges_and_raster(faces, lines, extent, shape, resolution):
-    key_to_edge = {}
-    ea, eb, ef = [], [], []
-    face_edges = []
-    for fi, poly in enumerate(faces):
-        ring = np.asarray(poly.exterior.coords)
-        ids = []
-        for a, b in zip(ring[:-1], ring[1:]):
-            ka = (round(a[0], 6), round(a[1], 6))
-            kb = (round(b[0], 6), round(b[1], 6))
-            if ka == kb:
-                continue
-            key = (ka, kb) if ka < kb else (kb, ka)
-            e = key_to_edge.get(key)
-            if e is None:
-                e = len(ea)
-                key_to_edge[key] = e
-                ea.append(a)
-                eb.append(b)
-                ef.append([fi, -1])
-            else:
-                ef[e][1] = fi
-            ids.append(e)
-        face_edges.append(np.array(ids, dtype=int))
-    edge_a = np.array(ea).reshape(-1, 2)
-    edge_b = np.array(eb).reshape(-1, 2)
-    edge_faces = np.array(ef, dtype=int).reshape(-1, 2)
+    # Elementary edges of all face rings at once: consecutive ring vertices, keyed by their
+    # endpoints rounded to a micrometre (noding makes shared vertices bit-identical anyway).
+    rings = shapely.get_exterior_ring(np.asarray(faces, dtype=object))
+    xy, owner = shapely.get_coordinates(rings, return_index=True)
+    same = owner[1:] == owner[:-1]
+    a, b, fo = xy[:-1][same], xy[1:][same], owner[:-1][same]
+    ka = np.round(a * 1e6).astype(np.int64)
+    kb = np.round(b * 1e6).astype(np.int64)
+    keep = (ka != kb).any(axis=1)
+    a, b, fo, ka, kb = a[keep], b[keep], fo[keep], ka[keep], kb[keep]
+    swap = (ka[:, 0] > kb[:, 0]) | ((ka[:, 0] == kb[:, 0]) & (ka[:, 1] > kb[:, 1]))
+    lo = np.where(swap[:, None], kb, ka)
+    hi = np.where(swap[:, None], ka, kb)
+    _, first, inv = np.unique(np.hstack([lo, hi]), axis=0, return_index=True, return_inverse=True)
+    inv = inv.ravel()
+    n_edges = first.size
+    edge_a, edge_b = a[first], b[first]
+    edge_faces = np.full((n_edges, 2), -1, dtype=int)
+    order = np.argsort(inv, kind="stable")
+    e_sorted, f_sorted = inv[order], fo[order]
+    head = np.ones(e_sorted.size, dtype=bool)
+    head[1:] = e_sorted[1:] != e_sorted[:-1]
+    edge_faces[e_sorted[head], 0] = f_sorted[head]
+    edge_faces[e_sorted[~head], 1] = f_sorted[~head]
+    bounds = np.searchsorted(fo, np.arange(len(faces) + 1))  # fo is sorted by face
+    face_edges = [inv[bounds[f]:bounds[f + 1]] for f in range(len(faces))]
+    ea = edge_a
     length = np.hypot(*(edge_b - edge_a).T) if len(ea) else np.zeros(0)
     edge_line = np.full(len(ea), -1, dtype=int)
     covered = np.zeros(len(ea))

@@ -27,14 +27,15 @@ class RoomScorer:
         self.arr = arr
         self.p = params
         self.n_lines = int(arr.edge_line.max()) + 2 if len(arr.edge_line) else 1
+        self.n_edges = len(arr.edge_length)
         self.vertices = [np.asarray(poly.exterior.coords)[:-1].astype(np.float32) for poly in arr.polygons]
 
     def score(self, faces):
         arr = self.arr
         faces = np.fromiter(faces, dtype=int)
         edges = np.concatenate([arr.face_edges[f] for f in faces])
-        e, cnt = np.unique(edges, return_counts=True)
-        b = e[cnt == 1]  # boundary edges: used by exactly one face of the set
+        cnt = np.bincount(edges, minlength=self.n_edges)
+        b = edges[cnt[edges] == 1]  # boundary edges: used by exactly one face of the set
         line = arr.edge_line[b] + 1  # 0 = extent border
         length = np.bincount(line, arr.edge_length[b], minlength=self.n_lines)
         cov = np.bincount(line, arr.edge_covered[b], minlength=self.n_lines)

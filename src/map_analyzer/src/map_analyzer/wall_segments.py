@@ -53,15 +53,14 @@ def segment_support(seg_px, occ):
         return np.zeros(0)
     near = cv2.dilate(occ, np.ones((3, 3), np.uint8)) > 0
     length = np.hypot(seg_px[:, 2] - seg_px[:, 0], seg_px[:, 3] - seg_px[:, 1])
-    n = np.maximum(2, np.ceil(length).astype(int) + 1)
-    out = np.empty(len(seg_px))
+    n = np.maximum(2, np.ceil(length).astype(int) + 1)       # one sample per pixel
+    idx = np.repeat(np.arange(len(seg_px)), n)
+    start = np.repeat(np.cumsum(n) - n, n)
+    t = (np.arange(idx.size) - start) / (n[idx] - 1.0)
     h, w = occ.shape
-    for i, (s, k) in enumerate(zip(seg_px, n)):
-        t = np.linspace(0.0, 1.0, k)
-        x = np.clip(np.round(s[0] + t * (s[2] - s[0])).astype(int), 0, w - 1)
-        y = np.clip(np.round(s[1] + t * (s[3] - s[1])).astype(int), 0, h - 1)
-        out[i] = near[y, x].mean()
-    return out
+    x = np.clip(np.round(seg_px[idx, 0] + t * (seg_px[idx, 2] - seg_px[idx, 0])).astype(int), 0, w - 1)
+    y = np.clip(np.round(seg_px[idx, 1] + t * (seg_px[idx, 3] - seg_px[idx, 1])).astype(int), 0, h - 1)
+    return np.bincount(idx, near[y, x], minlength=len(seg_px)) / n
 
 
 def refine_segments(seg_px, edges, band=3, max_turn_deg=1.5):
@@ -69,7 +68,7 @@ def refine_segments(seg_px, edges, band=3, max_turn_deg=1.5):
 
     HoughLinesP may start a segment on one face of a wall and end it on the other (the two
     Canny edges of a wall are 2-3 pixels apart), which tilts a 15 deg wall by ~0.7 deg, i.e.
-    20 cm over 16 m. A robust orthogonal regression (cv2.fitLine, Huber) over the edge pixels
+    20 cm over 16 m. An orthogonal regression (cv2.fitLine) over the edge pixels
     of both faces within `band` pixels removes that tilt. Endpoints are projected onto the
     refitted line. A refit turning the segment by more than `max_turn_deg` is rejected: near a
     junction the band also holds the edges of the crossing wall.
@@ -87,7 +86,7 @@ def refine_segments(seg_px, edges, band=3, max_turn_deg=1.5):
         if xs.size < 3:
             continue
         vx, vy, px, py = cv2.fitLine(np.column_stack([xs + c0, ys + r0]).astype(np.float32),
-                                     cv2.DIST_HUBER, 0, 0.01, 0.01).ravel()
+                                     cv2.DIST_L2, 0, 0.01, 0.01).ravel()
         d = np.array([vx, vy])
         p0 = np.array([px, py])
         s_dir = np.array([x2 - x1, y2 - y1])
