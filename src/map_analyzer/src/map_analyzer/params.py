@@ -35,6 +35,9 @@ class LayoutParams:
     # Spatial clustering (§4.3.1): largest distance between parallel lines of one wall [m]
     # (thesis: 0.9 m, about a doorway).
     spatial_cluster_distance: float = 0.9
+    # Segments closer than this across join one wall even without overlapping along it
+    # (pieces of a wall on both sides of a door); farther ones must overlap [m].
+    collinear_distance: float = 0.35
     # A wall (spatial cluster) whose segments cover less than this is dropped [m].
     min_wall_length: float = 0.8
     # Gaps in a wall up to this width between two free-standing jambs are doorways and count

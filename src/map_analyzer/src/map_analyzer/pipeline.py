@@ -97,7 +97,8 @@ def predict_layout(grid, frontiers=(), params=None):
     else:
         a_lab, a_cent = np.zeros(0, dtype=int), np.zeros(0)
     clock.lap("angular_clustering")
-    w_lab, w_ang = spatial_clustering.spatial_clusters(segs, a_lab, a_cent, p.spatial_cluster_distance)
+    w_lab, w_ang = spatial_clustering.spatial_clusters(segs, a_lab, a_cent, p.spatial_cluster_distance,
+                                                      p.collinear_distance)
     clock.lap("spatial_clustering")
     lines = representative_lines.representative_lines(segs, w_lab, w_ang, a_cent, p.min_wall_length,
                                                       p.door_width, img == grid_image.OCCUPIED, res)
