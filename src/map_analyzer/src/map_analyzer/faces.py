@@ -124,12 +124,12 @@ def _edges_and_raster(faces, lines, extent, shape, resolution):
             covered[sel] = lines[li].covered_length(edge_a[sel] @ u, edge_b[sel] @ u)
         covered = np.minimum(covered, length)
     labels = np.full(shape, -1, dtype=np.int32)
-    scale = 16.0 / resolution  # 4 fractional bits for fillPoly
-    for fi, poly in enumerate(faces):
-        ring = np.asarray(poly.exterior.coords)[:-1]
-        pts = np.round(ring * scale - 8.0).astype(np.int32)  # -0.5 px: pixel centres
-        cv2.fillPoly(labels, [pts], int(fi), lineType=cv2.LINE_8, shift=4)
-    areas = np.array([f.area for f in faces])
+    # Rings from the vectorized coordinates (no per-face shapely calls); 4 fractional bits.
+    pts_all = np.round(xy * (16.0 / resolution) - 8.0).astype(np.int32)  # -0.5 px: pixel centres
+    ring_bounds = np.searchsorted(owner, np.arange(len(faces) + 1))
+    for fi in range(len(faces)):
+        cv2.fillPoly(labels, [pts_all[ring_bounds[fi]:ring_bounds[fi + 1] - 1]], int(fi), lineType=cv2.LINE_8, shift=4)
+    areas = shapely.area(np.asarray(faces, dtype=object))
     return Arrangement(faces, areas, labels, edge_a, edge_b, length, edge_line, covered,
                        edge_faces, face_edges, extent)
 
