@@ -1,8 +1,8 @@
-# Defaults of every map_analyzer parameter (README table). Lengths in m, areas in m^2.
+# Defaults of every map_analyzer parameter (see README). Lengths in m, areas in m^2.
 occupied_threshold: 65
 speckle_max_area: 0.03
 wall_closing: 0.1
-canny_blur_sigma: 0.1
+canny_blur_sigma_px: 1.0
 canny_low: 50.0
 canny_high: 150.0
 hough_rho: 0.1
@@ -14,6 +14,7 @@ segment_min_support: 0.8
 meanshift_bandwidth_deg: 8.0
 direction_min_fraction: 0.03
 spatial_cluster_distance: 0.9
+collinear_distance: 0.35
 min_wall_length: 0.8
 door_width: 2.0
 extent_margin: 1.0

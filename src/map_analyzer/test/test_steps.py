@@ -78,7 +78,9 @@ def test_doorway_gap_closed_but_corridor_crossing_open():
     iv = np.array([[0.0, 3.8], [5.2, 10.0]])
     closed = close_doorways(iv, 0.0, 5.05, 2.0, occ, RES)
     assert closed.tolist() == [[0.0, 10.0]]
-    occ[:, 40] = True                         # a perpendicular wall at the gap's end: open space
+    occ[0:50, 40] = True                      # a partition wall on one side (T-junction): still a door
+    assert close_doorways(iv, 0.0, 5.05, 2.0, occ, RES).tolist() == [[0.0, 10.0]]
+    occ[:, 40] = True                         # a wall crossing the line at the gap's end: open space
     assert len(close_doorways(iv, 0.0, 5.05, 2.0, occ, RES)) == 2
 
 

@@ -14,8 +14,10 @@ class LayoutParams:
     speckle_max_area: float = 0.03
     # Morphological closing radius of the wall image before Canny [m] (0 = none).
     wall_closing: float = 0.1
-    # Gaussian blur of the wall image before Canny, sigma [m] (0 = none).
-    canny_blur_sigma: float = 0.1
+    # Gaussian blur of the wall image before Canny, sigma in *pixels* (0 = none): it smooths
+    # the pixel staircase of walls at an angle, a raster effect, so it does not scale with the
+    # resolution (in metres it would wash out thin walls on finer maps).
+    canny_blur_sigma_px: float = 1.0
     # Canny hysteresis thresholds on the 8-bit wall image (grey levels).
     canny_low: float = 50.0
     canny_high: float = 150.0

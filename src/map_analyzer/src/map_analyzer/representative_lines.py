@@ -9,9 +9,9 @@ projections (the stretches where a wall was observed), used for the wall-coverag
 w(o, o') of §4.3.1 and for Upsilon in §4.3.4.
 
 Gaps in a wall no wider than a door (`door_width`) whose two ends are free-standing jambs
-count as covered: a doorway in a wall is still the boundary between two rooms. A jamb has
-free space on both sides of the wall next to it; where a gap ends on a perpendicular wall
-(a room wall whose line crosses a corridor), the gap is open space and stays uncovered. Without this, an edge of the face arrangement that
+count as covered: a doorway in a wall is still the boundary between two rooms. Where a gap
+ends on a wall crossing the line (the line of a room wall crossing a corridor: walls beside
+the gap's end on both sides), the gap is open space and stays uncovered. Without this, an edge of the face arrangement that
 happens to lie in a doorway has zero coverage, and DBSCAN (single linkage through such an
 edge) merges the two rooms; the thesis's pure coverage weight has that weakness.
 """
@@ -58,17 +58,22 @@ def _weighted_midhinge(values, weights):
 
 
 def _is_jamb(point, normal, direction, occ, resolution, probe=0.4, half=0.3):
-    """True when there is no wall cell beside `point` on either side of its line."""
+    """False when a wall crosses the line at `point` (wall cells beside it on both sides).
+
+    A gap ending on a wall that crosses the line is open space (the line of a room wall
+    crossing a corridor); a door jamb, even one next to a T-junction with a partition wall on
+    one side, has free space on at least one side.
+    """
     h, w = occ.shape
     ks = np.linspace(-half, half, 7)
+    walled = []
     for side in (-1.0, 1.0):
         pts = point[None, :] + side * probe * normal[None, :] + ks[:, None] * direction[None, :]
         c = np.floor(pts[:, 0] / resolution).astype(int)
         r = np.floor(pts[:, 1] / resolution).astype(int)
         ok = (r >= 0) & (r < h) & (c >= 0) & (c < w)
-        if occ[r[ok], c[ok]].any():
-            return False
-    return True
+        walled.append(bool(occ[r[ok], c[ok]].any()))
+    return not (walled[0] and walled[1])
 
 
 def close_doorways(iv, alpha, offset, max_gap, occ, resolution):

@@ -25,8 +25,8 @@ def detect_wall_segments(img, resolution, params):
     walls = cv2.copyMakeBorder(walls, 1, 1, 1, 1, cv2.BORDER_CONSTANT, value=255)
     # A slight blur turns the staircase of a wall rasterized at an angle into a straight
     # ramp, so Canny's edges (and Hough's segments) follow the wall, not its pixel steps.
-    if params.canny_blur_sigma > 0:
-        walls = cv2.GaussianBlur(walls, (0, 0), params.canny_blur_sigma / resolution)
+    if params.canny_blur_sigma_px > 0:
+        walls = cv2.GaussianBlur(walls, (0, 0), params.canny_blur_sigma_px)
     edges = cv2.Canny(walls, params.canny_low, params.canny_high, apertureSize=3)
     rho = max(1.0, params.hough_rho / resolution)
     theta = math.radians(params.hough_theta_deg)
