@@ -33,11 +33,25 @@ def detect_wall_segments(img, resolution, params):
     votes = max(2, int(round(params.hough_vote_length / resolution)))
     min_len = max(2.0, params.hough_min_line_length / resolution)
     gap = max(0.0, params.hough_max_line_gap / resolution)
-    lines = cv2.HoughLinesP(edges, rho, theta, votes, minLineLength=min_len, maxLineGap=gap)
-    if lines is None:
+    # HoughLinesP removes the pixels of every segment it returns, also of segments the support
+    # test then rejects, and the wall under them is lost. A second pass on the edge pixels that
+    # no accepted segment explains recovers those walls.
+    found = []
+    remaining = edges.copy()
+    for _ in range(2):
+        lines = cv2.HoughLinesP(remaining, rho, theta, votes, minLineLength=min_len, maxLineGap=gap)
+        if lines is None:
+            break
+        seg = lines.reshape(-1, 4).astype(float) - 1.0  # undo the border
+        seg = seg[segment_support(seg, occ) >= params.segment_min_support]
+        if len(seg) == 0:
+            break
+        found.append(seg)
+        for x1, y1, x2, y2 in np.round(seg + 1.0).astype(int):
+            cv2.line(remaining, (x1, y1), (x2, y2), 0, 5)
+    if not found:
         return np.zeros((0, 4))
-    seg = lines.reshape(-1, 4).astype(float) - 1.0  # undo the border
-    seg = seg[segment_support(seg, occ) >= params.segment_min_support]
+    seg = np.vstack(found)
     seg = refine_segments(seg, edges[1:-1, 1:-1])
     # Pixel (col, row) centre -> grid-frame metres.
     return (seg + 0.5) * resolution
