@@ -1,0 +1,290 @@
+// move_base stand-in (thesis §5.2.1): a thin ROS adapter around planning::NavigationExecutive.
+// /map -> costmap (inflation), tf map->base_link -> robot pose, move_base action goals -> executive,
+// executive outputs -> /cmd_vel, /move_base/plan and the action result (with the abort reason).
+#include <actionlib/server/simple_action_server.h>
+#include <geometry_msgs/Twist.h>
+#include <move_base_msgs/MoveBaseAction.h>
+#include <nav_msgs/GetPlan.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Path.h>
+#include <ros/ros.h>
+#include <tf2/LinearMath/Quaternion.h>
+#include <tf2/utils.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "stage_like_sim/planning/costmap_inflation.h"
+#include "stage_like_sim/planning/navigation_executive.h"
+
+namespace sp = stage_like_sim::planning;
+
+namespace {
+
+class PlannerNode {
+ public:
+  PlannerNode() : pnh_("~"), tf_listener_(tf_buffer_), server_(nh_, "move_base", false) {
+    pnh_.param<std::string>("global_frame", global_frame_, "map");
+    pnh_.param<std::string>("robot_base_frame", base_frame_, "base_link");
+    pnh_.param("controller_frequency", controller_frequency_, 10.0);
+    pnh_.param("transform_patience", transform_patience_, 5.0);
+
+    pnh_.param("robot_radius", inflation_.robot_radius, inflation_.robot_radius);
+    pnh_.param("inflation_radius", inflation_.inflation_radius, inflation_.inflation_radius);
+    pnh_.param("cost_scaling_factor", inflation_.cost_scaling_factor, inflation_.cost_scaling_factor);
+    pnh_.param("occupied_threshold", inflation_.occupied_threshold, inflation_.occupied_threshold);
+
+    sp::ExecutiveParams p;
+    pnh_.param("xy_goal_tolerance", p.xy_goal_tolerance, p.xy_goal_tolerance);
+    pnh_.param("yaw_goal_tolerance", p.yaw_goal_tolerance, p.yaw_goal_tolerance);
+    pnh_.param("goal_tolerance", p.goal_tolerance, p.goal_tolerance);
+    pnh_.param("planner_frequency", p.planner_frequency, p.planner_frequency);
+    pnh_.param("planner_patience", p.planner_patience, p.planner_patience);
+    pnh_.param("cost_factor", p.astar.cost_factor, p.astar.cost_factor);
+    pnh_.param("neutral_cost", p.astar.neutral_cost, p.astar.neutral_cost);
+    pnh_.param("unknown_cost", p.astar.unknown_cost, p.astar.unknown_cost);
+    pnh_.param("start_escape_radius", p.astar.start_escape_radius, p.astar.start_escape_radius);
+    p.follower.robot_radius = inflation_.robot_radius;
+    pnh_.param("max_vel_x", p.follower.max_vel_x, p.follower.max_vel_x);
+    pnh_.param("min_vel_x", p.follower.min_vel_x, p.follower.min_vel_x);
+    pnh_.param("max_vel_theta", p.follower.max_vel_theta, p.follower.max_vel_theta);
+    pnh_.param("lookahead", p.follower.lookahead, p.follower.lookahead);
+    pnh_.param("sim_time", p.follower.sim_time, p.follower.sim_time);
+    pnh_.param("progress_timeout", p.progress.timeout, p.progress.timeout);
+    pnh_.param("progress_distance", p.progress.distance, p.progress.distance);
+    if (controller_frequency_ <= 0.0) {
+      ROS_WARN("~controller_frequency must be positive, using 10 Hz");
+      controller_frequency_ = 10.0;
+    }
+    if (p.astar.neutral_cost <= 0.0) {
+      ROS_WARN("~neutral_cost must be positive, using 50");
+      p.astar.neutral_cost = 50.0;
+    }
+    executive_ = std::make_unique<sp::NavigationExecutive>(p);
+
+    cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
+    plan_pub_ = pnh_.advertise<nav_msgs::Path>("plan", 1, true);
+    map_sub_ = nh_.subscribe("map", 1, &PlannerNode::onMap, this);
+    make_plan_srv_ = pnh_.advertiseService("make_plan", &PlannerNode::onMakePlan, this);
+    server_.registerGoalCallback([this] { onGoal(); });
+    server_.registerPreemptCallback([this] { onPreempt(); });
+    server_.start();
+    timer_ = nh_.createTimer(ros::Duration(1.0 / controller_frequency_), &PlannerNode::onTimer, this);
+    ROS_INFO("move_base stand-in ready: robot radius %.2f m, inflation radius %.2f m, frames %s -> %s",
+             inflation_.robot_radius, inflation_.inflation_radius, global_frame_.c_str(), base_frame_.c_str());
+  }
+
+ private:
+  void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+    if (!msg->header.frame_id.empty() && msg->header.frame_id != global_frame_) {
+      ROS_ERROR_THROTTLE(10.0, "ignoring /map in frame '%s': the planner works in '%s'", msg->header.frame_id.c_str(),
+                         global_frame_.c_str());
+      return;
+    }
+    const double yaw = tf2::getYaw(msg->info.origin.orientation);
+    if (std::abs(yaw) > 1e-6)
+      ROS_WARN_THROTTLE(10.0, "/map origin is rotated by %.3f rad; the planner ignores the rotation", yaw);
+    sp::OccupancyGrid grid;
+    grid.geometry.width = static_cast<int>(msg->info.width);
+    grid.geometry.height = static_cast<int>(msg->info.height);
+    grid.geometry.resolution = msg->info.resolution;
+    grid.geometry.origin_x = msg->info.origin.position.x;
+    grid.geometry.origin_y = msg->info.origin.position.y;
+    grid.data = msg->data;
+    try {
+      executive_->setCostmap(std::make_shared<const sp::Costmap>(sp::inflateOccupancyGrid(grid, inflation_)));
+    } catch (const std::exception& e) {
+      ROS_ERROR("ignoring a bad /map (keeping the previous one): %s", e.what());
+    }
+  }
+
+  bool robotPose(sp::Pose2D& pose) {
+    try {
+      const geometry_msgs::TransformStamped t = tf_buffer_.lookupTransform(global_frame_, base_frame_, ros::Time(0));
+      pose = {t.transform.translation.x, t.transform.translation.y, tf2::getYaw(t.transform.rotation)};
+      last_tf_ok_ = ros::Time::now();
+      return true;
+    } catch (const tf2::TransformException& e) {
+      ROS_WARN_THROTTLE(5.0, "no robot pose (%s -> %s): %s", global_frame_.c_str(), base_frame_.c_str(), e.what());
+      return false;
+    }
+  }
+
+  // A pose in any frame tf knows, expressed in the global frame.
+  bool toGlobal(const geometry_msgs::PoseStamped& in, sp::Pose2D& out, bool& has_heading, std::string& error) {
+    const auto& q = in.pose.orientation;
+    const double norm = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+    if (!std::isfinite(norm) || norm < 1e-6 || !std::isfinite(in.pose.position.x) || !std::isfinite(in.pose.position.y)) {
+      error = "the pose has a non-finite position or an invalid (zero) quaternion";
+      return false;
+    }
+    has_heading = true;
+    geometry_msgs::PoseStamped p = in;
+    p.pose.orientation.x /= norm;
+    p.pose.orientation.y /= norm;
+    p.pose.orientation.z /= norm;
+    p.pose.orientation.w /= norm;
+    const std::string frame = in.header.frame_id.empty() ? global_frame_ : in.header.frame_id;
+    try {
+      if (frame != global_frame_) {
+        const geometry_msgs::TransformStamped t = tf_buffer_.lookupTransform(global_frame_, frame, ros::Time(0));
+        tf2::doTransform(p, p, t);
+      }
+    } catch (const tf2::TransformException& e) {
+      error = "cannot transform the pose from '" + frame + "' to '" + global_frame_ + "': " + e.what();
+      return false;
+    }
+    out = {p.pose.position.x, p.pose.position.y, tf2::getYaw(p.pose.orientation)};
+    return true;
+  }
+
+  void onGoal() {
+    const move_base_msgs::MoveBaseGoal::ConstPtr goal = server_.acceptNewGoal();  // preempts an active goal
+    sp::Pose2D g;
+    bool has_heading = false;
+    std::string error;
+    if (!toGlobal(goal->target_pose, g, has_heading, error)) {
+      finish(sp::GoalState::kAborted, "rejected goal: " + error);
+      return;
+    }
+    goal_accepted_ = ros::Time::now();
+    ROS_INFO("new goal (%.2f, %.2f, %.2f rad) in %s", g.x, g.y, g.yaw, global_frame_.c_str());
+    executive_->setGoal(g, has_heading, ros::Time::now().toSec());
+  }
+
+  void onPreempt() {
+    if (server_.isNewGoalAvailable()) return;  // onGoal() follows and preempts the old goal
+    executive_->cancel();
+    stop();
+    server_.setPreempted(move_base_msgs::MoveBaseResult(), "goal cancelled");
+    ROS_INFO("goal cancelled");
+  }
+
+  void onTimer(const ros::TimerEvent&) {
+    if (!server_.isActive() || executive_->state() != sp::GoalState::kActive) return;
+    sp::Pose2D robot;
+    if (!robotPose(robot)) {
+      stop();
+      if ((ros::Time::now() - std::max(last_tf_ok_, goal_accepted_)).toSec() > transform_patience_)
+        finish(sp::GoalState::kAborted, "no robot pose: tf " + global_frame_ + " -> " + base_frame_ + " unavailable");
+      return;
+    }
+    const sp::ExecutiveOutput out = executive_->step(robot, ros::Time::now().toSec());
+    if (out.path_changed) publishPath(executive_->path());
+    if (out.state != sp::GoalState::kActive) {
+      char buf[128];
+      std::snprintf(buf, sizeof buf, "goal reached at (%.2f, %.2f)", robot.x, robot.y);
+      finish(out.state, out.state == sp::GoalState::kSucceeded ? std::string(buf) : out.reason);
+      return;
+    }
+    geometry_msgs::Twist cmd;
+    cmd.linear.x = out.cmd.v;
+    cmd.angular.z = out.cmd.w;
+    cmd_pub_.publish(cmd);
+    move_base_msgs::MoveBaseFeedback fb;
+    fb.base_position.header.frame_id = global_frame_;
+    fb.base_position.header.stamp = ros::Time::now();
+    fb.base_position.pose.position.x = robot.x;
+    fb.base_position.pose.position.y = robot.y;
+    tf2::Quaternion q;
+    q.setRPY(0, 0, robot.yaw);
+    fb.base_position.pose.orientation = tf2::toMsg(q);
+    server_.publishFeedback(fb);
+  }
+
+  void finish(sp::GoalState state, const std::string& text) {
+    stop();
+    executive_->cancel();
+    if (!server_.isActive()) return;
+    if (state == sp::GoalState::kSucceeded) {
+      ROS_INFO("%s", text.c_str());
+      server_.setSucceeded(move_base_msgs::MoveBaseResult(), text);
+    } else {
+      ROS_WARN("goal aborted: %s", text.c_str());
+      server_.setAborted(move_base_msgs::MoveBaseResult(), text);
+    }
+  }
+
+  void stop() { cmd_pub_.publish(geometry_msgs::Twist()); }
+
+  nav_msgs::Path toPath(const std::vector<sp::Point2D>& points, const double* final_yaw) const {
+    nav_msgs::Path path;
+    path.header.frame_id = global_frame_;
+    path.header.stamp = ros::Time::now();
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      geometry_msgs::PoseStamped ps;
+      ps.header = path.header;
+      ps.pose.position.x = points[i].x;
+      ps.pose.position.y = points[i].y;
+      double yaw = 0.0;
+      if (i + 1 < points.size()) yaw = std::atan2(points[i + 1].y - points[i].y, points[i + 1].x - points[i].x);
+      else if (final_yaw) yaw = *final_yaw;
+      else if (i > 0) yaw = std::atan2(points[i].y - points[i - 1].y, points[i].x - points[i - 1].x);
+      tf2::Quaternion q;
+      q.setRPY(0, 0, yaw);
+      ps.pose.orientation = tf2::toMsg(q);
+      path.poses.push_back(ps);
+    }
+    return path;
+  }
+
+  void publishPath(const std::vector<sp::Point2D>& points) { plan_pub_.publish(toPath(points, nullptr)); }
+
+  // nav_msgs/GetPlan as move_base offers it: an empty start frame means "from the robot".
+  bool onMakePlan(nav_msgs::GetPlan::Request& req, nav_msgs::GetPlan::Response& resp) {
+    resp.plan.header.frame_id = global_frame_;
+    resp.plan.header.stamp = ros::Time::now();
+    sp::Pose2D start, goal;
+    bool heading = false;
+    std::string error;
+    if (req.start.header.frame_id.empty()) {
+      if (!robotPose(start)) {
+        ROS_WARN("make_plan: no start given and no robot pose available");
+        return true;
+      }
+    } else if (!toGlobal(req.start, start, heading, error)) {
+      ROS_WARN("make_plan: bad start: %s", error.c_str());
+      return true;
+    }
+    if (!toGlobal(req.goal, goal, heading, error)) {
+      ROS_WARN("make_plan: bad goal: %s", error.c_str());
+      return true;
+    }
+    std::string reason;
+    const std::vector<sp::Point2D> points =
+        executive_->makePlan({start.x, start.y}, {goal.x, goal.y}, std::isfinite(req.tolerance) ? req.tolerance : 0.0,
+                             reason);
+    if (points.empty()) {
+      ROS_WARN("make_plan: %s", reason.c_str());
+      return true;
+    }
+    resp.plan = toPath(points, &goal.yaw);
+    return true;
+  }
+
+  ros::NodeHandle nh_, pnh_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction> server_;
+  ros::Publisher cmd_pub_, plan_pub_;
+  ros::Subscriber map_sub_;
+  ros::ServiceServer make_plan_srv_;
+  ros::Timer timer_;
+  std::string global_frame_, base_frame_;
+  double controller_frequency_ = 10.0, transform_patience_ = 5.0;
+  ros::Time last_tf_ok_, goal_accepted_;
+  sp::InflationParams inflation_;
+  std::unique_ptr<sp::NavigationExecutive> executive_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "move_base");
+  PlannerNode node;
+  ros::spin();
+  return 0;
+}
