@@ -82,6 +82,19 @@ double trajectoryClearance(const Costmap& cm, const std::vector<Pose2D>& poses, 
   return best;
 }
 
+bool trajectoryCollides(const Costmap& cm, const std::vector<Pose2D>& poses, double radius) {
+  if (poses.size() == 1) return discCollides(cm, {poses[0].x, poses[0].y}, radius);
+  for (std::size_t i = 1; i < poses.size(); ++i) {
+    const Point2D a{poses[i - 1].x, poses[i - 1].y}, b{poses[i].x, poses[i].y};
+    const double chord = std::hypot(b.x - a.x, b.y - a.y);
+    const double dtheta = std::abs(normalizeAngle(poses[i].yaw - poses[i - 1].yaw));
+    const double reach = radius + 0.5 * chord * std::tan(std::min(dtheta, M_PI) / 4.0);
+    // Clearance is capped at reach + 1 mm, so "<= reach" means an occupied cell within reach.
+    if (segmentClearance(cm, a, b, reach + 1e-3) <= reach) return true;
+  }
+  return false;
+}
+
 bool discCollides(const Costmap& cm, const Point2D& p, double radius) {
   return segmentClearance(cm, p, p, radius + cm.geometry.resolution) < radius;
 }

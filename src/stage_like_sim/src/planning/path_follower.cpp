@@ -39,16 +39,16 @@ bool PathFollower::isSafe(const Pose2D& robot, const VelocityCommand& cmd, doubl
                           const Costmap& cm) const {
   if (cmd.v == 0.0) return true;  // a disc turning in place covers no new ground
   const double r = params_.robot_radius;
+  const std::vector<Pose2D> poses = rollout(robot, cmd, duration);
+  if (!trajectoryCollides(cm, poses, r)) return true;
   const double cap = r + 2.0 * cm.geometry.resolution;
-  const double clearance = trajectoryClearance(cm, rollout(robot, cmd, duration), cap);
-  if (clearance > r) return true;
   const double now = segmentClearance(cm, {robot.x, robot.y}, {robot.x, robot.y}, cap);
   if (now > r) return false;
-  // Already overlapping: only motions that do not get any closer, and that actually move away.
-  const std::vector<Pose2D> poses = rollout(robot, cmd, duration);
+  // Already overlapping (map corrected under the robot): only motions that get no closer anywhere
+  // along the rollout and end farther away.
   const Pose2D& end = poses.back();
   const double end_clearance = segmentClearance(cm, {end.x, end.y}, {end.x, end.y}, cap);
-  return clearance >= now - 1e-9 && end_clearance > now;
+  return trajectoryClearance(cm, poses, cap) >= now - 1e-9 && end_clearance > now;
 }
 
 double PathFollower::remainingLength(std::size_t from, const Pose2D& robot) const {

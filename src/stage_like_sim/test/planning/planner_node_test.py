@@ -91,7 +91,7 @@ class PlannerNodeTest(unittest.TestCase):
         self.assertLess(math.hypot(self.robot.x - 6.5, self.robot.y - 2.0), 0.3)
         self.assertTrue(self.plans, 'no plan published on /move_base/plan')
         self.assertEqual(self.plans[-1].header.frame_id, 'map')
-        self.assertGreater(len(self.plans[-1].poses), 20)
+        self.assertGreater(max(len(p.poses) for p in self.plans), 50)  # the first plan spans both rooms
 
     def test_2_goal_in_wall_is_aborted_with_reason(self):
         self.client.send_goal(goal_at(4.05, 0.5))
@@ -121,6 +121,13 @@ class PlannerNodeTest(unittest.TestCase):
         req.goal.header.frame_id = 'map'
         req.goal.pose.position.x, req.goal.pose.position.y = 7.0, 1.0
         req.goal.pose.orientation.w = 1.0
+        from_robot = make_plan(req).plan
+        self.assertGreater(len(from_robot.poses), 1)
+        self.assertLess(math.hypot(from_robot.poses[0].pose.position.x - self.robot.x,
+                                   from_robot.poses[0].pose.position.y - self.robot.y), 0.15)
+        req.start.header.frame_id = 'map'
+        req.start.pose.position.x, req.start.pose.position.y = 1.0, 1.5
+        req.start.pose.orientation.w = 1.0
         plan = make_plan(req).plan
         self.assertGreater(len(plan.poses), 30)
         last = plan.poses[-1].pose.position

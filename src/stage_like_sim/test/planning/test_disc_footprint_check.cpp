@@ -102,3 +102,20 @@ TEST(DiscFootprintCheck, DiscOverlapAtCellBoundary) {
   EXPECT_FALSE(discCollides(cm, {0.5 - 0.15, 0.5 - 0.15}, 0.2));
   EXPECT_TRUE(discCollides(cm, {0.5 - 0.14, 0.5 - 0.14}, 0.2));
 }
+
+TEST(DiscFootprintCheck, EarlyExitCheckAgreesWithClearance) {
+  std::mt19937 rng(9);
+  const Costmap cm = inflateOccupancyGrid(fixtures::randomGrid(40, 40, 0.04, 0.0, rng), InflationParams());
+  std::uniform_real_distribution<double> pos(1.0, 3.0), vel(0.05, 0.6), rot(-1.5, 1.5), yaw(-M_PI, M_PI);
+  PathFollower follower;
+  int hits = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    const std::vector<Pose2D> poses =
+        follower.rollout({pos(rng), pos(rng), yaw(rng)}, {vel(rng), rot(rng)}, 1.0);
+    const bool collides = trajectoryCollides(cm, poses, 0.2);
+    EXPECT_EQ(collides, trajectoryClearance(cm, poses, 0.5) <= 0.2) << "trial " << trial;
+    hits += collides;
+  }
+  EXPECT_GT(hits, 50);
+  EXPECT_LT(hits, 450);
+}

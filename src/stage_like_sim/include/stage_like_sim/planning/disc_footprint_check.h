@@ -25,6 +25,10 @@ double segmentClearance(const Costmap& costmap, const Point2D& a, const Point2D&
 // known obstacle along the true arcs if the result is > r.
 double trajectoryClearance(const Costmap& costmap, const std::vector<Pose2D>& poses, double cap);
 
+// Same test as trajectoryClearance(...) <= radius, but stops at the first overlap and only looks at
+// cells within the radius: what the controller calls for every candidate command.
+bool trajectoryCollides(const Costmap& costmap, const std::vector<Pose2D>& poses, double radius);
+
 // True if a disc of this radius centred at p overlaps an occupied cell.
 bool discCollides(const Costmap& costmap, const Point2D& p, double radius);
 
