@@ -26,6 +26,7 @@ void NavigationExecutive::setCostmap(std::shared_ptr<const Costmap> costmap) {
   costmap_ = std::move(costmap);
   grown_.reset();
   map_changed_ = true;
+  map_newer_than_plan_ = true;
 }
 
 void NavigationExecutive::setGoal(const Pose2D& goal, bool use_yaw, double now) {
@@ -171,9 +172,11 @@ ExecutiveOutput NavigationExecutive::step(const Pose2D& robot, double now) {
     return out;
   }
 
+  // Periodic replanning only has something to gain when the map changed since the last plan.
   bool need_plan = !have_plan_ || replan_requested_ ||
-                   (params_.planner_frequency > 0.0 && now - last_plan_time_ >= 1.0 / params_.planner_frequency);
-  std::string why = !have_plan_ ? "new goal" : replan_requested_ ? "local controller blocked" : "periodic replan";
+                   (map_newer_than_plan_ && params_.planner_frequency > 0.0 &&
+                    now - last_plan_time_ >= 1.0 / params_.planner_frequency);
+  std::string why = !have_plan_ ? "new goal" : replan_requested_ ? "local controller blocked" : "map updated";
   if (map_changed_ && have_plan_ &&
       firstBlockedPathPoint(*costmap_, follower_.path(), 0, {robot.x, robot.y}, params_.follower.robot_radius) >= 0) {
     need_plan = true;
@@ -184,6 +187,7 @@ ExecutiveOutput NavigationExecutive::step(const Pose2D& robot, double now) {
     std::string reason;
     last_plan_time_ = now;
     if (replan(robot, reason)) {
+      map_newer_than_plan_ = false;
       plan_failing_since_ = -1.0;
       replan_requested_ = false;
       out.path_changed = true;

@@ -68,6 +68,32 @@ TEST(NavigationExecutive, ReachesAGoalInTheNextRoom) {
   EXPECT_LE(std::abs(normalizeAngle(robot.pose.yaw - M_PI / 2)), ex.params().yaw_goal_tolerance);
   EXPECT_GT(robot.min_clearance, 0.2);
   EXPECT_LT(run.time, 60.0);
+  EXPECT_EQ(run.replans, 1);  // the map never changed: one plan is enough
+}
+
+TEST(NavigationExecutive, ReplansAsTheMapGrows) {
+  // The robot first knows only a long detour; a map update reveals the direct door.
+  OccupancyGrid truth = twoRooms();
+  OccupancyGrid first = truth;
+  fixtures::fillRect(first, 40, 11, 40, 18);      // door not seen as open yet: wall
+  fixtures::fillRect(first, 40, 24, 40, 28, -1);  // an unknown gap at the top
+  fixtures::fillRect(truth, 40, 24, 40, 28, -1);
+  NavigationExecutive ex;
+  ex.setCostmap(costmapOf(first));
+  const Costmap world = inflateOccupancyGrid(truth, InflationParams());
+  fixtures::UnicycleRobot robot;
+  robot.pose = {1.0, 1.5, 0.0};
+  ex.setGoal({7.0, 1.5, 0.0}, false, 0.0);
+  double top_y_before = 0.0;
+  const DriveResult run = drive(ex, robot, world, 120.0, [&](int step) {
+    if (step == 1) for (const Point2D& p : ex.path()) top_y_before = std::max(top_y_before, p.y);
+    if (step == 20) ex.setCostmap(costmapOf(truth));
+  });
+  EXPECT_EQ(run.state, GoalState::kSucceeded) << run.reason;
+  EXPECT_GT(top_y_before, 2.3);  // the first plan went through the top gap
+  ASSERT_GE(run.replans, 2);
+  EXPECT_EQ(run.replan_reasons[1], "map updated");
+  EXPECT_LT(run.time, 40.0);
 }
 
 TEST(NavigationExecutive, GoalInsideAWallIsAbortedWithAReason) {

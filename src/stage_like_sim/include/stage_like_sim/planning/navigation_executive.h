@@ -19,7 +19,7 @@ struct ExecutiveParams {
   double xy_goal_tolerance = 0.25;   // m, SUCCEEDED when the robot centre is this close to the goal
   double yaw_goal_tolerance = 0.2;   // rad, then turned to the goal heading (if the goal has one)
   double goal_tolerance = 0.2;       // m, navfn's default_tolerance: how far the plan may end from a blocked goal
-  double planner_frequency = 1.0;    // Hz, periodic replanning as the map grows (0 = only when needed)
+  double planner_frequency = 1.0;    // Hz, max rate of replanning as the map grows (0 = only when blocked)
   double planner_patience = 3.0;     // s of failed planning before ABORTED "no path"
   AStarParams astar;
   FollowerParams follower;
@@ -73,7 +73,8 @@ class NavigationExecutive {
   ProgressMonitor progress_;
   std::shared_ptr<const Costmap> costmap_;
   std::shared_ptr<const Costmap> grown_;  // cache of planningCostmap for the current costmap
-  bool map_changed_ = false;
+  bool map_changed_ = false;          // since the last step: re-check the goal and the path
+  bool map_newer_than_plan_ = false;  // since the last plan: periodic replanning is worth it
 
   GoalState state_ = GoalState::kIdle;
   Pose2D goal_;
