@@ -1,36 +1,36 @@
 # planner component (move_base stand-in): the ROS-free planning library, the planner node, the A*
 # benchmark and the tests. Included from the package CMakeLists.txt.
 
-add_library(stage_like_sim_planning
-  src/planning/grid_geometry.cpp
+add_library(${PROJECT_NAME}_planning
+  src/planning/astar_planner.cpp
   src/planning/costmap.cpp
   src/planning/costmap_inflation.cpp
-  src/planning/astar_planner.cpp
-  src/planning/goal_validation.cpp
   src/planning/disc_footprint_check.cpp
+  src/planning/goal_validation.cpp
+  src/planning/grid_geometry.cpp
+  src/planning/navigation_executive.cpp
   src/planning/path_follower.cpp
-  src/planning/progress_monitor.cpp
-  src/planning/navigation_executive.cpp)
+  src/planning/progress_monitor.cpp)
 
 add_executable(planner nodes/planner_node.cpp)
 add_dependencies(planner ${catkin_EXPORTED_TARGETS})
-target_link_libraries(planner stage_like_sim_planning ${catkin_LIBRARIES})
+target_link_libraries(planner ${PROJECT_NAME}_planning ${catkin_LIBRARIES})
 
 # rosrun stage_like_sim benchmark_planner [--width W --height H --runs N]
 add_executable(benchmark_planner scripts/benchmark_planner.cpp)
-target_link_libraries(benchmark_planner stage_like_sim_planning)
+target_link_libraries(benchmark_planner ${PROJECT_NAME}_planning)
 
-install(TARGETS stage_like_sim_planning planner benchmark_planner
+install(TARGETS benchmark_planner planner ${PROJECT_NAME}_planning
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY include/stage_like_sim/planning DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION}/stage_like_sim)
+install(DIRECTORY include/${PROJECT_NAME}/planning DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   # One gtest binary per library component; gtest_main provides main().
   function(planning_gtest name source)
     catkin_add_gtest(${name} ${source})
-    target_link_libraries(${name} stage_like_sim_planning ${GTEST_MAIN_LIBRARIES} ${ARGN})
+    target_link_libraries(${name} ${PROJECT_NAME}_planning ${GTEST_MAIN_LIBRARIES} ${ARGN})
   endfunction()
   planning_gtest(test_planning_costmap_inflation test/planning/test_costmap_inflation.cpp)
   planning_gtest(test_planning_astar test/planning/test_astar_planner.cpp)
