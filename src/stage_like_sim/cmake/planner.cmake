@@ -41,6 +41,9 @@ if(CATKIN_ENABLE_TESTING)
   planning_gtest(test_planning_navigation_executive test/planning/test_navigation_executive.cpp)
   # The node against a fake /map and tf (no simulator needed).
   add_rostest(test/planning/planner_node.test DEPENDENCIES planner)
+  # Simulator + planner on a bundled world, with the ground-truth map and then with grid_slam.
+  add_rostest(test/navigation_gt_map.test DEPENDENCIES planner simulator)
 endif()
 
-catkin_install_python(PROGRAMS test/planning/planner_node_test.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS test/planning/ground_truth_map_publisher.py test/planning/navigation_test.py
+  test/planning/planner_node_test.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
