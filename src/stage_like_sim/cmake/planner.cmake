@@ -43,6 +43,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/planning/planner_node.test DEPENDENCIES planner)
   # Simulator + planner on a bundled world, with the ground-truth map and then with grid_slam.
   add_rostest(test/navigation_gt_map.test DEPENDENCIES planner simulator)
+  add_rostest(test/navigation.test DEPENDENCIES grid_slam planner simulator)
 endif()
 
 catkin_install_python(PROGRAMS test/planning/ground_truth_map_publisher.py test/planning/navigation_test.py
