@@ -77,6 +77,12 @@ class PlannerNode {
              inflation_.robot_radius, inflation_.inflation_radius, global_frame_.c_str(), base_frame_.c_str());
   }
 
+ ~PlannerNode() {
+    ROS_INFO("move_base: %ld control steps, %.3f ms mean, %.2f ms max; %ld maps, %.2f ms mean inflation",
+             steps_, steps_ ? 1e3 * step_seconds_ / steps_ : 0.0, 1e3 * step_max_, maps_,
+             maps_ ? 1e3 * map_seconds_ / maps_ : 0.0);
+  }
+
  private:
   void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
     if (!msg->header.frame_id.empty() && msg->header.frame_id != global_frame_) {
@@ -95,7 +101,10 @@ class PlannerNode {
     grid.geometry.origin_y = msg->info.origin.position.y;
     grid.data = msg->data;
     try {
+      const ros::WallTime t0 = ros::WallTime::now();
       executive_->setCostmap(std::make_shared<const sp::Costmap>(sp::inflateOccupancyGrid(grid, inflation_)));
+      map_seconds_ += (ros::WallTime::now() - t0).toSec();
+      ++maps_;
     } catch (const std::exception& e) {
       ROS_ERROR("ignoring a bad /map (keeping the previous one): %s", e.what());
     }
@@ -105,7 +114,7 @@ class PlannerNode {
     try {
       const geometry_msgs::TransformStamped t = tf_buffer_.lookupTransform(global_frame_, base_frame_, ros::Time(0));
       pose = {t.transform.translation.x, t.transform.translation.y, tf2::getYaw(t.transform.rotation)};
-      last_tf_ok_ = ros::Time::now();
+      last_tf_ok_ = ros::WallTime::now();
       return true;
     } catch (const tf2::TransformException& e) {
       ROS_WARN_THROTTLE(5.0, "no robot pose (%s -> %s): %s", global_frame_.c_str(), base_frame_.c_str(), e.what());
@@ -150,7 +159,7 @@ class PlannerNode {
       finish(sp::GoalState::kAborted, "rejected goal: " + error);
       return;
     }
-    goal_accepted_ = ros::Time::now();
+    goal_accepted_ = ros::WallTime::now();
     ROS_INFO("new goal (%.2f, %.2f, %.2f rad) in %s", g.x, g.y, g.yaw, global_frame_.c_str());
     executive_->setGoal(g, has_heading, ros::Time::now().toSec());
   }
@@ -168,11 +177,17 @@ class PlannerNode {
     sp::Pose2D robot;
     if (!robotPose(robot)) {
       stop();
-      if ((ros::Time::now() - std::max(last_tf_ok_, goal_accepted_)).toSec() > transform_patience_)
+      // Wall time: with a fast simulator a few simulated seconds of tf lag are only milliseconds.
+      if ((ros::WallTime::now() - std::max(last_tf_ok_, goal_accepted_)).toSec() > transform_patience_)
         finish(sp::GoalState::kAborted, "no robot pose: tf " + global_frame_ + " -> " + base_frame_ + " unavailable");
       return;
     }
+    const ros::WallTime t0 = ros::WallTime::now();
     const sp::ExecutiveOutput out = executive_->step(robot, ros::Time::now().toSec());
+    const double dt = (ros::WallTime::now() - t0).toSec();
+    step_seconds_ += dt;
+    step_max_ = std::max(step_max_, dt);
+    ++steps_;
     if (out.path_changed) publishPath(executive_->path());
     if (out.state != sp::GoalState::kActive) {
       char buf[128];
@@ -275,9 +290,11 @@ class PlannerNode {
   ros::Timer timer_;
   std::string global_frame_, base_frame_;
   double controller_frequency_ = 10.0, transform_patience_ = 5.0;
-  ros::Time last_tf_ok_, goal_accepted_;
+  ros::WallTime last_tf_ok_, goal_accepted_;
   sp::InflationParams inflation_;
   std::unique_ptr<sp::NavigationExecutive> executive_;
+  long steps_ = 0, maps_ = 0;  // timing figures, logged at shutdown
+  double step_seconds_ = 0.0, step_max_ = 0.0, map_seconds_ = 0.0;
 };
 
 }  // namespace

@@ -7,6 +7,7 @@ a wall and expects ABORTED with a reason; with ~check_map, checks that the occup
 lie within one cell of the ground-truth walls."""
 import math
 import sys
+import time
 import unittest
 
 import actionlib
@@ -35,13 +36,17 @@ class Navigation(unittest.TestCase):
         cls.map = None
         rospy.Subscriber('/base_pose_ground_truth', Odometry, cls.on_truth)
         rospy.Subscriber('/map', OccupancyGrid, cls.on_map)
+        # Waits in wall time: with a fast simulator, simulated-time timeouts pass in a blink.
         start = rospy.wait_for_message('/simulator/start_pose', PoseStamped, 30.0)
         cls.x0, cls.y0, cls.yaw0 = start.pose.position.x, start.pose.position.y, yaw_of(start.pose.orientation)
         cls.client = actionlib.SimpleActionClient('move_base', MoveBaseAction)
-        assert cls.client.wait_for_server(rospy.Duration(60.0)), 'no move_base action server'
-        deadline = rospy.Time.now() + rospy.Duration(30.0)
-        while cls.map is None and rospy.Time.now() < deadline and not rospy.is_shutdown():
-            rospy.sleep(0.5)
+        deadline = time.time() + 60.0
+        while not cls.client.wait_for_server(rospy.Duration(0.1)) and time.time() < deadline:
+            time.sleep(0.1)
+        assert cls.client.wait_for_server(rospy.Duration(0.1)), 'no move_base action server'
+        deadline = time.time() + 30.0
+        while cls.map is None and time.time() < deadline and not rospy.is_shutdown():
+            time.sleep(0.1)
         assert cls.map is not None, 'no /map'
 
     @classmethod
@@ -72,7 +77,7 @@ class Navigation(unittest.TestCase):
             finished, state, text = self.send(x, y)
             self.assertTrue(finished, 'goal (%.2f, %.2f) not finished in %.0f s' % (x, y, self.goal_timeout))
             self.assertEqual(state, GoalStatus.SUCCEEDED, 'goal (%.2f, %.2f): %s' % (x, y, text))
-            rospy.sleep(0.5)  # let the last ground-truth message arrive
+            time.sleep(0.2)  # let the last ground-truth message arrive
             p = self.truth_pose.position
             err = math.hypot(p.x - x, p.y - y)
             rospy.loginfo('goal (%.2f, %.2f) reached; ground truth (%.2f, %.2f), error %.3f m', x, y, p.x, p.y, err)
