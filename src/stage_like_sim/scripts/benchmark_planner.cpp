@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <time.h>
+
 #include "stage_like_sim/planning/astar_planner.h"
 #include "stage_like_sim/planning/costmap_inflation.h"
 
@@ -62,6 +64,18 @@ sp::OccupancyGrid officeFloor(int w, int h, std::mt19937& rng) {
   return g;
 }
 
+// CPU time of this thread: on a machine shared with other jobs, wall time also counts waiting for a core.
+double threadCpuMs() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
 int argInt(int argc, char** argv, const char* name, int dflt) {
   for (int i = 1; i + 1 < argc; ++i)
     if (std::strcmp(argv[i], name) == 0) return std::atoi(argv[i + 1]);
@@ -89,32 +103,34 @@ int main(int argc, char** argv) {
 
   sp::AStarPlanner astar;
   std::uniform_int_distribution<int> ux(0, w - 1), uy(0, h - 1);
-  std::vector<double> times;
+  std::vector<double> times, cpu_times;
   int found = 0;
   std::printf("costmap %d x %d cells (%.0f x %.0f m), inflation %.1f ms\n", w, h, w * 0.1, h * 0.1, inflate_ms);
-  std::printf("%4s %20s %20s %8s %10s %9s\n", "run", "start", "goal", "found", "expanded", "ms");
+  std::printf("%4s %20s %20s %8s %10s %9s %9s\n", "run", "start", "goal", "found", "expanded", "wall ms", "cpu ms");
   for (int r = 0; r < runs; ++r) {
     int sx, sy, gx, gy;
     do {
       sx = ux(rng); sy = uy(rng); gx = ux(rng); gy = uy(rng);
     } while (!cm.isTraversable(sx, sy) || !cm.isTraversable(gx, gy) || std::hypot(gx - sx, gy - sy) < 0.5 * w);
     t0 = std::chrono::steady_clock::now();
+    const double c0 = threadCpuMs();
     const sp::PlanResult res = astar.plan(cm, sx, sy, gx, gy);
+    const double cpu = threadCpuMs() - c0;
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     times.push_back(ms);
+    cpu_times.push_back(cpu);
     found += res.found;
     char s[32], g[32];
     std::snprintf(s, sizeof s, "(%d,%d)", sx, sy);
     std::snprintf(g, sizeof g, "(%d,%d)", gx, gy);
-    std::printf("%4d %20s %20s %8s %10zu %9.2f\n", r, s, g, res.found ? "yes" : "no", res.expansions, ms);
+    std::printf("%4d %20s %20s %8s %10zu %9.2f %9.2f\n", r, s, g, res.found ? "yes" : "no", res.expansions, ms, cpu);
   }
-  std::sort(times.begin(), times.end());
-  const double median = times.size() % 2 ? times[times.size() / 2]
-                                          : 0.5 * (times[times.size() / 2 - 1] + times[times.size() / 2]);
   double mean = 0;
   for (double t : times) mean += t;
   mean /= times.size();
-  std::printf("A* over %d runs (%d found): median %.2f ms, mean %.2f ms, min %.2f ms, max %.2f ms (target: median < 50 ms)\n",
-              runs, found, median, mean, times.front(), times.back());
+  std::printf("A* over %d runs (%d found): wall median %.2f ms, mean %.2f ms, min %.2f ms, max %.2f ms; "
+              "CPU median %.2f ms (target: median < 50 ms)\n",
+              runs, found, median(times), mean, *std::min_element(times.begin(), times.end()),
+              *std::max_element(times.begin(), times.end()), median(cpu_times));
   return 0;
 }
