@@ -149,6 +149,25 @@ class PlannerNodeTest(unittest.TestCase):
         self.assertEqual(self.client.get_state(), GoalStatus.ABORTED)
         self.assertIn('transform', self.client.get_goal_status_text())
 
+    def test_6_malformed_map_is_ignored(self):
+        bad = two_rooms()
+        bad.data = bad.data[:-7]  # fewer values than cells
+        self.map_pub.publish(bad)
+        rospy.sleep(0.3)
+        empty = OccupancyGrid()
+        empty.header.frame_id = 'map'
+        self.map_pub.publish(empty)
+        rospy.sleep(0.5)
+        # The node is alive and still plans on the last good map.
+        make_plan = rospy.ServiceProxy('/move_base/make_plan', GetPlan)
+        req = GetPlanRequest()
+        req.start.header.frame_id = req.goal.header.frame_id = 'map'
+        req.start.pose.position.x, req.start.pose.position.y = 1.0, 1.5
+        req.goal.pose.position.x, req.goal.pose.position.y = 7.0, 1.0
+        req.start.pose.orientation.w = req.goal.pose.orientation.w = 1.0
+        self.assertGreater(len(make_plan(req).plan.poses), 30)
+        self.map_pub.publish(two_rooms())
+
 
 if __name__ == '__main__':
     rostest.rosrun('stage_like_sim', 'planner_node', PlannerNodeTest)
