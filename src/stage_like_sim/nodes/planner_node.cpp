@@ -14,6 +14,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -77,10 +78,12 @@ class PlannerNode {
              inflation_.robot_radius, inflation_.inflation_radius, global_frame_.c_str(), base_frame_.c_str());
   }
 
- ~PlannerNode() {
-    ROS_INFO("move_base: %ld control steps, %.3f ms mean, %.2f ms max; %ld maps, %.2f ms mean inflation",
-             steps_, steps_ ? 1e3 * step_seconds_ / steps_ : 0.0, 1e3 * step_max_, maps_,
-             maps_ ? 1e3 * map_seconds_ / maps_ : 0.0);
+ // Printed (not logged) because rosconsole is already shut down when ros::spin() returns.
+  void printStatistics() const {
+    std::printf("move_base: %ld control steps, %.3f ms mean, %.2f ms max; %ld maps, %.2f ms mean inflation\n",
+                steps_, steps_ ? 1e3 * step_seconds_ / steps_ : 0.0, 1e3 * step_max_, maps_,
+                maps_ ? 1e3 * map_seconds_ / maps_ : 0.0);
+    std::fflush(stdout);
   }
 
  private:
@@ -303,5 +306,6 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "move_base");
   PlannerNode node;
   ros::spin();
+  node.printStatistics();
   return 0;
 }
