@@ -38,6 +38,7 @@ if(CATKIN_ENABLE_TESTING)
   # libfcl is the independent oracle for the closed-form capsule/cell distances.
   planning_gtest(test_planning_disc_footprint test/planning/test_disc_footprint_check.cpp ${FCL_LIBRARIES})
   planning_gtest(test_planning_path_follower test/planning/test_path_follower.cpp)
+  planning_gtest(test_planning_progress_monitor test/planning/test_progress_monitor.cpp)
   planning_gtest(test_planning_navigation_executive test/planning/test_navigation_executive.cpp)
   # The node against a fake /map and tf (no simulator needed).
   add_rostest(test/planning/planner_node.test DEPENDENCIES planner)

@@ -167,7 +167,7 @@ ExecutiveOutput NavigationExecutive::step(const Pose2D& robot, double now) {
     const double wmax = params_.follower.max_vel_theta;
     const double w = std::clamp(params_.follower.heading_gain * err, -wmax, wmax);
     out.cmd.w = std::copysign(std::max(std::abs(w), 0.3 * wmax), err);  // no crawling at the end
-    if (!progress_.update(robot, now))
+    if (!progress_.update(robot, now, /*count_turning=*/true))
       return abort(fmt("no progress: could not turn to the goal heading within %.1f s", params_.progress.timeout, 0));
     return out;
   }

@@ -10,9 +10,9 @@ void ProgressMonitor::reset(const Pose2D& pose, double now) {
   since_ = now;
 }
 
-bool ProgressMonitor::update(const Pose2D& pose, double now) {
+bool ProgressMonitor::update(const Pose2D& pose, double now, bool count_turning) {
   const bool moved = std::hypot(pose.x - reference_.x, pose.y - reference_.y) >= params_.distance;
-  const bool turned = std::abs(normalizeAngle(pose.yaw - reference_.yaw)) >= params_.angle;
+  const bool turned = count_turning && std::abs(normalizeAngle(pose.yaw - reference_.yaw)) >= params_.angle;
   if (moved || turned || now < since_) {  // time going backwards (bag loop, sim reset): restart
     reset(pose, now);
     return true;

@@ -10,7 +10,7 @@ namespace planning {
 struct ProgressParams {
   double timeout = 20.0;   // s without progress before giving up (0 disables)
   double distance = 0.2;   // m the robot must move to count as progress
-  double angle = 0.8;      // rad the robot may turn instead (turning to the goal heading is progress)
+  double angle = 0.8;      // rad the robot may turn instead, while turning to the goal heading
 };
 
 class ProgressMonitor {
@@ -18,8 +18,10 @@ class ProgressMonitor {
   explicit ProgressMonitor(ProgressParams params = ProgressParams()) : params_(params) {}
 
   void reset(const Pose2D& pose, double now);
-  // Returns false once the robot has not progressed for the timeout.
-  bool update(const Pose2D& pose, double now);
+  // Returns false once the robot has not progressed for the timeout. Turning counts only when
+  // count_turning is set (the final turn to the goal heading): a robot spinning on the spot while
+  // trying to follow a path is not getting anywhere.
+  bool update(const Pose2D& pose, double now, bool count_turning = false);
   double secondsWithoutProgress(double now) const { return now - since_; }
   const ProgressParams& params() const { return params_; }
 
