@@ -9,6 +9,7 @@
   <arg name="robot_radius" default="0.2" doc="disc footprint radius [m], shared by simulator and planner"/>
   <arg name="start_pose" default="" doc="x,y,yaw in the world frame; empty = the world's robot pose"/>
   <arg name="resolution" default="0.1" doc="grid_slam map resolution [m/cell]"/>
+  <arg name="map_update_interval" default="1.0" doc="grid_slam republishes /map every this many sim seconds"/>
   <arg name="inflation_radius" default="0.4" doc="planner costmap inflation radius [m] (thesis §6.2)"/>
   <arg name="slam" default="true" doc="false = start no grid_slam (bring your own /map and map->odom)"/>
   <arg name="output" default="screen"/>
@@ -22,9 +23,11 @@
     <arg name="output" value="$(arg output)"/>
   </include>
 
-  <node if="$(arg slam)" pkg="stage_like_sim" type="grid_slam" name="grid_slam" output="$(arg output)">
-    <param name="resolution" value="$(arg resolution)"/>
-  </node>
+  <include if="$(arg slam)" file="$(find stage_like_sim)/launch/grid_slam.launch">
+    <arg name="resolution" value="$(arg resolution)"/>
+    <arg name="map_update_interval" value="$(arg map_update_interval)"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
 
   <node pkg="stage_like_sim" type="planner" name="move_base" output="$(arg output)">
     <param name="robot_radius" value="$(arg robot_radius)"/>
