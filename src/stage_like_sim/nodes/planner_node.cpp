@@ -32,6 +32,7 @@ class PlannerNode {
     pnh_.param<std::string>("robot_base_frame", base_frame_, "base_link");
     pnh_.param("controller_frequency", controller_frequency_, 10.0);
     pnh_.param("transform_patience", transform_patience_, 5.0);
+    pnh_.param("publish_costmap", publish_costmap_, true);
 
     pnh_.param("robot_radius", inflation_.robot_radius, inflation_.robot_radius);
     pnh_.param("inflation_radius", inflation_.inflation_radius, inflation_.inflation_radius);
@@ -68,6 +69,8 @@ class PlannerNode {
 
     cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
     plan_pub_ = pnh_.advertise<nav_msgs::Path>("plan", 1, true);
+    // Same name as move_base's global costmap, so rviz configurations carry over.
+    if (publish_costmap_) costmap_pub_ = pnh_.advertise<nav_msgs::OccupancyGrid>("global_costmap/costmap", 1, true);
     map_sub_ = nh_.subscribe("map", 1, &PlannerNode::onMap, this);
     make_plan_srv_ = pnh_.advertiseService("make_plan", &PlannerNode::onMakePlan, this);
     server_.registerGoalCallback([this] { onGoal(); });
@@ -105,9 +108,17 @@ class PlannerNode {
     grid.data = msg->data;
     try {
       const ros::WallTime t0 = ros::WallTime::now();
-      executive_->setCostmap(std::make_shared<const sp::Costmap>(sp::inflateOccupancyGrid(grid, inflation_)));
+      auto costmap = std::make_shared<const sp::Costmap>(sp::inflateOccupancyGrid(grid, inflation_));
+      executive_->setCostmap(costmap);
       map_seconds_ += (ros::WallTime::now() - t0).toSec();
       ++maps_;
+      if (publish_costmap_) {  // latched, so rviz started later still gets it
+        nav_msgs::OccupancyGrid out;
+        out.header = msg->header;
+        out.info = msg->info;
+        out.data = sp::costmapToOccupancyValues(*costmap);
+        costmap_pub_.publish(out);
+      }
     } catch (const std::exception& e) {
       ROS_ERROR("ignoring a bad /map (keeping the previous one): %s", e.what());
     }
@@ -287,7 +298,8 @@ class PlannerNode {
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction> server_;
-  ros::Publisher cmd_pub_, plan_pub_;
+  ros::Publisher cmd_pub_, plan_pub_, costmap_pub_;
+  bool publish_costmap_ = true;
   ros::Subscriber map_sub_;
   ros::ServiceServer make_plan_srv_;
   ros::Timer timer_;

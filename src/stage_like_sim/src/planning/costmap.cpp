@@ -48,5 +48,18 @@ Costmap Costmap::grownToInclude(const std::vector<Point2D>& points, double margi
   return out;
 }
 
+std::vector<int8_t> costmapToOccupancyValues(const Costmap& cm) {
+  std::vector<int8_t> out(cm.cost.size());
+  for (std::size_t i = 0; i < cm.cost.size(); ++i) {
+    const int c = cm.cost[i];
+    if (c == kLethal) out[i] = 100;
+    else if (c == kInscribed) out[i] = 99;
+    else if (cm.unknown[i]) out[i] = -1;
+    else if (c == kFreeSpace) out[i] = 0;
+    else out[i] = static_cast<int8_t>(1 + (97 * (c - 1)) / 251);
+  }
+  return out;
+}
+
 }  // namespace planning
 }  // namespace stage_like_sim

@@ -149,7 +149,16 @@ class PlannerNodeTest(unittest.TestCase):
         self.assertEqual(self.client.get_state(), GoalStatus.ABORTED)
         self.assertIn('transform', self.client.get_goal_status_text())
 
-    def test_6_malformed_map_is_ignored(self):
+    def test_6_costmap_is_published(self):
+        cm = rospy.wait_for_message('/move_base/global_costmap/costmap', OccupancyGrid, 10.0)
+        self.assertEqual((cm.info.width, cm.info.height), (W, H))
+        at = lambda x, y: cm.data[y * W + x]
+        self.assertEqual(at(40, 5), 100)   # the wall
+        self.assertEqual(at(39, 5), 99)    # inscribed next to it
+        self.assertEqual(at(20, 15), 0)    # the middle of the left room
+        self.assertTrue(1 <= at(37, 5) <= 98, at(37, 5))  # inflated, 0.25 m from the wall
+
+    def test_7_malformed_map_is_ignored(self):
         bad = two_rooms()
         bad.data = bad.data[:-7]  # fewer values than cells
         self.map_pub.publish(bad)

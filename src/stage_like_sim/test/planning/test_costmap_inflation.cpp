@@ -111,3 +111,22 @@ TEST(CostmapInflation, GrowingKeepsCellsInPlace) {
   big.geometry.worldToCell(-2.9, 0.1, ux, uy);
   EXPECT_EQ(big.unknown[big.geometry.index(ux, uy)], 1);
 }
+
+TEST(CostmapInflation, PublishedValuesFollowCostmap2dTranslation) {
+  OccupancyGrid grid = fixtures::emptyGrid(12, 3);
+  grid.data[grid.geometry.index(0, 1)] = 100;
+  grid.data[grid.geometry.index(2, 1)] = -1;   // inscribed unknown
+  grid.data[grid.geometry.index(10, 1)] = -1;  // far unknown
+  const Costmap cm = inflateOccupancyGrid(grid, InflationParams());
+  const std::vector<int8_t> v = costmapToOccupancyValues(cm);
+  const GridGeometry& g = cm.geometry;
+  EXPECT_EQ(v[g.index(0, 1)], 100);
+  EXPECT_EQ(v[g.index(1, 1)], 99);
+  EXPECT_EQ(v[g.index(2, 1)], 99);
+  EXPECT_EQ(v[g.index(10, 1)], -1);
+  EXPECT_EQ(v[g.index(8, 1)], 0);
+  const int inflated = v[g.index(3, 1)];  // 0.25 m from the obstacle square
+  EXPECT_GE(inflated, 1);
+  EXPECT_LE(inflated, 98);
+  EXPECT_EQ(inflated, 1 + (97 * (cm.costAt(3, 1) - 1)) / 251);
+}

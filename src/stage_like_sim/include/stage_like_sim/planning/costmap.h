@@ -39,5 +39,10 @@ struct Costmap {
   bool contains(const Point2D& p, double margin) const;
 };
 
+// Occupancy values (0..100, -1) for publishing the costmap, with costmap_2d's translation table so
+// rviz's "costmap" colour scheme shows it as it shows move_base's: free 0, inflated 1..98,
+// inscribed 99, lethal 100; unknown cells -1 unless inscribed.
+std::vector<int8_t> costmapToOccupancyValues(const Costmap& costmap);
+
 }  // namespace planning
 }  // namespace stage_like_sim
