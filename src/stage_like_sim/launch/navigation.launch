@@ -12,6 +12,7 @@
   <arg name="map_update_interval" default="1.0" doc="grid_slam republishes /map every this many sim seconds"/>
   <arg name="inflation_radius" default="0.4" doc="planner costmap inflation radius [m] (thesis §6.2)"/>
   <arg name="slam" default="true" doc="false = start no grid_slam (bring your own /map and map->odom)"/>
+  <arg name="rviz" default="false" doc="true = rviz with map, costmap, scan, plan and tf (2D Nav Goal sends goals)"/>
   <arg name="output" default="screen"/>
 
   <include file="$(find stage_like_sim)/launch/simulator.launch">
@@ -33,4 +34,6 @@
     <param name="robot_radius" value="$(arg robot_radius)"/>
     <param name="inflation_radius" value="$(arg inflation_radius)"/>
   </node>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find stage_like_sim)/config/navigation.rviz"/>
 </launch>

@@ -72,6 +72,9 @@ class PlannerNode {
     // Same name as move_base's global costmap, so rviz configurations carry over.
     if (publish_costmap_) costmap_pub_ = pnh_.advertise<nav_msgs::OccupancyGrid>("global_costmap/costmap", 1, true);
     map_sub_ = nh_.subscribe("map", 1, &PlannerNode::onMap, this);
+    // As move_base: a PoseStamped on /move_base_simple/goal (rviz's 2D Nav Goal) becomes an action goal.
+    simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &PlannerNode::onSimpleGoal, this);
+    action_goal_pub_ = nh_.advertise<move_base_msgs::MoveBaseActionGoal>("move_base/goal", 1);
     make_plan_srv_ = pnh_.advertiseService("make_plan", &PlannerNode::onMakePlan, this);
     server_.registerGoalCallback([this] { onGoal(); });
     server_.registerPreemptCallback([this] { onPreempt(); });
@@ -176,6 +179,13 @@ class PlannerNode {
     goal_accepted_ = ros::WallTime::now();
     ROS_INFO("new goal (%.2f, %.2f, %.2f rad) in %s", g.x, g.y, g.yaw, global_frame_.c_str());
     executive_->setGoal(g, has_heading, ros::Time::now().toSec());
+  }
+
+  void onSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& goal) {
+    move_base_msgs::MoveBaseActionGoal action_goal;
+    action_goal.header.stamp = ros::Time::now();
+    action_goal.goal.target_pose = *goal;
+    action_goal_pub_.publish(action_goal);
   }
 
   void onPreempt() {
@@ -300,7 +310,8 @@ class PlannerNode {
   actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction> server_;
   ros::Publisher cmd_pub_, plan_pub_, costmap_pub_;
   bool publish_costmap_ = true;
-  ros::Subscriber map_sub_;
+  ros::Subscriber map_sub_, simple_goal_sub_;
+  ros::Publisher action_goal_pub_;
   ros::ServiceServer make_plan_srv_;
   ros::Timer timer_;
   std::string global_frame_, base_frame_;

@@ -149,6 +149,25 @@ class PlannerNodeTest(unittest.TestCase):
         self.assertEqual(self.client.get_state(), GoalStatus.ABORTED)
         self.assertIn('transform', self.client.get_goal_status_text())
 
+    def test_5b_simple_goal_topic_starts_a_goal(self):
+        status = []
+        from actionlib_msgs.msg import GoalStatusArray
+        sub = rospy.Subscriber('/move_base/status', GoalStatusArray, lambda m: status.extend(m.status_list))
+        pub = rospy.Publisher('/move_base_simple/goal', PoseStamped, queue_size=1, latch=True)
+        goal = PoseStamped()
+        goal.header.frame_id = 'map'
+        goal.pose.position.x, goal.pose.position.y = self.robot.x + 0.1, self.robot.y
+        goal.pose.orientation.w = 1.0
+        sent = rospy.Time.now()
+        pub.publish(goal)
+        # Only goals the server accepted after this publish count (the status list keeps old ones).
+        done = lambda: any(s.status == GoalStatus.SUCCEEDED and s.goal_id.stamp >= sent for s in status)
+        deadline = rospy.Time.now() + rospy.Duration(15.0)
+        while rospy.Time.now() < deadline and not done():
+            rospy.sleep(0.1)
+        sub.unregister()
+        self.assertTrue(done(), status[-1:] if status else 'no status')
+
     def test_6_costmap_is_published(self):
         cm = rospy.wait_for_message('/move_base/global_costmap/costmap', OccupancyGrid, 10.0)
         self.assertEqual((cm.info.width, cm.info.height), (W, H))
