@@ -1,0 +1,91 @@
+// Measurements of thesis §6.1.2 / SPEC §5 and the result files of SPEC §7.
+#pragma once
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "partial_map/grid_map.h"
+
+namespace partial_map {
+
+struct Pose2 {
+  double x = 0.0, y = 0.0, yaw = 0.0;
+};
+
+// Explored area %: the free cells of the ground truth reachable from the start that are known
+// (not -1) in the SLAM map. The ground truth is in the world frame; the map frame starts at the
+// robot's start pose, so each reachable cell centre p_w maps to R(-yaw) (p_w - start).
+class ExploredAreaMeter {
+ public:
+  // `reachable`: world-frame grid, 0 = reachable free (other values ignored).
+  ExploredAreaMeter(const GridMap& reachable, const Pose2& start_in_world);
+  std::size_t reachableCells() const { return points_.size(); }
+  double exploredPct(const GridMap& map) const;
+
+ private:
+  std::vector<Point2> points_;  // reachable cell centres in the map frame
+};
+
+// Ground-truth path length, ignoring sub-millimetre jitter.
+class DistanceMeter {
+ public:
+  void update(double x, double y);
+  double distance() const { return distance_; }
+
+ private:
+  bool has_last_ = false;
+  double lx_ = 0.0, ly_ = 0.0, distance_ = 0.0;
+};
+
+struct TimeseriesSample {
+  double sim_time_s, distance_m, explored_pct;
+  unsigned goals_selected, goals_failed;
+};
+
+struct GoalRecord {
+  double sim_time_s;
+  double x, y;
+  std::string outcome;  // succeeded | failed | preempted
+};
+
+struct LatencyStats {
+  std::optional<double> p50_ms, p95_ms, max_ms;
+};
+// Nearest-rank percentiles of the layout-call latencies.
+LatencyStats latencyStats(std::vector<double> latencies_s);
+
+class ExplorationRecord {
+ public:
+  void addSample(const TimeseriesSample& s);
+  void addGoal(const GoalRecord& g) { goals_.push_back(g); }
+  void addLayoutLatency(double s) { layout_latencies_s_.push_back(s); }
+  // First sim time at which explored_pct reached pct, if it did.
+  std::optional<double> timeToPct(double pct) const;
+  const std::vector<TimeseriesSample>& samples() const { return samples_; }
+  const std::vector<GoalRecord>& goals() const { return goals_; }
+  const std::vector<double>& layoutLatencies() const { return layout_latencies_s_; }
+
+  // timeseries.csv with the SPEC §7 columns.
+  bool writeTimeseriesCsv(const std::string& path) const;
+
+ private:
+  std::vector<TimeseriesSample> samples_;
+  std::vector<GoalRecord> goals_;
+  std::vector<double> layout_latencies_s_;
+};
+
+struct RunSummary {
+  std::string world, strategy, termination;
+  double alpha = 0.5;
+  long seed = 0;
+  double sim_time_s = 0, distance_m = 0, explored_pct = 0, wall_time_s = 0;
+  unsigned goals_selected = 0, goals_failed = 0, layout_calls = 0, fallbacks = 0;
+};
+
+// summary.json with exactly the SPEC §7 keys; goals.csv beside it lists every goal and outcome.
+std::string summaryJson(const RunSummary& s, const ExplorationRecord& record);
+bool writeSummaryJson(const std::string& path, const RunSummary& s, const ExplorationRecord& record);
+bool writeGoalsCsv(const std::string& path, const ExplorationRecord& record);
+
+}  // namespace partial_map

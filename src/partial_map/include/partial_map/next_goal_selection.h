@@ -1,0 +1,36 @@
+// Algorithm 1 of thesis §4.2 (SELECTNEXTTARGETLOCATION): frontiers, candidates, evaluation by a
+// strategy, and the argmax of Algorithm 4.
+#pragma once
+#include <vector>
+
+#include "partial_map/frontier_detection.h"
+#include "partial_map/goal_blacklist.h"
+#include "partial_map/path_distance.h"
+#include "partial_map/strategies/exploration_strategy.h"
+
+namespace partial_map {
+
+enum class GoalStatus { kGoal = 0, kNoFrontiers = 1, kEarlyStop = 2 };
+
+struct NextGoalParams {
+  FrontierParams frontier;
+  CostmapParams costmap;
+  int robot_search_radius_cells = 5;  // the robot's cell may read occupied through SLAM noise
+};
+
+struct NextGoalResult {
+  GoalStatus status = GoalStatus::kNoFrontiers;
+  std::vector<Frontier> frontiers;
+  StrategyResult strategy;
+  int chosen_frontier_id = -1;
+  Cell goal;
+  std::string message;  // why there is no goal, for the log
+};
+
+// Index of the evaluated entry with the largest utility (Algorithm 4), -1 when none is evaluated.
+int selectBestLocation(const std::vector<FrontierEvaluation>& evaluations);
+
+NextGoalResult selectNextGoal(const GridMap& grid, const Cell& robot, ExplorationStrategy& strategy,
+                              const GoalBlacklist& blacklist, const NextGoalParams& params);
+
+}  // namespace partial_map

@@ -1,0 +1,48 @@
+// The interface every exploration strategy implements (thesis §4.2.4 evaluateFrontiers): score the
+// current frontiers; the best utility is chosen (§4.2.5). New strategies only implement evaluate().
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "partial_map/frontier_detection.h"
+#include "partial_map/grid_map.h"
+#include "partial_map/path_distance.h"
+
+namespace partial_map {
+
+struct FrontierEvaluation {
+  int frontier_id = 0;
+  double gain = 0.0;       // i [m^2]
+  double distance = -1.0;  // path length L/d [m]; negative when not computed
+  double utility = 0.0;    // higher is better
+  bool evaluated = false;  // false: not a candidate for this strategy (never chosen)
+};
+
+struct StrategyContext {
+  const GridMap& grid;
+  Cell robot;
+  const std::vector<Frontier>& frontiers;
+  const PathDistanceField& distances;
+};
+
+struct StrategyResult {
+  std::vector<FrontierEvaluation> evaluations;  // one per frontier, same order
+  bool early_stop = false;
+  bool fallback = false;           // the layout gain could not be used, nbv was
+  std::string fallback_reason;
+  bool layout_called = false;
+  double layout_latency_s = -1.0;  // negative when the layout service was not called
+};
+
+class ExplorationStrategy {
+ public:
+  virtual ~ExplorationStrategy() = default;
+  virtual std::string name() const = 0;
+  virtual StrategyResult evaluate(const StrategyContext& ctx) = 0;
+};
+
+// Helper shared by the strategies: path distance of every candidate (unreachable -> not evaluated).
+std::vector<FrontierEvaluation> initialEvaluations(const StrategyContext& ctx);
+
+}  // namespace partial_map

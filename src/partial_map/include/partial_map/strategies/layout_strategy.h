@@ -1,0 +1,29 @@
+// `layout` (*with L*, thesis §4.2.3-4.2.4, SPEC §4 items 1-3) and `layout_es` (plus the early stop
+// of §4.4, SPEC §4 item 5).
+#pragma once
+#include <memory>
+
+#include "partial_map/strategies/exploration_strategy.h"
+#include "partial_map/strategies/layout_oracle.h"
+#include "partial_map/strategies/nbv_strategy.h"
+
+namespace partial_map {
+
+class LayoutStrategy : public ExplorationStrategy {
+ public:
+  LayoutStrategy(double alpha, bool early_stop, std::shared_ptr<LayoutOracle> oracle, const VisibleAreaParams& view)
+      : alpha_(alpha), early_stop_(early_stop), oracle_(std::move(oracle)), nbv_(alpha, view) {}
+  std::string name() const override { return early_stop_ ? "layout_es" : "layout"; }
+  // Only frontiers F' tied to a partial room are evaluated, with gain = that room's predicted
+  // unexplored area. When the oracle fails, or F' has no reachable frontier while reachable
+  // frontiers remain, every frontier is scored with the nbv gain instead (fallback = true).
+  StrategyResult evaluate(const StrategyContext& ctx) override;
+
+ private:
+  double alpha_;
+  bool early_stop_;
+  std::shared_ptr<LayoutOracle> oracle_;
+  NbvStrategy nbv_;
+};
+
+}  // namespace partial_map

@@ -1,0 +1,24 @@
+// Builds a strategy from its name (the ~strategy parameter / GetNextGoal.strategy field).
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "partial_map/strategies/exploration_strategy.h"
+#include "partial_map/strategies/layout_oracle.h"
+#include "partial_map/visible_area_gain.h"
+
+namespace partial_map {
+
+struct StrategyParams {
+  double alpha = 0.5;          // criteria weight of Eq. 4.1
+  double nbv_exp_lambda = 0.2; // lambda of A*exp(-lambda*L) [1/m]
+  VisibleAreaParams view;
+};
+
+const std::vector<std::string>& strategyNames();
+// nullptr for an unknown name.
+std::unique_ptr<ExplorationStrategy> makeStrategy(const std::string& name, const StrategyParams& params,
+                                                  std::shared_ptr<LayoutOracle> oracle);
+
+}  // namespace partial_map

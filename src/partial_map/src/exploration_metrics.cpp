@@ -1,0 +1,137 @@
+#include "partial_map/exploration_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace partial_map {
+
+ExploredAreaMeter::ExploredAreaMeter(const GridMap& reachable, const Pose2& start) {
+  const double c = std::cos(start.yaw), s = std::sin(start.yaw);
+  for (std::size_t i = 0; i < reachable.size(); ++i) {
+    if (reachable.data()[i] != 0) continue;
+    const Point2 w = reachable.cellCenter(reachable.cellOf(i));
+    const double dx = w.x - start.x, dy = w.y - start.y;
+    points_.push_back({c * dx + s * dy, -s * dx + c * dy});
+  }
+}
+
+double ExploredAreaMeter::exploredPct(const GridMap& map) const {
+  if (points_.empty() || map.empty()) return 0.0;
+  std::size_t known = 0;
+  Cell cell;
+  for (const Point2& p : points_)
+    if (map.worldToCell(p.x, p.y, &cell) && !map.isUnknown(cell.x, cell.y)) ++known;
+  return 100.0 * static_cast<double>(known) / static_cast<double>(points_.size());
+}
+
+void DistanceMeter::update(double x, double y) {
+  if (has_last_) {
+    const double step = std::hypot(x - lx_, y - ly_);
+    if (step < 1e-3) return;  // keep the last point, so slow motion still adds up
+    distance_ += step;
+  }
+  lx_ = x;
+  ly_ = y;
+  has_last_ = true;
+}
+
+LatencyStats latencyStats(std::vector<double> v) {
+  LatencyStats out;
+  if (v.empty()) return out;
+  std::sort(v.begin(), v.end());
+  auto rank = [&](double q) {
+    const std::size_t k = static_cast<std::size_t>(std::ceil(q * v.size()));
+    return 1000.0 * v[std::min(v.size() - 1, k == 0 ? 0 : k - 1)];
+  };
+  out.p50_ms = rank(0.50);
+  out.p95_ms = rank(0.95);
+  out.max_ms = 1000.0 * v.back();
+  return out;
+}
+
+void ExplorationRecord::addSample(const TimeseriesSample& s) { samples_.push_back(s); }
+
+std::optional<double> ExplorationRecord::timeToPct(double pct) const {
+  for (const TimeseriesSample& s : samples_)
+    if (s.explored_pct >= pct) return s.sim_time_s;
+  return std::nullopt;
+}
+
+bool ExplorationRecord::writeTimeseriesCsv(const std::string& path) const {
+  std::ofstream f(path);
+  if (!f) return false;
+  f << "sim_time_s,distance_m,explored_pct,goals_selected,goals_failed\n" << std::fixed;
+  for (const TimeseriesSample& s : samples_)
+    f << std::setprecision(3) << s.sim_time_s << ',' << s.distance_m << ',' << std::setprecision(4) << s.explored_pct
+      << ',' << s.goals_selected << ',' << s.goals_failed << '\n';
+  return static_cast<bool>(f);
+}
+
+namespace {
+std::string jsonString(const std::string& s) {
+  std::ostringstream o;
+  o << '"';
+  for (char c : s) {
+    if (c == '"' || c == '\\') o << '\\' << c;
+    else if (static_cast<unsigned char>(c) < 0x20) o << "\\u" << std::hex << std::setw(4) << std::setfill('0') << int(c);
+    else o << c;
+  }
+  o << '"';
+  return o.str();
+}
+std::string jsonNumber(double v) {
+  if (!std::isfinite(v)) return "null";
+  std::ostringstream o;
+  o << std::setprecision(10) << v;
+  return o.str();
+}
+std::string jsonOptional(const std::optional<double>& v) { return v ? jsonNumber(*v) : "null"; }
+}  // namespace
+
+std::string summaryJson(const RunSummary& s, const ExplorationRecord& record) {
+  const LatencyStats lat = latencyStats(record.layoutLatencies());
+  const double ratio = s.goals_selected > 0 ? static_cast<double>(s.goals_failed) / s.goals_selected : 0.0;
+  std::ostringstream o;
+  o << "{\n"
+    << "  \"world\": " << jsonString(s.world) << ",\n"
+    << "  \"strategy\": " << jsonString(s.strategy) << ",\n"
+    << "  \"alpha\": " << jsonNumber(s.alpha) << ",\n"
+    << "  \"seed\": " << s.seed << ",\n"
+    << "  \"termination\": " << jsonString(s.termination) << ",\n"
+    << "  \"sim_time_s\": " << jsonNumber(s.sim_time_s) << ",\n"
+    << "  \"distance_m\": " << jsonNumber(s.distance_m) << ",\n"
+    << "  \"explored_pct\": " << jsonNumber(s.explored_pct) << ",\n"
+    << "  \"goals_selected\": " << s.goals_selected << ",\n"
+    << "  \"goals_failed\": " << s.goals_failed << ",\n"
+    << "  \"goal_failure_ratio\": " << jsonNumber(ratio) << ",\n"
+    << "  \"time_to_pct\": {\"90\": " << jsonOptional(record.timeToPct(90.0))
+    << ", \"95\": " << jsonOptional(record.timeToPct(95.0)) << ", \"99\": " << jsonOptional(record.timeToPct(99.0))
+    << "},\n"
+    << "  \"layout_calls\": " << s.layout_calls << ",\n"
+    << "  \"layout_latency_ms\": {\"p50\": " << jsonOptional(lat.p50_ms) << ", \"p95\": " << jsonOptional(lat.p95_ms)
+    << ", \"max\": " << jsonOptional(lat.max_ms) << "},\n"
+    << "  \"fallbacks\": " << s.fallbacks << ",\n"
+    << "  \"wall_time_s\": " << jsonNumber(s.wall_time_s) << "\n"
+    << "}\n";
+  return o.str();
+}
+
+bool writeSummaryJson(const std::string& path, const RunSummary& s, const ExplorationRecord& record) {
+  std::ofstream f(path);
+  if (!f) return false;
+  f << summaryJson(s, record);
+  return static_cast<bool>(f);
+}
+
+bool writeGoalsCsv(const std::string& path, const ExplorationRecord& record) {
+  std::ofstream f(path);
+  if (!f) return false;
+  f << "sim_time_s,x,y,outcome\n" << std::fixed << std::setprecision(3);
+  for (const GoalRecord& g : record.goals()) f << g.sim_time_s << ',' << g.x << ',' << g.y << ',' << g.outcome << '\n';
+  return static_cast<bool>(f);
+}
+
+}  // namespace partial_map

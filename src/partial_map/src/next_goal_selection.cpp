@@ -1,0 +1,49 @@
+#include "partial_map/next_goal_selection.h"
+
+namespace partial_map {
+
+// Thesis §4.2.5, Algorithm 4.
+int selectBestLocation(const std::vector<FrontierEvaluation>& evaluations) {
+  int best = -1;
+  for (std::size_t k = 0; k < evaluations.size(); ++k) {
+    if (!evaluations[k].evaluated) continue;
+    if (best < 0 || evaluations[k].utility > evaluations[best].utility) best = static_cast<int>(k);
+  }
+  return best;
+}
+
+// Thesis §4.2, Algorithm 1.
+NextGoalResult selectNextGoal(const GridMap& grid, const Cell& robot, ExplorationStrategy& strategy,
+                              const GoalBlacklist& blacklist, const NextGoalParams& params) {
+  NextGoalResult out;
+  Cell start = robot;
+  if (!grid.isFree(robot) && !grid.nearestFreeCell(robot, params.robot_search_radius_cells, &start)) {
+    out.message = "the robot's cell and its surroundings are not free in the map";
+    return out;
+  }
+  auto excluded = [&](const Cell& c) { return blacklist.size() > 0 && blacklist.contains(grid.cellCenter(c)); };
+  out.frontiers = detectFrontiers(grid, start, params.frontier, excluded);
+  if (out.frontiers.empty()) {
+    out.message = "no reachable frontier";
+    return out;
+  }
+  const PathDistanceField distances(grid, start, params.costmap);
+  const StrategyContext ctx{grid, start, out.frontiers, distances};
+  out.strategy = strategy.evaluate(ctx);
+  if (out.strategy.early_stop) {
+    out.status = GoalStatus::kEarlyStop;
+    out.message = "early stop: every partial room's external area is below the threshold";
+    return out;
+  }
+  const int best = selectBestLocation(out.strategy.evaluations);
+  if (best < 0) {
+    out.message = "no frontier could be evaluated";
+    return out;
+  }
+  out.status = GoalStatus::kGoal;
+  out.chosen_frontier_id = out.frontiers[best].id;
+  out.goal = out.frontiers[best].candidate;
+  return out;
+}
+
+}  // namespace partial_map

@@ -1,0 +1,84 @@
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "partial_map/exploration_metrics.h"
+
+using namespace partial_map;
+
+TEST(ExploredAreaMeter, WorldCellsAreTransformedIntoTheMapFrame) {
+  // Ground truth: 4x2 reachable cells of 1 m; the robot starts at (0.5, 0.5) facing +y.
+  GridMap gt = GridMap::filled(4, 2, 1.0, 0);
+  gt.set(3, 1, 100);  // an obstacle does not count
+  ExploredAreaMeter meter(gt, {0.5, 0.5, M_PI / 2});
+  EXPECT_EQ(meter.reachableCells(), 7u);
+  GridMap map(10, 10, 1.0, -5.0, -5.0, std::vector<int8_t>(100, -1));
+  EXPECT_DOUBLE_EQ(meter.exploredPct(map), 0.0);
+  // World (1.5, 0.5) is 1 m ahead of the start along world +x, i.e. at map (0, -1).
+  Cell c;
+  ASSERT_TRUE(map.worldToCell(0.0 + 1e-6, -1.0 + 1e-6, &c));
+  map.set(c.x, c.y, 0);
+  EXPECT_NEAR(meter.exploredPct(map), 100.0 / 7.0, 1e-9);
+  // Occupied counts as known too.
+  ASSERT_TRUE(map.worldToCell(0.0 + 1e-6, 0.0 + 1e-6, &c));  // the start cell
+  map.set(c.x, c.y, 100);
+  EXPECT_NEAR(meter.exploredPct(map), 200.0 / 7.0, 1e-9);
+  EXPECT_DOUBLE_EQ(meter.exploredPct(GridMap()), 0.0);
+}
+
+TEST(DistanceMeter, SumsSteps) {
+  DistanceMeter d;
+  d.update(0, 0);
+  d.update(3, 4);
+  d.update(3, 4.0000001);
+  d.update(3, 5);
+  EXPECT_NEAR(d.distance(), 6.0, 1e-6);
+}
+
+TEST(ExplorationRecord, TimeToPctAndLatencies) {
+  ExplorationRecord r;
+  r.addSample({0, 0, 10, 0, 0});
+  r.addSample({10, 5, 91, 2, 0});
+  r.addSample({20, 9, 96, 3, 1});
+  EXPECT_DOUBLE_EQ(*r.timeToPct(90), 10.0);
+  EXPECT_DOUBLE_EQ(*r.timeToPct(95), 20.0);
+  EXPECT_FALSE(r.timeToPct(99).has_value());
+  const auto s = latencyStats({0.3, 0.1, 0.2, 0.4});
+  EXPECT_DOUBLE_EQ(*s.p50_ms, 200.0);
+  EXPECT_DOUBLE_EQ(*s.p95_ms, 400.0);
+  EXPECT_DOUBLE_EQ(*s.max_ms, 400.0);
+  EXPECT_FALSE(latencyStats({}).p50_ms.has_value());
+}
+
+TEST(ExplorationRecord, FilesHaveTheSpecKeysAndColumns) {
+  ExplorationRecord r;
+  r.addSample({0, 0, 10, 0, 0});
+  r.addSample({12.5, 3.25, 99.5, 4, 1});
+  r.addLayoutLatency(0.25);
+  RunSummary s;
+  s.world = "small";
+  s.strategy = "layout_es";
+  s.termination = "early_stop";
+  s.seed = 3;
+  s.goals_selected = 4;
+  s.goals_failed = 1;
+  s.layout_calls = 1;
+  const std::string json = summaryJson(s, r);
+  for (const char* key : {"\"world\"", "\"strategy\"", "\"alpha\"", "\"seed\"", "\"termination\"", "\"sim_time_s\"",
+                          "\"distance_m\"", "\"explored_pct\"", "\"goals_selected\"", "\"goals_failed\"",
+                          "\"goal_failure_ratio\": 0.25", "\"time_to_pct\"", "\"90\": 12.5", "\"layout_calls\"",
+                          "\"layout_latency_ms\"", "\"p50\": 250", "\"fallbacks\"", "\"wall_time_s\""})
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  const std::string path = ::testing::TempDir() + "timeseries.csv";
+  ASSERT_TRUE(r.writeTimeseriesCsv(path));
+  std::ifstream f(path);
+  std::string header, row;
+  std::getline(f, header);
+  EXPECT_EQ(header, "sim_time_s,distance_m,explored_pct,goals_selected,goals_failed");
+  std::getline(f, row);
+  std::getline(f, row);
+  EXPECT_EQ(row, "12.500,3.250,99.5000,4,1");
+  EXPECT_FALSE(r.writeTimeseriesCsv("/nonexistent-dir/x.csv"));
+}

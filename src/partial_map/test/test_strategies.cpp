@@ -1,0 +1,145 @@
+#include <gtest/gtest.h>
+
+#include "ascii_grid.h"
+#include "partial_map/next_goal_selection.h"
+#include "partial_map/strategies/layout_oracle.h"
+#include "partial_map/strategies/strategy_factory.h"
+
+using namespace partial_map;
+
+// A corridor with a small opening near the robot (left) and a wide unknown area far away (right).
+const std::vector<std::string> kWorld = {
+    "##############################",
+    "#......................???????",
+    "#......................???????",
+    "#......................???????",
+    "#......................???????",
+    "##??##########################",
+};
+
+class FakeOracle : public LayoutOracle {
+ public:
+  LayoutPrediction answer;
+  int calls = 0;
+  LayoutPrediction predict(const GridMap&, const std::vector<Frontier>&) override {
+    ++calls;
+    return answer;
+  }
+};
+
+struct StrategiesTest : ::testing::Test {
+  GridMap grid = asciiGrid(kWorld);
+  Cell robot = at(kWorld, 2, 2);
+  NextGoalParams params;
+  GoalBlacklist blacklist{0.5};
+  StrategyParams sp;
+  std::shared_ptr<FakeOracle> oracle = std::make_shared<FakeOracle>();
+  StrategiesTest() {
+    params.frontier.min_size = 2;
+    sp.view.range = 1.0;  // each opening sees only its own unknown area
+  }
+  NextGoalResult run(const std::string& name) {
+    auto s = makeStrategy(name, sp, oracle);
+    EXPECT_TRUE(s) << name;
+    return selectNextGoal(grid, robot, *s, blacklist, params);
+  }
+  int frontierAtX(const NextGoalResult& r, bool right) {
+    for (const auto& f : r.frontiers)
+      if ((f.candidate.x > 15) == right) return f.id;
+    return -1;
+  }
+};
+
+TEST_F(StrategiesTest, FactoryKnowsEveryName) {
+  for (const auto& n : strategyNames()) EXPECT_EQ(makeStrategy(n, sp, oracle)->name(), n);
+  EXPECT_EQ(makeStrategy("bogus", sp, oracle), nullptr);
+}
+
+TEST_F(StrategiesTest, NearestPicksTheClosestFrontier) {
+  const auto r = run("nearest");
+  ASSERT_EQ(r.status, GoalStatus::kGoal);
+  ASSERT_EQ(r.frontiers.size(), 2u);
+  EXPECT_EQ(r.chosen_frontier_id, frontierAtX(r, false));
+}
+
+TEST_F(StrategiesTest, NbvAlphaTradesDistanceForGain) {
+  sp.alpha = 0.0;  // gain only
+  auto r = run("nbv");
+  ASSERT_EQ(r.status, GoalStatus::kGoal);
+  EXPECT_EQ(r.chosen_frontier_id, frontierAtX(r, true));
+  for (const auto& e : r.strategy.evaluations) EXPECT_TRUE(e.evaluated);
+  sp.alpha = 1.0;  // distance only
+  r = run("nbv");
+  EXPECT_EQ(r.chosen_frontier_id, frontierAtX(r, false));
+  EXPECT_FALSE(r.strategy.fallback);
+  EXPECT_EQ(oracle->calls, 0);
+}
+
+TEST_F(StrategiesTest, NbvExpDiscountsFarGain) {
+  sp.nbv_exp_lambda = 0.0;  // pure area
+  auto r = run("nbv_exp");
+  EXPECT_EQ(r.chosen_frontier_id, frontierAtX(r, true));
+  sp.nbv_exp_lambda = 50.0;  // distance dominates
+  r = run("nbv_exp");
+  EXPECT_EQ(r.chosen_frontier_id, frontierAtX(r, false));
+}
+
+TEST_F(StrategiesTest, LayoutEvaluatesOnlyTiedFrontiers) {
+  const auto probe = run("nearest");
+  const int left = frontierAtX(probe, false), right = frontierAtX(probe, true);
+  oracle->answer.ok = true;
+  oracle->answer.latency_s = 0.01;
+  oracle->answer.gains = {{left, 4.0}};  // only the small opening is tied to a partial room
+  sp.alpha = 0.0;
+  const auto r = run("layout");
+  ASSERT_EQ(r.status, GoalStatus::kGoal);
+  EXPECT_EQ(r.chosen_frontier_id, left);
+  EXPECT_FALSE(r.strategy.fallback);
+  EXPECT_TRUE(r.strategy.layout_called);
+  EXPECT_DOUBLE_EQ(r.strategy.evaluations[left].gain, 4.0);
+  EXPECT_FALSE(r.strategy.evaluations[right].evaluated);
+}
+
+TEST_F(StrategiesTest, LayoutFallsBackToNbvOnErrorOrEmptyFPrime) {
+  sp.alpha = 0.0;
+  oracle->answer.ok = false;
+  oracle->answer.error = "timed out after 5 s";
+  auto r = run("layout");
+  ASSERT_EQ(r.status, GoalStatus::kGoal);
+  EXPECT_TRUE(r.strategy.fallback);
+  EXPECT_NE(r.strategy.fallback_reason.find("timed out"), std::string::npos);
+  EXPECT_EQ(r.chosen_frontier_id, frontierAtX(r, true));  // nbv gain, alpha 0
+  oracle->answer.ok = true;
+  oracle->answer.gains.clear();
+  r = run("layout");
+  EXPECT_TRUE(r.strategy.fallback);
+  EXPECT_EQ(r.status, GoalStatus::kGoal);
+  auto no_oracle = makeStrategy("layout", sp, nullptr);
+  EXPECT_TRUE(selectNextGoal(grid, robot, *no_oracle, blacklist, params).strategy.fallback);
+}
+
+TEST_F(StrategiesTest, EarlyStopOnlyWithLayoutEs) {
+  const auto probe = run("nearest");
+  oracle->answer.ok = true;
+  oracle->answer.early_stop = true;
+  oracle->answer.gains = {{frontierAtX(probe, false), 0.5}};
+  EXPECT_EQ(run("layout_es").status, GoalStatus::kEarlyStop);
+  EXPECT_EQ(run("layout").status, GoalStatus::kGoal);
+}
+
+TEST_F(StrategiesTest, NoFrontiersWhenEverythingIsKnown) {
+  grid = GridMap::filled(10, 10, 0.1, 0);
+  EXPECT_EQ(run("nbv").status, GoalStatus::kNoFrontiers);
+  EXPECT_EQ(oracle->calls, 0);
+}
+
+TEST(SelectBestLocation, ArgmaxOverEvaluatedOnly) {
+  std::vector<FrontierEvaluation> e(3);
+  e[0].utility = 0.2;
+  e[0].evaluated = true;
+  e[1].utility = 0.9;  // not evaluated: never chosen
+  e[2].utility = 0.5;
+  e[2].evaluated = true;
+  EXPECT_EQ(selectBestLocation(e), 2);
+  EXPECT_EQ(selectBestLocation({}), -1);
+}
