@@ -21,16 +21,16 @@ add_library(partial_map_exploration
 )
 target_compile_options(partial_map_exploration PRIVATE -Wall -Wextra)
 
-#add_executable(exploration_node nodes/exploration_node.cpp nodes/ros_conversions.cpp)
-#set_target_properties(exploration_node PROPERTIES OUTPUT_NAME exploration PREFIX "")
-#add_dependencies(exploration_node ${catkin_EXPORTED_TARGETS})
-#target_link_libraries(exploration_node partial_map_exploration ${catkin_LIBRARIES})
+add_executable(exploration_node nodes/exploration_node.cpp nodes/ros_conversions.cpp nodes/layout_service_client.cpp)
+set_target_properties(exploration_node PROPERTIES OUTPUT_NAME exploration PREFIX "")
+add_dependencies(exploration_node ${catkin_EXPORTED_TARGETS})
+target_link_libraries(exploration_node partial_map_exploration ${catkin_LIBRARIES})
 
 install(TARGETS partial_map_exploration
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-#install(TARGETS exploration_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS exploration_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/partial_map/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)

@@ -1,0 +1,199 @@
+// exploration node (thesis §5.3 "Exploration"): the exploration/next_goal service around the
+// ROS-free library (Algorithm 1 of §4.2), and markers of the frontiers, candidates and chosen goal.
+#include <chrono>
+#include <memory>
+#include <mutex>
+
+#include <explore_msgs/GetNextGoal.h>
+#include <ros/ros.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include "layout_service_client.h"
+#include "partial_map/next_goal_selection.h"
+#include "partial_map/strategies/strategy_factory.h"
+#include "ros_conversions.h"
+
+namespace partial_map {
+
+class ExplorationNode {
+ public:
+  explicit ExplorationNode(ros::NodeHandle& pnh) {
+    pnh.param<std::string>("strategy", default_strategy_, "layout");
+    pnh.param("alpha", strategy_params_.alpha, 0.5);
+    pnh.param("nbv_exp_lambda", strategy_params_.nbv_exp_lambda, 0.2);
+    pnh.param("laser_range", strategy_params_.view.range, 10.0);
+    pnh.param("nbv_samples", strategy_params_.view.num_samples, 5);
+    pnh.param("nbv_sample_radius", strategy_params_.view.sample_radius, 0.5);
+    pnh.param("nbv_rays", strategy_params_.view.num_rays, 0);
+    pnh.param("frontier_min_size", goal_params_.frontier.min_size, 3);
+    pnh.param("robot_radius", goal_params_.costmap.robot_radius, 0.2);
+    pnh.param("inflation_radius", goal_params_.costmap.inflation_radius, 0.4);
+    pnh.param("blacklist_radius", blacklist_radius_, 0.5);
+    std::string layout_service;
+    double layout_timeout;
+    pnh.param<std::string>("layout_service", layout_service, "/map_analyzer/predict_layout");
+    pnh.param("layout_timeout", layout_timeout, 10.0);
+    if (!makeStrategy(default_strategy_, strategy_params_, nullptr)) {
+      ROS_ERROR("exploration: unknown ~strategy '%s', using 'nbv'", default_strategy_.c_str());
+      default_strategy_ = "nbv";
+    }
+    layout_ = std::make_shared<LayoutServiceClient>(layout_service, layout_timeout);
+    markers_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
+    service_ = pnh.advertiseService("next_goal", &ExplorationNode::onNextGoal, this);
+    ROS_INFO("exploration: strategy %s, alpha %.2f, layout service %s (timeout %.1f s)", default_strategy_.c_str(),
+             strategy_params_.alpha, layout_service.c_str(), layout_timeout);
+  }
+
+ private:
+  bool onNextGoal(explore_msgs::GetNextGoal::Request& req, explore_msgs::GetNextGoal::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);  // one request at a time; the strategies keep scratch state
+    const auto t0 = std::chrono::steady_clock::now();
+    GridMap grid;
+    std::string error;
+    if (!toGridMap(req.map, &grid, &error)) {
+      ROS_ERROR("exploration: refusing next_goal request: %s", error.c_str());
+      return false;
+    }
+    if (!req.robot_pose.header.frame_id.empty() && !req.map.header.frame_id.empty() &&
+        req.robot_pose.header.frame_id != req.map.header.frame_id) {
+      ROS_ERROR("exploration: robot pose frame '%s' differs from the map frame '%s'",
+                req.robot_pose.header.frame_id.c_str(), req.map.header.frame_id.c_str());
+      return false;
+    }
+    const std::string name = req.strategy.empty() ? default_strategy_ : req.strategy;
+    layout_->setMap(&req.map);
+    std::unique_ptr<ExplorationStrategy> strategy = makeStrategy(name, strategy_params_, layout_);
+    if (!strategy) {
+      ROS_ERROR("exploration: unknown strategy '%s' in request", name.c_str());
+      return false;
+    }
+    Cell robot;
+    if (!grid.worldToCell(req.robot_pose.pose.position.x, req.robot_pose.pose.position.y, &robot)) {
+      ROS_WARN("exploration: the robot (%.2f, %.2f) is outside the map", req.robot_pose.pose.position.x,
+               req.robot_pose.pose.position.y);
+      robot = {-1, -1};
+    }
+    GoalBlacklist blacklist(blacklist_radius_);
+    for (const auto& p : req.blacklist) blacklist.add({p.x, p.y});
+
+    const NextGoalResult result = selectNextGoal(grid, robot, *strategy, blacklist, goal_params_);
+    layout_->setMap(nullptr);
+
+    res.status = static_cast<uint8_t>(result.status);
+    res.chosen_frontier_id = result.chosen_frontier_id;
+    for (const Frontier& f : result.frontiers) res.frontiers.push_back(toFrontierMsg(grid, f));
+    for (const FrontierEvaluation& e : result.strategy.evaluations) {
+      explore_msgs::FrontierGain g;
+      g.frontier_id = e.frontier_id;
+      g.gain = e.gain;
+      g.distance = e.distance;
+      g.utility = e.utility;
+      g.evaluated = e.evaluated;
+      res.gains.push_back(g);
+    }
+    res.fallback = result.strategy.fallback;
+    res.fallback_reason = result.strategy.fallback_reason;
+    res.layout_latency_s = result.strategy.layout_latency_s;
+    res.goal.header.frame_id = req.map.header.frame_id.empty() ? "map" : req.map.header.frame_id;
+    res.goal.header.stamp = req.map.header.stamp;
+    res.goal.pose.orientation.w = 1.0;
+    if (result.status == GoalStatus::kGoal) {
+      res.goal.pose.position = toPoint(grid, result.goal);
+      // Face away from the robot, towards the unknown beyond the frontier.
+      const double yaw = std::atan2(res.goal.pose.position.y - req.robot_pose.pose.position.y,
+                                    res.goal.pose.position.x - req.robot_pose.pose.position.x);
+      res.goal.pose.orientation.z = std::sin(yaw / 2);
+      res.goal.pose.orientation.w = std::cos(yaw / 2);
+    }
+    res.compute_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (res.fallback) {
+      ++fallbacks_;
+      ROS_WARN("exploration: fallback to the nbv gain (%u so far): %s", fallbacks_, res.fallback_reason.c_str());
+    }
+    ROS_INFO("exploration [%s]: %zu frontiers, status %s%s, %.0f ms", name.c_str(), result.frontiers.size(),
+             result.status == GoalStatus::kGoal ? "GOAL" : (result.status == GoalStatus::kEarlyStop ? "EARLY_STOP" : "NO_FRONTIERS"),
+             result.message.empty() ? "" : (" (" + result.message + ")").c_str(), 1000.0 * res.compute_time_s);
+    publishMarkers(grid, req, res);
+    return true;
+  }
+
+  void publishMarkers(const GridMap& grid, const explore_msgs::GetNextGoal::Request& req,
+                      const explore_msgs::GetNextGoal::Response& res) {
+    visualization_msgs::MarkerArray arr;
+    visualization_msgs::Marker clear;
+    clear.action = visualization_msgs::Marker::DELETEALL;
+    arr.markers.push_back(clear);
+    const std::string frame = res.goal.header.frame_id;
+    auto base = [&](const std::string& ns, int id, int type) {
+      visualization_msgs::Marker m;
+      m.header.frame_id = frame;
+      m.header.stamp = req.map.header.stamp;
+      m.ns = ns;
+      m.id = id;
+      m.type = type;
+      m.action = visualization_msgs::Marker::ADD;
+      m.pose.orientation.w = 1.0;
+      return m;
+    };
+    for (std::size_t k = 0; k < res.frontiers.size(); ++k) {
+      const bool evaluated = k < res.gains.size() && res.gains[k].evaluated;
+      const bool chosen = static_cast<int>(res.frontiers[k].id) == res.chosen_frontier_id;
+      visualization_msgs::Marker cells = base("frontiers", static_cast<int>(k), visualization_msgs::Marker::POINTS);
+      cells.scale.x = cells.scale.y = grid.resolution();
+      cells.color.a = 1.0;
+      cells.color.r = chosen ? 1.0 : 0.1;
+      cells.color.g = evaluated ? 0.6 : 0.3;
+      cells.color.b = chosen ? 0.0 : (evaluated ? 1.0 : 0.3);
+      cells.points = res.frontiers[k].cells;
+      arr.markers.push_back(cells);
+      visualization_msgs::Marker cand = base("candidates", static_cast<int>(k), visualization_msgs::Marker::SPHERE);
+      cand.pose.position = res.frontiers[k].candidate;
+      cand.scale.x = cand.scale.y = cand.scale.z = 0.25;
+      cand.color = cells.color;
+      arr.markers.push_back(cand);
+      if (k < res.gains.size()) {
+        visualization_msgs::Marker text = base("utilities", static_cast<int>(k), visualization_msgs::Marker::TEXT_VIEW_FACING);
+        text.pose.position = res.frontiers[k].candidate;
+        text.pose.position.z = 0.4;
+        text.scale.z = 0.3;
+        text.color.r = text.color.g = text.color.b = text.color.a = 1.0;
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "i=%.1f u=%.2f", res.gains[k].gain, res.gains[k].utility);
+        text.text = res.gains[k].evaluated ? buf : "-";
+        arr.markers.push_back(text);
+      }
+    }
+    if (res.status == explore_msgs::GetNextGoal::Response::GOAL) {
+      visualization_msgs::Marker goal = base("goal", 0, visualization_msgs::Marker::ARROW);
+      goal.pose = res.goal.pose;
+      goal.scale.x = 0.6;
+      goal.scale.y = goal.scale.z = 0.12;
+      goal.color.r = 1.0;
+      goal.color.a = 1.0;
+      arr.markers.push_back(goal);
+    }
+    markers_pub_.publish(arr);
+  }
+
+  std::mutex mutex_;
+  std::string default_strategy_;
+  StrategyParams strategy_params_;
+  NextGoalParams goal_params_;
+  double blacklist_radius_ = 0.5;
+  unsigned fallbacks_ = 0;
+  std::shared_ptr<LayoutServiceClient> layout_;
+  ros::Publisher markers_pub_;
+  ros::ServiceServer service_;
+};
+
+}  // namespace partial_map
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "exploration");
+  ros::NodeHandle pnh("~");
+  partial_map::ExplorationNode node(pnh);
+  ros::AsyncSpinner spinner(2);  // markers and the service do not wait for each other
+  spinner.start();
+  ros::waitForShutdown();
+  return 0;
+}

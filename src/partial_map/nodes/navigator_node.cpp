@@ -1,0 +1,428 @@
+// navigator node (thesis §5.3 "Navigator"): asks exploration/next_goal for goals while the robot
+// drives (asynchronous requests), sends them to move_base, stores a goal that arrives early until
+// the current one is finished, counts failures and blacklists them, ends on NO_FRONTIERS /
+// EARLY_STOP / time limit, and records the measurements of SPEC §5 (library: exploration_metrics).
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <future>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <sys/stat.h>
+
+#include <actionlib/client/simple_action_client.h>
+#include <explore_msgs/ExplorationStatus.h>
+#include <explore_msgs/GetGroundTruth.h>
+#include <explore_msgs/GetNextGoal.h>
+#include <move_base_msgs/MoveBaseAction.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <std_srvs/Empty.h>
+#include <tf2_ros/transform_listener.h>
+
+#include "partial_map/exploration_metrics.h"
+#include "ros_conversions.h"
+
+namespace partial_map {
+
+using MoveBaseClient = actionlib::SimpleActionClient<move_base_msgs::MoveBaseAction>;
+
+namespace {
+double wallNow() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+double yawOf(const geometry_msgs::Quaternion& q) {
+  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
+double dist(const geometry_msgs::Point& a, const geometry_msgs::Point& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+bool makeDirs(const std::string& path) {
+  for (std::size_t pos = 1; pos != std::string::npos;) {
+    pos = path.find('/', pos + 1);
+    const std::string part = path.substr(0, pos);
+    if (mkdir(part.c_str(), 0755) != 0 && errno != EEXIST) return false;
+  }
+  return true;
+}
+}  // namespace
+
+struct GoalRequestResult {
+  bool ok = false;
+  explore_msgs::GetNextGoal srv;
+};
+
+class NavigatorNode {
+ public:
+  NavigatorNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh), tf_listener_(tf_buffer_), move_base_("move_base", true) {
+    pnh.param<std::string>("strategy", summary_.strategy, "layout");
+    pnh.param("alpha", summary_.alpha, 0.5);
+    pnh.param<std::string>("world", summary_.world, "");
+    int seed;
+    pnh.param("seed", seed, 0);
+    summary_.seed = seed;
+    pnh.param("sync", sync_, false);
+    pnh.param("time_limit", time_limit_, 0.0);
+    pnh.param<std::string>("results_dir", results_dir_, "");
+    pnh.param("sample_period", sample_period_, 1.0);
+    pnh.param("replan_period", replan_period_, 5.0);
+    pnh.param("goal_timeout", goal_timeout_, 180.0);
+    pnh.param("same_goal_radius", same_goal_radius_, 0.5);
+    pnh.param("preempt_explored_goals", preempt_explored_goals_, true);
+    pnh.param("max_request_failures", max_request_failures_, 20);
+    pnh.param("shutdown_when_done", shutdown_when_done_, true);
+    pnh.param<std::string>("map_frame", map_frame_, "map");
+    pnh.param<std::string>("robot_frame", robot_frame_, "base_link");
+    pnh.param<std::string>("next_goal_service", next_goal_service_, "/exploration/next_goal");
+    pnh.param<std::string>("ground_truth_service", ground_truth_service_, "/simulator/ground_truth");
+    pnh.param("ground_truth_wait", ground_truth_wait_, 20.0);
+    map_sub_ = nh_.subscribe("map", 1, &NavigatorNode::onMap, this);
+    gt_sub_ = nh_.subscribe("base_pose_ground_truth", 10, &NavigatorNode::onGroundTruthPose, this);
+    status_pub_ = nh_.advertise<explore_msgs::ExplorationStatus>("/exploration/status", 10, true);
+    pause_ = nh_.serviceClient<std_srvs::Empty>("/simulator/pause");
+    resume_ = nh_.serviceClient<std_srvs::Empty>("/simulator/resume");
+  }
+
+  void run() {
+    ros::WallRate rate(20.0);  // wall: simulated time stops while paused in sync mode
+    while (ros::ok() && !finished_) {
+      step();
+      rate.sleep();
+    }
+  }
+
+  // Called on shutdown (Ctrl-C, a required node died): a run that did not finish is "crashed".
+  void finishIfRunning() {
+    if (started_ && !finished_) finish("crashed");
+  }
+
+ private:
+  void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(data_mutex_);
+    map_ = msg;
+  }
+  void onGroundTruthPose(const nav_msgs::Odometry::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(data_mutex_);
+    distance_.update(msg->pose.pose.position.x, msg->pose.pose.position.y);
+  }
+
+  bool robotPose(geometry_msgs::PoseStamped* pose) {
+    try {
+      const auto t = tf_buffer_.lookupTransform(map_frame_, robot_frame_, ros::Time(0));
+      pose->header.frame_id = map_frame_;
+      pose->header.stamp = t.header.stamp;
+      pose->pose.position.x = t.transform.translation.x;
+      pose->pose.position.y = t.transform.translation.y;
+      pose->pose.orientation = t.transform.rotation;
+      return true;
+    } catch (const tf2::TransformException& e) {
+      ROS_WARN_THROTTLE(5.0, "navigator: no %s -> %s transform yet: %s", map_frame_.c_str(), robot_frame_.c_str(), e.what());
+      return false;
+    }
+  }
+
+  bool initialize() {
+    if (init_wall_ < 0) init_wall_ = wallNow();
+    {
+      std::lock_guard<std::mutex> lock(data_mutex_);
+      if (!map_) {
+        ROS_INFO_THROTTLE(5.0, "navigator: waiting for /map");
+        return false;
+      }
+    }
+    geometry_msgs::PoseStamped pose;
+    if (!robotPose(&pose)) return false;
+    if (!move_base_.isServerConnected()) {
+      ROS_INFO_THROTTLE(5.0, "navigator: waiting for the move_base action server");
+      return false;
+    }
+    if (!meter_) {
+      explore_msgs::GetGroundTruth gt;
+      if (ros::service::exists(ground_truth_service_, false) && ros::service::call(ground_truth_service_, gt)) {
+        GridMap reachable;
+        std::string error;
+        if (toGridMap(gt.response.reachable, &reachable, &error)) {
+          const auto& p = gt.response.start_pose;
+          meter_.emplace(reachable, Pose2{p.position.x, p.position.y, yawOf(p.orientation)});
+          ROS_INFO("navigator: ground truth has %zu reachable cells (%.1f m^2)", meter_->reachableCells(),
+                   gt.response.reachable_area_m2);
+        } else {
+          ROS_ERROR("navigator: unusable ground truth from %s: %s", ground_truth_service_.c_str(), error.c_str());
+        }
+      }
+      if (!meter_) {
+        if (wallNow() - init_wall_ < ground_truth_wait_) {
+          ROS_INFO_THROTTLE(5.0, "navigator: waiting for %s", ground_truth_service_.c_str());
+          return false;
+        }
+        ROS_WARN_ONCE("navigator: no ground truth (%s); explored_pct will stay 0", ground_truth_service_.c_str());
+      }
+    }
+    start_time_ = ros::Time::now();
+    start_wall_ = wallNow();
+    started_ = true;
+    ROS_INFO("navigator: exploring with strategy %s (sync %s, time limit %.0f s)", summary_.strategy.c_str(),
+             sync_ ? "on" : "off", time_limit_);
+    return true;
+  }
+
+  double simElapsed() const { return (ros::Time::now() - start_time_).toSec(); }
+
+  void sample(const std::string& state) {
+    nav_msgs::OccupancyGrid::ConstPtr map;
+    double d;
+    {
+      std::lock_guard<std::mutex> lock(data_mutex_);
+      map = map_;
+      d = distance_.distance();
+    }
+    double pct = 0.0;
+    if (meter_ && map) {
+      GridMap grid;
+      std::string error;
+      if (toGridMap(*map, &grid, &error)) pct = meter_->exploredPct(grid);
+    }
+    last_pct_ = pct;
+    const double t = std::max(0.0, simElapsed());
+    record_.addSample({t, d, pct, summary_.goals_selected, summary_.goals_failed});
+    last_sample_ = t;
+    explore_msgs::ExplorationStatus s;
+    s.header.stamp = ros::Time::now();
+    s.state = state;
+    s.strategy = summary_.strategy;
+    s.explored_pct = pct;
+    s.distance_m = d;
+    s.goals_selected = summary_.goals_selected;
+    s.goals_failed = summary_.goals_failed;
+    s.layout_calls = summary_.layout_calls;
+    s.fallbacks = summary_.fallbacks;
+    s.termination = summary_.termination;
+    status_pub_.publish(s);
+  }
+
+  void callSim(ros::ServiceClient& c) {
+    std_srvs::Empty e;
+    if (c.exists() && !c.call(e)) ROS_WARN("navigator: %s failed", c.getService().c_str());
+  }
+
+  void startRequest() {
+    GoalRequestResult job;
+    {
+      std::lock_guard<std::mutex> lock(data_mutex_);
+      job.srv.request.map = *map_;
+    }
+    if (!robotPose(&job.srv.request.robot_pose)) return;
+    job.srv.request.blacklist = blacklist_;
+    job.srv.request.strategy = summary_.strategy;
+    request_started_sim_ = simElapsed();
+    if (sync_) callSim(pause_);  // SPEC §4 item 7: simulated time stands still while the goal is computed
+    const std::string service = next_goal_service_;
+    request_ = std::async(std::launch::async, [job, service]() mutable {
+      job.ok = ros::service::exists(service, false) && ros::service::call(service, job.srv);
+      return job;
+    });
+  }
+
+  void sendGoal(const geometry_msgs::PoseStamped& goal) {
+    move_base_msgs::MoveBaseGoal g;
+    g.target_pose = goal;
+    g.target_pose.header.stamp = ros::Time::now();
+    move_base_.sendGoal(g);
+    current_goal_ = goal;
+    goal_sent_sim_ = simElapsed();
+    ++summary_.goals_selected;
+    ROS_INFO("navigator: goal %u -> (%.2f, %.2f)", summary_.goals_selected, goal.pose.position.x, goal.pose.position.y);
+  }
+
+  bool isBlacklisted(const geometry_msgs::Point& p) const {
+    for (const auto& b : blacklist_)
+      if (dist(b, p) < same_goal_radius_) return true;
+    return false;
+  }
+
+  void handleResponse(GoalRequestResult job) {
+    if (sync_) callSim(resume_);
+    if (!job.ok) {
+      ++request_failures_;
+      ROS_WARN("navigator: %s call failed (%d in a row)", next_goal_service_.c_str(), request_failures_);
+      retry_after_wall_ = wallNow() + 1.0;
+      if (request_failures_ >= max_request_failures_) finish("crashed");
+      return;
+    }
+    request_failures_ = 0;
+    const auto& res = job.srv.response;
+    if (res.layout_latency_s >= 0.0) {
+      ++summary_.layout_calls;
+      record_.addLayoutLatency(res.layout_latency_s);
+    }
+    if (res.fallback) ++summary_.fallbacks;
+    last_response_sim_ = simElapsed();
+    if (res.status == explore_msgs::GetNextGoal::Response::EARLY_STOP) {
+      finish("early_stop");
+      return;
+    }
+    if (res.status == explore_msgs::GetNextGoal::Response::NO_FRONTIERS) {
+      if (current_goal_) {
+        // The map seen while driving has no frontier left: stop and ask once more from where we are.
+        move_base_.cancelGoal();
+        record_.addGoal({simElapsed(), current_goal_->pose.position.x, current_goal_->pose.position.y, "preempted"});
+        current_goal_.reset();
+        pending_goal_.reset();
+        return;
+      }
+      finish("no_frontiers");
+      return;
+    }
+    const geometry_msgs::PoseStamped& goal = res.goal;
+    if (!current_goal_) {
+      sendGoal(goal);
+      return;
+    }
+    if (dist(goal.pose.position, current_goal_->pose.position) < same_goal_radius_) return;  // same target
+    bool current_still_frontier = false;
+    for (const auto& f : res.frontiers)
+      for (const auto& c : f.cells)
+        if (dist(c, current_goal_->pose.position) < same_goal_radius_) current_still_frontier = true;
+    if (preempt_explored_goals_ && !current_still_frontier) {
+      ROS_INFO("navigator: the current goal's frontier is explored; switching goal");
+      move_base_.cancelGoal();
+      record_.addGoal({simElapsed(), current_goal_->pose.position.x, current_goal_->pose.position.y, "preempted"});
+      sendGoal(goal);
+      return;
+    }
+    pending_goal_ = goal;  // thesis §5.3: stored until the current goal is finished
+  }
+
+  void checkCurrentGoal() {
+    if (!current_goal_) return;
+    const auto state = move_base_.getState();
+    const bool timed_out = simElapsed() - goal_sent_sim_ > goal_timeout_;
+    if (!state.isDone() && !timed_out) return;
+    std::string outcome = "succeeded";
+    if (timed_out && !state.isDone()) {
+      move_base_.cancelGoal();
+      outcome = "failed";
+      ROS_WARN("navigator: goal not reached within %.0f s, counted as a failure", goal_timeout_);
+    } else if (state != actionlib::SimpleClientGoalState::SUCCEEDED) {
+      outcome = "failed";  // ABORTED (no path / no progress), REJECTED or LOST (SPEC §4 item 6)
+      ROS_WARN("navigator: goal (%.2f, %.2f) failed: %s %s", current_goal_->pose.position.x,
+               current_goal_->pose.position.y, state.toString().c_str(), state.getText().c_str());
+    }
+    if (outcome == "failed") {
+      ++summary_.goals_failed;
+      blacklist_.push_back(current_goal_->pose.position);
+    }
+    record_.addGoal({simElapsed(), current_goal_->pose.position.x, current_goal_->pose.position.y, outcome});
+    const geometry_msgs::Point finished = current_goal_->pose.position;
+    current_goal_.reset();
+    if (pending_goal_) {
+      const auto next = *pending_goal_;
+      pending_goal_.reset();
+      if (dist(next.pose.position, finished) >= same_goal_radius_ && !isBlacklisted(next.pose.position)) sendGoal(next);
+    }
+  }
+
+  void step() {
+    if (!started_ && !initialize()) return;
+    if (simElapsed() - last_sample_ >= sample_period_) sample(current_goal_ ? "exploring" : "computing_goal");
+    if (time_limit_ > 0.0 && simElapsed() >= time_limit_) {
+      finish("time_limit");
+      return;
+    }
+    checkCurrentGoal();
+    if (request_.valid()) {
+      if (request_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+      handleResponse(request_.get());
+      if (finished_) return;
+    }
+    if (wallNow() < retry_after_wall_) return;
+    const bool idle = !current_goal_ && !pending_goal_;
+    // While driving, keep one fresh goal in reserve (asynchronous request, thesis §5.3).
+    const bool refresh = current_goal_ && simElapsed() - std::max(last_response_sim_, goal_sent_sim_) >= replan_period_;
+    if (idle || refresh) startRequest();
+  }
+
+  void finish(const std::string& reason) {
+    if (finished_) return;
+    finished_ = true;
+    if (request_.valid()) {
+      request_.wait_for(std::chrono::seconds(5));
+    }
+    if (sync_) callSim(resume_);
+    if (current_goal_) {
+      move_base_.cancelAllGoals();
+      record_.addGoal({simElapsed(), current_goal_->pose.position.x, current_goal_->pose.position.y, "preempted"});
+      current_goal_.reset();
+    }
+    summary_.termination = reason;
+    sample("finished");
+    summary_.sim_time_s = std::max(0.0, simElapsed());
+    summary_.distance_m = record_.samples().back().distance_m;
+    summary_.explored_pct = last_pct_;
+    summary_.wall_time_s = wallNow() - start_wall_;
+    ROS_INFO("navigator: finished (%s): %.1f s, %.1f m, %.1f %% explored, %u/%u goals failed, %u fallbacks", reason.c_str(),
+             summary_.sim_time_s, summary_.distance_m, summary_.explored_pct, summary_.goals_failed,
+             summary_.goals_selected, summary_.fallbacks);
+    if (!results_dir_.empty()) {
+      if (!makeDirs(results_dir_) || !writeSummaryJson(results_dir_ + "/summary.json", summary_, record_) ||
+          !record_.writeTimeseriesCsv(results_dir_ + "/timeseries.csv") ||
+          !writeGoalsCsv(results_dir_ + "/goals.csv", record_))
+        ROS_ERROR("navigator: could not write the results to %s", results_dir_.c_str());
+      else
+        ROS_INFO("navigator: results written to %s", results_dir_.c_str());
+    }
+  }
+
+ public:
+  bool finished() const { return finished_; }
+  bool shutdownWhenDone() const { return shutdown_when_done_; }
+
+ private:
+  ros::NodeHandle nh_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  MoveBaseClient move_base_;
+  ros::Subscriber map_sub_, gt_sub_;
+  ros::Publisher status_pub_;
+  ros::ServiceClient pause_, resume_;
+
+  std::string map_frame_, robot_frame_, next_goal_service_, ground_truth_service_, results_dir_;
+  bool sync_ = false, preempt_explored_goals_ = true, shutdown_when_done_ = true;
+  double time_limit_ = 0, sample_period_ = 1, replan_period_ = 5, goal_timeout_ = 180, same_goal_radius_ = 0.5;
+  double ground_truth_wait_ = 20;
+  int max_request_failures_ = 20;
+
+  std::mutex data_mutex_;
+  nav_msgs::OccupancyGrid::ConstPtr map_;
+  DistanceMeter distance_;
+  std::optional<ExploredAreaMeter> meter_;
+
+  bool started_ = false;
+  std::atomic<bool> finished_{false};
+  double init_wall_ = -1, start_wall_ = 0, last_sample_ = -1e9, last_pct_ = 0;
+  ros::Time start_time_;
+  std::future<GoalRequestResult> request_;
+  double request_started_sim_ = 0, last_response_sim_ = 0, goal_sent_sim_ = 0, retry_after_wall_ = 0;
+  int request_failures_ = 0;
+  std::optional<geometry_msgs::PoseStamped> current_goal_, pending_goal_;
+  std::vector<geometry_msgs::Point> blacklist_;
+  RunSummary summary_;
+  ExplorationRecord record_;
+};
+
+}  // namespace partial_map
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "navigator");
+  ros::NodeHandle nh, pnh("~");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  partial_map::NavigatorNode node(nh, pnh);
+  node.run();
+  node.finishIfRunning();
+  if (node.finished() && node.shutdownWhenDone() && ros::ok()) {
+    ros::WallDuration(1.0).sleep();  // let the latched final status go out
+    ros::shutdown();
+  } else if (ros::ok()) {
+    ros::waitForShutdown();
+  }
+  return 0;
+}
