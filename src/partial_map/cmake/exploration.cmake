@@ -40,3 +40,9 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(${t} partial_map_exploration gtest_main)
   endforeach()
 endif()
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_install_python(PROGRAMS test/rostest/exploration_node_check.py
+    DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_rostest(test/rostest/exploration_node.test DEPENDENCIES exploration_node)
+endif()

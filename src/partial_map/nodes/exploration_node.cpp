@@ -69,9 +69,9 @@ class ExplorationNode {
     }
     Cell robot;
     if (!grid.worldToCell(req.robot_pose.pose.position.x, req.robot_pose.pose.position.y, &robot)) {
-      ROS_WARN("exploration: the robot (%.2f, %.2f) is outside the map", req.robot_pose.pose.position.x,
-               req.robot_pose.pose.position.y);
-      robot = {-1, -1};
+      ROS_ERROR("exploration: the robot (%.2f, %.2f) is outside the map", req.robot_pose.pose.position.x,
+                req.robot_pose.pose.position.y);
+      return false;
     }
     GoalBlacklist blacklist(blacklist_radius_);
     for (const auto& p : req.blacklist) blacklist.add({p.x, p.y});

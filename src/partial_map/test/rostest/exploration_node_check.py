@@ -1,0 +1,162 @@
+#!/usr/bin/env python3
+"""rostest: the exploration node's next_goal service on hand-made maps, with a fake layout service
+whose answers (good, error, too slow, early stop) the test controls."""
+import time
+import unittest
+
+import numpy as np
+import rospy
+import rostest
+from explore_msgs.msg import FrontierGain
+from explore_msgs.srv import GetNextGoal, GetNextGoalRequest, GetNextGoalResponse, PredictLayout, PredictLayoutResponse
+from geometry_msgs.msg import Point, PoseStamped
+from nav_msgs.msg import OccupancyGrid
+from visualization_msgs.msg import MarkerArray
+
+RES = 0.1
+
+
+def corridor_map():
+    """A 4 m x 0.8 m corridor: a small opening in the floor near the left end (x ~ 0.25 m), and the
+    right end open onto unknown space (x >= 4 m)."""
+    w, h = 50, 10
+    g = np.full((h, w), -1, dtype=np.int8)
+    g[0, :40] = 100
+    g[h - 1, :40] = 100
+    g[:, 0] = 100
+    g[1:h - 1, 1:40] = 0
+    g[0, 2:4] = -1  # the opening in the floor
+    msg = OccupancyGrid()
+    msg.header.frame_id = "map"
+    msg.info.resolution = RES
+    msg.info.width, msg.info.height = w, h
+    msg.info.origin.orientation.w = 1.0
+    msg.data = g.flatten().tolist()
+    return msg
+
+
+def robot_at(x, y):
+    p = PoseStamped()
+    p.header.frame_id = "map"
+    p.pose.position.x, p.pose.position.y = x, y
+    p.pose.orientation.w = 1.0
+    return p
+
+
+class ExplorationNodeTest(unittest.TestCase):
+    mode = "ok"
+    layout_requests = []
+
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("exploration_node_check")
+        cls.markers = []
+        rospy.Subscriber("/exploration/markers", MarkerArray, lambda m: cls.markers.append(m))
+        rospy.Service("/fake_analyzer/predict_layout", PredictLayout, cls.fake_layout)
+        rospy.wait_for_service("/exploration/next_goal", timeout=30)
+        cls.next_goal = rospy.ServiceProxy("/exploration/next_goal", GetNextGoal)
+
+    @classmethod
+    def fake_layout(cls, req):
+        cls.layout_requests.append(req)
+        res = PredictLayoutResponse()
+        if cls.mode == "error":
+            res.error = "map too small to analyse"
+            return res
+        if cls.mode == "slow":
+            time.sleep(3.0)
+        # Tie only the small floor opening (the left frontier) to a partial room of 6 m^2.
+        for f in req.frontiers:
+            if f.candidate.x < 1.0:
+                res.gains.append(FrontierGain(frontier_id=f.id, gain=6.0, distance=-1.0, utility=0.0, evaluated=True))
+        res.early_stop = cls.mode == "early_stop"
+        return res
+
+    def request(self, strategy="", blacklist=()):
+        req = GetNextGoalRequest(map=corridor_map(), robot_pose=robot_at(2.0, 0.5), strategy=strategy,
+                                 blacklist=list(blacklist))
+        return self.next_goal(req)
+
+    def frontier_x(self, res, fid):
+        return next(f.candidate.x for f in res.frontiers if f.id == fid)
+
+    def test_nbv_prefers_the_big_unknown_area(self):
+        res = self.request("nbv")
+        self.assertEqual(res.status, GetNextGoalResponse.GOAL)
+        self.assertEqual(len(res.frontiers), 2)
+        self.assertTrue(all(g.evaluated for g in res.gains))
+        self.assertGreater(res.goal.pose.position.x, 3.5)
+        self.assertLess(res.layout_latency_s, 0.0)  # the layout service is not called
+        self.assertFalse(res.fallback)
+
+    def test_layout_uses_the_predicted_room(self):
+        ExplorationNodeTest.mode = "ok"
+        res = self.request("layout")
+        self.assertEqual(res.status, GetNextGoalResponse.GOAL)
+        self.assertFalse(res.fallback, res.fallback_reason)
+        self.assertLess(self.frontier_x(res, res.chosen_frontier_id), 1.0)
+        self.assertLess(res.goal.pose.position.x, 1.0)
+        self.assertGreaterEqual(res.layout_latency_s, 0.0)
+        untied = [g for g in res.gains if g.frontier_id != res.chosen_frontier_id]
+        self.assertTrue(untied and not any(g.evaluated for g in untied))
+        self.assertEqual(len(self.layout_requests[-1].frontiers), 2)
+
+    def test_analyzer_error_falls_back_to_nbv(self):
+        ExplorationNodeTest.mode = "error"
+        res = self.request("layout")
+        self.assertEqual(res.status, GetNextGoalResponse.GOAL)
+        self.assertTrue(res.fallback)
+        self.assertIn("map too small", res.fallback_reason)
+        self.assertGreater(res.goal.pose.position.x, 3.5)
+
+    def test_analyzer_timeout_falls_back_in_time(self):
+        ExplorationNodeTest.mode = "slow"
+        t0 = time.monotonic()
+        res = self.request("layout")
+        self.assertLess(time.monotonic() - t0, 2.5)
+        self.assertTrue(res.fallback)
+        self.assertIn("within", res.fallback_reason)
+        time.sleep(2.5)  # let the abandoned call finish before the next test
+
+    def test_early_stop_only_with_layout_es(self):
+        ExplorationNodeTest.mode = "early_stop"
+        self.assertEqual(self.request("layout_es").status, GetNextGoalResponse.EARLY_STOP)
+        self.assertEqual(self.request("layout").status, GetNextGoalResponse.GOAL)
+
+    def test_blacklisted_goal_is_not_chosen_again(self):
+        first = self.request("nbv")
+        failed = Point(x=first.goal.pose.position.x, y=first.goal.pose.position.y)
+        second = self.request("nbv", blacklist=[failed])
+        self.assertEqual(second.status, GetNextGoalResponse.GOAL)
+        self.assertGreater(abs(second.goal.pose.position.x - failed.x) + abs(second.goal.pose.position.y - failed.y), 0.5)
+        self.assertEqual(len(second.frontiers), 1)
+
+    def test_bad_requests_get_an_error_and_the_node_survives(self):
+        bad = GetNextGoalRequest(map=OccupancyGrid(), robot_pose=robot_at(0, 0))
+        with self.assertRaises(rospy.ServiceException):
+            self.next_goal(bad)
+        broken = corridor_map()
+        broken.data = broken.data[:-5]
+        with self.assertRaises(rospy.ServiceException):
+            self.next_goal(GetNextGoalRequest(map=broken, robot_pose=robot_at(2.0, 0.5)))
+        with self.assertRaises(rospy.ServiceException):
+            self.request("no_such_strategy")
+        with self.assertRaises(rospy.ServiceException):  # robot outside the map
+            self.next_goal(GetNextGoalRequest(map=corridor_map(), robot_pose=robot_at(-5.0, -5.0), strategy="nbv"))
+        # A robot deep in unknown space (no free cell within 0.5 m): no goal, no crash.
+        lost = self.next_goal(GetNextGoalRequest(map=corridor_map(), robot_pose=robot_at(4.9, 0.5), strategy="nbv"))
+        self.assertEqual(lost.status, GetNextGoalResponse.NO_FRONTIERS)
+        self.assertEqual(self.request("nbv").status, GetNextGoalResponse.GOAL)
+
+    def test_markers_show_frontiers_and_goal(self):
+        self.request("nbv")
+        deadline = time.monotonic() + 5
+        while time.monotonic() < deadline and not self.markers:
+            time.sleep(0.1)
+        self.assertTrue(self.markers)
+        namespaces = {m.ns for m in self.markers[-1].markers}
+        self.assertTrue({"frontiers", "candidates", "goal"} <= namespaces, namespaces)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("partial_map", "exploration_node", ExplorationNodeTest)
