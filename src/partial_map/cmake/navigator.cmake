@@ -6,3 +6,9 @@ set_target_properties(navigator_node PROPERTIES OUTPUT_NAME navigator PREFIX "")
 add_dependencies(navigator_node ${catkin_EXPORTED_TARGETS})
 target_link_libraries(navigator_node partial_map_exploration ${catkin_LIBRARIES})
 install(TARGETS navigator_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_install_python(PROGRAMS test/rostest/navigator_node_check.py
+    DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_rostest(test/rostest/navigator_node.test DEPENDENCIES navigator_node)
+endif()

@@ -1,0 +1,159 @@
+#!/usr/bin/env python3
+"""rostest: the navigator's goal loop against fakes. The first goal lies in a wall (the fake
+move_base aborts it), the second is reached, then exploration reports NO_FRONTIERS."""
+import csv
+import json
+import os
+import shutil
+import threading
+import time
+import unittest
+
+import actionlib
+import rospy
+import rostest
+import tf2_ros
+from explore_msgs.msg import ExplorationStatus
+from geometry_msgs.msg import TransformStamped
+from explore_msgs.srv import GetGroundTruth, GetGroundTruthResponse, GetNextGoal, GetNextGoalResponse
+from move_base_msgs.msg import MoveBaseAction
+from nav_msgs.msg import OccupancyGrid
+from std_srvs.srv import Empty, EmptyResponse
+
+RESULTS = "/tmp/partial_map_navigator_test/results"
+WALL_GOAL = (3.0, 0.05)
+FREE_GOAL = (1.5, 1.5)
+SPEC_KEYS = {"world", "strategy", "alpha", "seed", "termination", "sim_time_s", "distance_m", "explored_pct",
+             "goals_selected", "goals_failed", "goal_failure_ratio", "time_to_pct", "layout_calls",
+             "layout_latency_ms", "fallbacks", "wall_time_s"}
+
+
+def grid(w, h, value):
+    g = OccupancyGrid()
+    g.header.frame_id = "map"
+    g.info.resolution = 0.1
+    g.info.width, g.info.height = w, h
+    g.info.origin.orientation.w = 1.0
+    g.data = [value] * (w * h)
+    return g
+
+
+class NavigatorTest(unittest.TestCase):
+    def setUp(self):
+        self.requests = []
+        self.pauses = self.resumes = 0
+        self.statuses = []
+        self.lock = threading.Lock()
+
+    def on_next_goal(self, req):
+        with self.lock:
+            self.requests.append(req)
+            n = len(self.requests)
+        res = GetNextGoalResponse()
+        res.goal.header.frame_id = "map"
+        res.goal.pose.orientation.w = 1.0
+        res.layout_latency_s = 0.05
+        res.fallback = n == 2
+        if n == 1:
+            res.status = GetNextGoalResponse.GOAL
+            res.goal.pose.position.x, res.goal.pose.position.y = WALL_GOAL
+        elif n == 2:
+            res.status = GetNextGoalResponse.GOAL
+            res.goal.pose.position.x, res.goal.pose.position.y = FREE_GOAL
+        else:
+            res.status = GetNextGoalResponse.NO_FRONTIERS
+        return res
+
+    def on_move_base(self, goal):
+        time.sleep(0.3)
+        p = goal.target_pose.pose.position
+        if abs(p.x - WALL_GOAL[0]) < 0.01 and abs(p.y - WALL_GOAL[1]) < 0.01:
+            self.move_base.set_aborted(text="goal is inside an obstacle")
+        else:
+            self.move_base.set_succeeded()
+
+    def on_pause(self, _):
+        self.pauses += 1
+        return EmptyResponse()
+
+    def on_resume(self, _):
+        self.resumes += 1
+        return EmptyResponse()
+
+    def on_ground_truth(self, _):
+        res = GetGroundTruthResponse()
+        res.reachable = grid(20, 20, 0)  # world frame; the robot starts at the origin
+        res.start_pose.orientation.w = 1.0
+        res.reachable_area_m2 = 4.0
+        return res
+
+    def test_goal_loop(self):
+        shutil.rmtree(os.path.dirname(RESULTS), ignore_errors=True)
+        rospy.init_node("navigator_node_check")
+        self.move_base = actionlib.SimpleActionServer("move_base", MoveBaseAction, self.on_move_base, auto_start=False)
+        self.move_base.start()
+        rospy.Service("/exploration/next_goal", GetNextGoal, self.on_next_goal)
+        rospy.Service("/simulator/pause", Empty, self.on_pause)
+        rospy.Service("/simulator/resume", Empty, self.on_resume)
+        rospy.Service("/simulator/ground_truth", GetGroundTruth, self.on_ground_truth)
+        rospy.Subscriber("/exploration/status", ExplorationStatus, self.statuses.append)
+        self.tf = tf2_ros.StaticTransformBroadcaster()
+        t = TransformStamped()
+        t.header.stamp = rospy.Time.now()
+        t.header.frame_id, t.child_frame_id = "map", "base_link"
+        t.transform.translation.x = t.transform.translation.y = 1.0
+        t.transform.rotation.w = 1.0
+        self.tf.sendTransform(t)
+        half = grid(20, 20, 0)  # map frame = world frame here; the upper half is still unknown
+        half.data = [0] * 200 + [-1] * 200
+        pub = rospy.Publisher("/map", OccupancyGrid, queue_size=1, latch=True)
+        pub.publish(half)
+
+        deadline = time.monotonic() + 40
+        while time.monotonic() < deadline and not (self.statuses and self.statuses[-1].termination):
+            time.sleep(0.1)
+        self.assertTrue(self.statuses and self.statuses[-1].termination, "the navigator did not finish")
+        final = self.statuses[-1]
+        self.assertEqual(final.termination, "no_frontiers")
+        self.assertEqual(final.state, "finished")
+        self.assertEqual(final.goals_selected, 2)
+        self.assertEqual(final.goals_failed, 1)
+        self.assertEqual(final.fallbacks, 1)
+        self.assertEqual(final.layout_calls, 3)
+        self.assertAlmostEqual(final.explored_pct, 50.0, places=3)
+        # The failed goal is sent back as blacklisted with every later request.
+        self.assertEqual(len(self.requests), 3)
+        self.assertEqual(len(self.requests[0].blacklist), 0)
+        for req in self.requests[1:]:
+            self.assertEqual(len(req.blacklist), 1)
+            self.assertAlmostEqual(req.blacklist[0].x, WALL_GOAL[0], places=3)
+        self.assertEqual(self.requests[0].robot_pose.header.frame_id, "map")
+        self.assertAlmostEqual(self.requests[0].robot_pose.pose.position.x, 1.0, places=3)
+        self.assertEqual(self.requests[0].strategy, "nbv")
+        # sync: simulated time was paused for every request and resumed after.
+        self.assertEqual(self.pauses, 3)
+        self.assertGreaterEqual(self.resumes, 3)
+
+        time.sleep(0.5)
+        with open(os.path.join(RESULTS, "summary.json")) as f:
+            summary = json.load(f)
+        self.assertEqual(set(summary), SPEC_KEYS)
+        self.assertEqual(summary["termination"], "no_frontiers")
+        self.assertEqual(summary["world"], "fake")
+        self.assertEqual(summary["seed"], 7)
+        self.assertAlmostEqual(summary["goal_failure_ratio"], 0.5)
+        self.assertEqual(set(summary["time_to_pct"]), {"90", "95", "99"})
+        self.assertIsNone(summary["time_to_pct"]["90"])
+        self.assertAlmostEqual(summary["layout_latency_ms"]["max"], 50.0, places=3)
+        with open(os.path.join(RESULTS, "timeseries.csv")) as f:
+            rows = list(csv.reader(f))
+        self.assertEqual(rows[0], ["sim_time_s", "distance_m", "explored_pct", "goals_selected", "goals_failed"])
+        self.assertGreaterEqual(len(rows), 2)
+        self.assertEqual(rows[-1][3:], ["2", "1"])
+        with open(os.path.join(RESULTS, "goals.csv")) as f:
+            outcomes = [r["outcome"] for r in csv.DictReader(f)]
+        self.assertEqual(outcomes, ["failed", "succeeded"])
+
+
+if __name__ == "__main__":
+    rostest.rosrun("partial_map", "navigator_node", NavigatorTest)
