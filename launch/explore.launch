@@ -1,0 +1,56 @@
+<launch>
+  <!-- The whole stack for one exploration run: simulator + grid_slam + planner (stage_like_sim
+       navigation.launch), map_analyzer's layout service, exploration and navigator, optionally rviz
+       and a rosbag. Example:
+         roslaunch launch/explore.launch world:=small strategy:=layout_es rviz:=true -->
+  <arg name="world" default="default"
+       doc="bundled world name (worlds/NAME/NAME.world), or a Stage .world / map_server .yaml path"/>
+  <arg name="strategy" default="layout_es" doc="nearest | nbv | nbv_exp | layout | layout_es"/>
+  <arg name="alpha" default="0.5" doc="criteria weight of Eq. 4.1"/>
+  <arg name="seed" default="0" doc="simulator noise seed"/>
+  <arg name="sync" default="true" doc="pause simulated time while a goal / layout is computed"/>
+  <arg name="rviz" default="false"/>
+  <arg name="record" default="false" doc="rosbag of map, tf, scan, plans, markers, status into results_dir"/>
+  <arg name="results_dir" default="" doc="summary.json, timeseries.csv, goals.csv (and the bag) go here"/>
+  <arg name="time_limit" default="0" doc="simulated seconds, 0 = none"/>
+  <arg name="start" default="" doc="X,Y,YAW start pose in the world frame (empty: the world file's pose)"/>
+  <arg name="real_time_factor" default="10" doc="simulator speed-up, 0 = as fast as possible"/>
+  <arg name="layout_timeout" default="10.0" doc="wall seconds before the layout call falls back to nbv"/>
+  <arg name="required" default="true" doc="end the launch when the navigator finishes"/>
+
+  <arg name="world_path" value="$(eval arg('world') if ('/' in arg('world') or arg('world').endswith(('.world', '.yaml'))) else dirname() + '/../worlds/' + arg('world') + '/' + arg('world') + '.world')"/>
+  <arg name="world_name" value="$(eval arg('world').split('/')[-1].rsplit('.', 1)[0])"/>
+  <arg name="uses_layout" value="$(eval arg('strategy') in ('layout', 'layout_es'))"/>
+
+  <param name="/use_sim_time" value="true"/>
+
+  <include file="$(find stage_like_sim)/launch/navigation.launch">
+    <arg name="world" value="$(arg world_path)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="seed" value="$(arg seed)"/>
+  </include>
+
+  <node if="$(arg uses_layout)" pkg="map_analyzer" type="layout_service" name="map_analyzer" output="screen"/>
+
+  <include file="$(find partial_map)/launch/exploration.launch">
+    <arg name="strategy" value="$(arg strategy)"/>
+    <arg name="alpha" value="$(arg alpha)"/>
+    <arg name="layout_timeout" value="$(arg layout_timeout)"/>
+  </include>
+
+  <include file="$(find partial_map)/launch/navigator.launch">
+    <arg name="strategy" value="$(arg strategy)"/>
+    <arg name="alpha" value="$(arg alpha)"/>
+    <arg name="world" value="$(arg world_name)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="sync" value="$(arg sync)"/>
+    <arg name="time_limit" value="$(arg time_limit)"/>
+    <arg name="results_dir" value="$(arg results_dir)"/>
+    <arg name="required" value="$(arg required)"/>
+  </include>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/rviz/explore.rviz"/>
+
+  <node if="$(arg record)" pkg="rosbag" type="record" name="record"
+        args="-O $(eval (arg('results_dir') or '.') + '/explore.bag') /map /tf /tf_static /scan /odom /base_pose_ground_truth /move_base/plan /exploration/markers /map_analyzer/markers /exploration/status /clock"/>
+</launch>

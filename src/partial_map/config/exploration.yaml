@@ -1,0 +1,13 @@
+# exploration node defaults (thesis §6.2; SPEC §3). Every key is documented in the package README.
+alpha: 0.5                 # criteria weight of Eq. 4.1
+frontier_min_size: 3       # cells; smaller frontiers are SLAM noise
+robot_radius: 0.2          # m, the lethal band of the path-distance costmap
+inflation_radius: 0.4      # m, thesis §6.2
+laser_range: 10.0          # m, visible-area gain range
+nbv_samples: 5             # n view positions per candidate (nbv / nbv_exp / fallback gain)
+nbv_sample_radius: 0.5     # m
+nbv_rays: 0                # rays per position, 0 = one per cell at full range
+nbv_exp_lambda: 0.2        # 1/m, nbv_exp's A*exp(-lambda*L)
+blacklist_radius: 0.5      # m around a failed goal
+layout_service: /map_analyzer/predict_layout
+layout_timeout: 10.0       # s wall; then the nbv gain is used (fallback)

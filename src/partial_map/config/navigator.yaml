@@ -1,0 +1,10 @@
+# navigator node defaults. Every key is documented in the package README.
+sample_period: 1.0           # s (sim) between timeseries rows / status messages
+replan_period: 5.0           # s (sim) between asynchronous goal requests while driving
+goal_timeout: 180.0          # s (sim); a goal not reached by then counts as failed
+same_goal_radius: 0.5        # m; a new goal this close to the current one is the same target
+preempt_explored_goals: true # switch goal when the current goal's frontier vanished while driving
+max_request_failures: 20     # consecutive failed next_goal calls before termination "crashed"
+ground_truth_wait: 20.0      # s wall to wait for /simulator/ground_truth before running without it
+map_frame: map
+robot_frame: base_link

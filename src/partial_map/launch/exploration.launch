@@ -1,0 +1,12 @@
+<launch>
+  <!-- The exploration node (thesis §4.2): /exploration/next_goal and /exploration/markers. -->
+  <arg name="strategy" default="layout" doc="nearest | nbv | nbv_exp | layout | layout_es"/>
+  <arg name="alpha" default="0.5" doc="criteria weight of Eq. 4.1"/>
+  <arg name="layout_timeout" default="10.0" doc="seconds to wait for map_analyzer before the nbv fallback"/>
+  <node pkg="partial_map" type="exploration" name="exploration" output="screen">
+    <rosparam command="load" file="$(find partial_map)/config/exploration.yaml"/>
+    <param name="strategy" value="$(arg strategy)"/>
+    <param name="alpha" value="$(arg alpha)"/>
+    <param name="layout_timeout" value="$(arg layout_timeout)"/>
+  </node>
+</launch>

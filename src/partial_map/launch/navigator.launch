@@ -1,0 +1,22 @@
+<launch>
+  <!-- The navigator (thesis §5.3): goal loop, failures, termination, metrics, /exploration/status. -->
+  <arg name="strategy" default="layout"/>
+  <arg name="alpha" default="0.5"/>
+  <arg name="world" default="" doc="world name written to summary.json"/>
+  <arg name="seed" default="0"/>
+  <arg name="sync" default="true" doc="pause the simulator while a goal is computed"/>
+  <arg name="time_limit" default="0" doc="simulated seconds, 0 = none"/>
+  <arg name="results_dir" default="" doc="where summary.json / timeseries.csv go; empty = nowhere"/>
+  <arg name="required" default="true" doc="end the whole launch when the navigator finishes"/>
+  <node pkg="partial_map" type="navigator" name="navigator" output="screen" required="$(arg required)">
+    <rosparam command="load" file="$(find partial_map)/config/navigator.yaml"/>
+    <param name="strategy" value="$(arg strategy)"/>
+    <param name="alpha" value="$(arg alpha)"/>
+    <param name="world" value="$(arg world)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="sync" value="$(arg sync)"/>
+    <param name="time_limit" value="$(arg time_limit)"/>
+    <param name="results_dir" value="$(arg results_dir)"/>
+    <param name="shutdown_when_done" value="$(arg required)"/>
+  </node>
+</launch>
