@@ -1,0 +1,116 @@
+#!/usr/bin/env python3
+"""Whole-stack real-time factor (issue 6): runs launch/explore.launch headless in sync mode with the
+simulator as fast as possible, for each strategy on a world (default: the largest bundled one), and
+prints the achieved real-time factor (simulated s per wall s) and where the CPU time went per node
+(simulator, grid_slam, planner, exploration, map_analyzer, navigator), read from /proc while it runs.
+
+  source env.sh && python3 scripts/benchmark_stack.py [--world NAME] [--strategies layout_es,nbv]
+                                                      [--time-limit SIM_S] [--out DIR]
+"""
+import argparse
+import json
+import os
+import re
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import time
+
+WS = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+NODES = ("simulator", "grid_slam", "move_base", "exploration", "map_analyzer", "navigator")
+CLK = os.sysconf("SC_CLK_TCK")
+
+
+def largest_world():
+    best, area = None, -1.0
+    root = os.path.join(WS, "worlds")
+    for name in sorted(os.listdir(root)):
+        rooms = os.path.join(root, name, name + "_rooms.json")
+        if os.path.isfile(rooms):
+            a = sum(r["area_m2"] for r in json.load(open(rooms))["rooms"])
+            if a > area:
+                best, area = name, a
+    return best
+
+
+def node_cpu_seconds():
+    """CPU seconds (user + system, with reaped children) per ROS node name, from /proc."""
+    out = {}
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            cmd = open("/proc/%s/cmdline" % pid, "rb").read().split(b"\0")
+            stat = open("/proc/%s/stat" % pid).read()
+        except OSError:
+            continue
+        name = next((a[len(b"__name:="):].decode() for a in cmd if a.startswith(b"__name:=")), None)
+        if name not in NODES:
+            continue
+        fields = stat[stat.rindex(")") + 2:].split()
+        out[name] = sum(int(v) for v in fields[11:15]) / CLK  # utime stime cutime cstime
+    return out
+
+
+def run(world, strategy, time_limit, out):
+    shutil.rmtree(out, ignore_errors=True)
+    os.makedirs(out)
+    s = socket.socket()
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port, ROS_HOSTNAME="localhost",
+               ROS_HOME=os.path.join(out, "ros_home"))
+    cmd = ["roslaunch", "-p", str(port), os.path.join(WS, "launch", "explore.launch"), "world:=" + world,
+           "strategy:=" + strategy, "sync:=true", "real_time_factor:=0", "results_dir:=" + out,
+           "time_limit:=%g" % time_limit]
+    cpu = {}
+    t0 = time.monotonic()
+    with open(os.path.join(out, "launch.log"), "w") as log:
+        p = subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                             start_new_session=True)
+        try:
+            while p.poll() is None:
+                for k, v in node_cpu_seconds().items():
+                    cpu[k] = max(cpu.get(k, 0.0), v)  # keep the last reading before a node exits
+                time.sleep(0.5)
+        except KeyboardInterrupt:
+            os.killpg(p.pid, signal.SIGINT)
+            p.wait()
+            raise
+    wall = time.monotonic() - t0
+    summary_path = os.path.join(out, "summary.json")
+    if not os.path.isfile(summary_path):
+        sys.exit("benchmark: %s produced no summary.json, see %s/launch.log" % (strategy, out))
+    return json.load(open(summary_path)), cpu, wall
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--world", default=None, help="bundled world name (default: the largest)")
+    ap.add_argument("--strategies", default="layout_es,nbv")
+    ap.add_argument("--time-limit", type=float, default=900.0, help="simulated seconds per run")
+    ap.add_argument("--out", default=os.path.join(WS, "results", "benchmark"))
+    a = ap.parse_args()
+    world = a.world or largest_world()
+    print("benchmark: world %s, %d cores, sync mode, simulator as fast as possible" % (world, os.cpu_count()))
+    for strategy in a.strategies.split(","):
+        s, cpu, wall = run(world, strategy, a.time_limit, os.path.join(a.out, strategy))
+        rtf = s["sim_time_s"] / s["wall_time_s"] if s["wall_time_s"] > 0 else float("nan")
+        print("\n%s: %s after %.0f simulated s, %.1f %% explored" % (strategy, s["termination"], s["sim_time_s"],
+                                                                     s["explored_pct"]))
+        print("  real-time factor %.1fx (%.0f sim s / %.1f wall s in the navigator; %.1f s with start-up)"
+              % (rtf, s["sim_time_s"], s["wall_time_s"], wall))
+        total = sum(cpu.values()) or 1.0
+        print("  CPU time per node (of %.1f s):" % total)
+        for name in NODES:
+            if name in cpu:
+                print("    %-13s %7.1f s  %5.1f %%" % (name, cpu[name], 100.0 * cpu[name] / total))
+        lat = s["layout_latency_ms"]
+        if s["layout_calls"]:
+            print("  layout service: %d calls, p50 %.0f ms, p95 %.0f ms, max %.0f ms"
+                  % (s["layout_calls"], lat["p50"], lat["p95"], lat["max"]))
+
+
+if __name__ == "__main__":
+    main()
