@@ -12,3 +12,12 @@ if(CATKIN_ENABLE_TESTING)
     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/rostest/navigator_node.test DEPENDENCIES navigator_node)
 endif()
+
+# End-to-end rostests of the whole stack on the bundled `small` world (need stage_like_sim and map_analyzer).
+if(CATKIN_ENABLE_TESTING)
+  catkin_install_python(PROGRAMS test/rostest/e2e_check.py test/rostest/e2e_wall_goal_check.py
+    DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  foreach(t e2e_layout_es e2e_nbv e2e_analyzer_killed e2e_wall_goal)
+    add_rostest(test/rostest/${t}.test DEPENDENCIES exploration_node navigator_node)
+  endforeach()
+endif()
