@@ -2,42 +2,41 @@
 
 # ROS-free library: frontier detection (Alg. 2), candidates (Alg. 3), path distances, visible-area
 # gain, utility, strategies, next-goal selection (Alg. 1), blacklist, and the run metrics.
-add_library(partial_map_exploration
-  src/grid_map.cpp
-  src/frontier_detection.cpp
+add_library(${PROJECT_NAME}_exploration
   src/candidate_location.cpp
-  src/path_distance.cpp
-  src/visible_area_gain.cpp
-  src/utility.cpp
-  src/goal_blacklist.cpp
-  src/next_goal_selection.cpp
   src/exploration_metrics.cpp
+  src/frontier_detection.cpp
+  src/goal_blacklist.cpp
+  src/grid_map.cpp
+  src/next_goal_selection.cpp
+  src/path_distance.cpp
   src/strategies/exploration_strategy.cpp
-  src/strategies/nearest_frontier_strategy.cpp
-  src/strategies/nbv_strategy.cpp
-  src/strategies/nbv_exp_strategy.cpp
   src/strategies/layout_strategy.cpp
+  src/strategies/nbv_exp_strategy.cpp
+  src/strategies/nbv_strategy.cpp
+  src/strategies/nearest_frontier_strategy.cpp
   src/strategies/strategy_factory.cpp
+  src/utility.cpp
+  src/visible_area_gain.cpp
 )
-target_compile_options(partial_map_exploration PRIVATE -Wall -Wextra)
+target_compile_options(${PROJECT_NAME}_exploration PRIVATE -Wall -Wextra)
 
-add_executable(exploration_node nodes/exploration_node.cpp nodes/ros_conversions.cpp nodes/layout_service_client.cpp)
+add_executable(exploration_node nodes/exploration_node.cpp nodes/layout_service_client.cpp nodes/ros_conversions.cpp)
 set_target_properties(exploration_node PROPERTIES OUTPUT_NAME exploration PREFIX "")
 add_dependencies(exploration_node ${catkin_EXPORTED_TARGETS})
-target_link_libraries(exploration_node partial_map_exploration ${catkin_LIBRARIES})
+target_link_libraries(exploration_node ${PROJECT_NAME}_exploration ${catkin_LIBRARIES})
 
-install(TARGETS partial_map_exploration
+install(TARGETS ${PROJECT_NAME}_exploration
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 install(TARGETS exploration_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY include/partial_map/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   foreach(t test_frontier_detection test_candidate_location test_utility test_visible_area_gain
             test_goal_blacklist test_path_distance test_strategies test_exploration_metrics)
     catkin_add_gtest(${t} test/${t}.cpp)
-    target_link_libraries(${t} partial_map_exploration gtest_main)
+    target_link_libraries(${t} ${PROJECT_NAME}_exploration gtest_main)
   endforeach()
 endif()
 

@@ -4,7 +4,7 @@
 add_executable(navigator_node nodes/navigator_node.cpp nodes/ros_conversions.cpp)
 set_target_properties(navigator_node PROPERTIES OUTPUT_NAME navigator PREFIX "")
 add_dependencies(navigator_node ${catkin_EXPORTED_TARGETS})
-target_link_libraries(navigator_node partial_map_exploration ${catkin_LIBRARIES})
+target_link_libraries(navigator_node ${PROJECT_NAME}_exploration ${catkin_LIBRARIES})
 install(TARGETS navigator_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
