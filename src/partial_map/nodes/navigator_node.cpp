@@ -82,7 +82,9 @@ class NavigatorNode {
   }
 
   void run() {
-    ros::WallRate rate(20.0);  // wall: simulated time stops while paused in sync mode
+    // Wall rate: simulated time stops while paused in sync mode, and runs many times faster than
+    // real time otherwise, so a finished goal is noticed within a few simulated milliseconds.
+    ros::WallRate rate(200.0);
     while (ros::ok() && !finished_) {
       step();
       rate.sleep();
