@@ -28,9 +28,10 @@
     <arg name="world" value="$(arg world_path)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="seed" value="$(arg seed)"/>
+    <arg name="start_pose" value="$(arg start)"/>
   </include>
 
-  <node if="$(arg uses_layout)" pkg="map_analyzer" type="layout_service" name="map_analyzer" output="screen"/>
+  <include if="$(arg uses_layout)" file="$(find map_analyzer)/launch/layout_service.launch"/>
 
   <include file="$(find partial_map)/launch/exploration.launch">
     <arg name="strategy" value="$(arg strategy)"/>

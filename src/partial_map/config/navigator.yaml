@@ -6,5 +6,7 @@ same_goal_radius: 0.5        # m; a new goal this close to the current one is th
 preempt_explored_goals: true # switch goal when the current goal's frontier vanished while driving
 max_request_failures: 20     # consecutive failed next_goal calls before termination "crashed"
 ground_truth_wait: 20.0      # s wall to wait for /simulator/ground_truth before running without it
+layout_service: /map_analyzer/predict_layout
+layout_service_wait: 60.0    # s wall to wait for it (layout strategies only) before starting anyway
 map_frame: map
 robot_frame: base_link

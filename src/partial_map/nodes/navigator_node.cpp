@@ -74,6 +74,8 @@ class NavigatorNode {
     pnh.param<std::string>("next_goal_service", next_goal_service_, "/exploration/next_goal");
     pnh.param<std::string>("ground_truth_service", ground_truth_service_, "/simulator/ground_truth");
     pnh.param("ground_truth_wait", ground_truth_wait_, 20.0);
+    pnh.param<std::string>("layout_service", layout_service_, "/map_analyzer/predict_layout");
+    pnh.param("layout_service_wait", layout_service_wait_, 60.0);
     map_sub_ = nh_.subscribe("map", 1, &NavigatorNode::onMap, this);
     gt_sub_ = nh_.subscribe("base_pose_ground_truth", 10, &NavigatorNode::onGroundTruthPose, this);
     status_pub_ = nh_.advertise<explore_msgs::ExplorationStatus>("/exploration/status", 10, true);
@@ -157,6 +159,16 @@ class NavigatorNode {
         }
         ROS_WARN_ONCE("navigator: no ground truth (%s); explored_pct will stay 0", ground_truth_service_.c_str());
       }
+    }
+    // The layout strategies would only fall back while the analyzer is still starting (its Python
+    // imports take seconds), so wait for it, up to ~layout_service_wait.
+    if (summary_.strategy.rfind("layout", 0) == 0 && !ros::service::exists(layout_service_, false)) {
+      if (wallNow() - init_wall_ < layout_service_wait_) {
+        ROS_INFO_THROTTLE(5.0, "navigator: waiting for %s", layout_service_.c_str());
+        return false;
+      }
+      ROS_WARN_ONCE("navigator: %s is not up after %.0f s; starting anyway (nbv fallbacks)", layout_service_.c_str(),
+                    layout_service_wait_);
     }
     start_time_ = ros::Time::now();
     start_wall_ = wallNow();
@@ -389,7 +401,8 @@ class NavigatorNode {
   std::string map_frame_, robot_frame_, next_goal_service_, ground_truth_service_, results_dir_;
   bool sync_ = false, preempt_explored_goals_ = true, shutdown_when_done_ = true;
   double time_limit_ = 0, sample_period_ = 1, replan_period_ = 5, goal_timeout_ = 180, same_goal_radius_ = 0.5;
-  double ground_truth_wait_ = 20;
+  double ground_truth_wait_ = 20, layout_service_wait_ = 60;
+  std::string layout_service_;
   int max_request_failures_ = 20;
 
   std::mutex data_mutex_;
