@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
 """Whole-stack real-time factor (issue 6): runs launch/explore.launch headless in sync mode with the
-simulator as fast as possible, for each strategy on a world (default: the largest bundled one), and
+simulator capped at --real-time-factor (at 0, "as fast as possible", grid_slam cannot keep up), for each strategy on a world (default: the largest bundled one), and
 prints the achieved real-time factor (simulated s per wall s) and where the CPU time went per node
 (simulator, grid_slam, planner, exploration, map_analyzer, navigator), read from /proc while it runs.
 
   source env.sh && python3 scripts/benchmark_stack.py [--world NAME] [--strategies layout_es,nbv]
-                                                      [--time-limit SIM_S] [--out DIR]
+                                                      [--time-limit SIM_S] [--real-time-factor CAP] [--out DIR]
 """
 import argparse
 import json
@@ -52,7 +52,7 @@ def node_cpu_seconds():
     return out
 
 
-def run(world, strategy, time_limit, out):
+def run(world, strategy, time_limit, rtf_cap, out):
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(out)
     s = socket.socket()
@@ -62,7 +62,7 @@ def run(world, strategy, time_limit, out):
     env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port, ROS_HOSTNAME="localhost",
                ROS_HOME=os.path.join(out, "ros_home"))
     cmd = ["roslaunch", "-p", str(port), os.path.join(WS, "launch", "explore.launch"), "world:=" + world,
-           "strategy:=" + strategy, "sync:=true", "real_time_factor:=0", "results_dir:=" + out,
+           "strategy:=" + strategy, "sync:=true", "real_time_factor:=%g" % rtf_cap, "results_dir:=" + out,
            "time_limit:=%g" % time_limit]
     cpu = {}
     t0 = time.monotonic()
@@ -90,12 +90,13 @@ def main():
     ap.add_argument("--world", default=None, help="bundled world name (default: the largest)")
     ap.add_argument("--strategies", default="layout_es,nbv")
     ap.add_argument("--time-limit", type=float, default=900.0, help="simulated seconds per run")
+    ap.add_argument("--real-time-factor", type=float, default=50.0, help="simulator cap")
     ap.add_argument("--out", default=os.path.join(WS, "results", "benchmark"))
     a = ap.parse_args()
     world = a.world or largest_world()
-    print("benchmark: world %s, %d cores, sync mode, simulator as fast as possible" % (world, os.cpu_count()))
+    print("benchmark: world %s, %d cores, sync mode, simulator capped at %gx" % (world, os.cpu_count(), a.real_time_factor))
     for strategy in a.strategies.split(","):
-        s, cpu, wall = run(world, strategy, a.time_limit, os.path.join(a.out, strategy))
+        s, cpu, wall = run(world, strategy, a.time_limit, a.real_time_factor, os.path.join(a.out, strategy))
         rtf = s["sim_time_s"] / s["wall_time_s"] if s["wall_time_s"] > 0 else float("nan")
         print("\n%s: %s after %.0f simulated s, %.1f %% explored" % (strategy, s["termination"], s["sim_time_s"],
                                                                      s["explored_pct"]))

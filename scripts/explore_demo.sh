@@ -23,7 +23,7 @@ echo "explore_demo: layout_es on worlds/default, results in $OUT (log: $OUT/laun
 set -m
 start=$(date +%s)
 roslaunch -p "$PORT" "$WS/launch/explore.launch" world:=default strategy:=layout_es sync:=true \
-  real_time_factor:=0 results_dir:="$OUT" time_limit:=3600 "$@" >"$OUT/launch.log" 2>&1 </dev/null &
+  real_time_factor:="${EXPLORE_DEMO_RTF:-50}" results_dir:="$OUT" time_limit:=3600 "$@" >"$OUT/launch.log" 2>&1 </dev/null &
 LAUNCH=$!
 while kill -0 "$LAUNCH" 2>/dev/null; do
   if [ $(( $(date +%s) - start )) -ge "$WALL_LIMIT" ]; then
