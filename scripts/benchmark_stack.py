@@ -35,12 +35,16 @@ def largest_world():
     return best
 
 
-def node_cpu_seconds():
-    """CPU seconds (user + system, with reaped children) per ROS node name, from /proc."""
+def node_cpu_seconds(token):
+    """CPU seconds (user + system, with reaped children) per ROS node name, from /proc, counting only
+    the processes of this run (they inherit BENCHMARK_TOKEN; other runs on the machine do not)."""
     out = {}
+    marker = ("BENCHMARK_TOKEN=" + token).encode()
     for pid in filter(str.isdigit, os.listdir("/proc")):
         try:
             cmd = open("/proc/%s/cmdline" % pid, "rb").read().split(b"\0")
+            if marker not in open("/proc/%s/environ" % pid, "rb").read().split(b"\0"):
+                continue
             stat = open("/proc/%s/stat" % pid).read()
         except OSError:
             continue
@@ -59,7 +63,8 @@ def run(world, strategy, time_limit, rtf_cap, out):
     s.bind(("127.0.0.1", 0))
     port = s.getsockname()[1]
     s.close()
-    env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port, ROS_HOSTNAME="localhost",
+    token = "%d-%d" % (os.getpid(), port)
+    env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port, ROS_HOSTNAME="localhost", BENCHMARK_TOKEN=token,
                ROS_HOME=os.path.join(out, "ros_home"))
     cmd = ["roslaunch", "-p", str(port), os.path.join(WS, "launch", "explore.launch"), "world:=" + world,
            "strategy:=" + strategy, "sync:=true", "real_time_factor:=%g" % rtf_cap, "results_dir:=" + out,
@@ -71,7 +76,7 @@ def run(world, strategy, time_limit, rtf_cap, out):
                              start_new_session=True)
         try:
             while p.poll() is None:
-                for k, v in node_cpu_seconds().items():
+                for k, v in node_cpu_seconds(token).items():
                     cpu[k] = max(cpu.get(k, 0.0), v)  # keep the last reading before a node exits
                 time.sleep(0.5)
         except KeyboardInterrupt:
@@ -94,6 +99,8 @@ def main():
     ap.add_argument("--out", default=os.path.join(WS, "results", "benchmark"))
     a = ap.parse_args()
     world = a.world or largest_world()
+    load = os.getloadavg()[0]
+    print("benchmark: load average %.1f at the start (other jobs on the machine slow the stack down)" % load)
     print("benchmark: world %s, %d cores, sync mode, simulator capped at %gx" % (world, os.cpu_count(), a.real_time_factor))
     for strategy in a.strategies.split(","):
         s, cpu, wall = run(world, strategy, a.time_limit, a.real_time_factor, os.path.join(a.out, strategy))

@@ -178,7 +178,8 @@ class NavigatorNode {
     return true;
   }
 
-  double simElapsed() const { return (ros::Time::now() - start_time_).toSec(); }
+  // Simulated seconds since the start; frozen once the run is over (finish() may wait for a call).
+  double simElapsed() const { return end_elapsed_ >= 0.0 ? end_elapsed_ : (ros::Time::now() - start_time_).toSec(); }
 
   void sample(const std::string& state) {
     nav_msgs::OccupancyGrid::ConstPtr map;
@@ -226,7 +227,6 @@ class NavigatorNode {
     if (!robotPose(&job.srv.request.robot_pose)) return;
     job.srv.request.blacklist = blacklist_;
     job.srv.request.strategy = summary_.strategy;
-    request_started_sim_ = simElapsed();
     if (sync_) callSim(pause_);  // SPEC §4 item 7: simulated time stands still while the goal is computed
     const std::string service = next_goal_service_;
     request_ = std::async(std::launch::async, [job, service]() mutable {
@@ -356,6 +356,7 @@ class NavigatorNode {
 
   void finish(const std::string& reason) {
     if (finished_) return;
+    end_elapsed_ = started_ ? std::max(0.0, simElapsed()) : 0.0;
     finished_ = true;
     if (request_.valid()) {
       request_.wait_for(std::chrono::seconds(5));
@@ -415,7 +416,7 @@ class NavigatorNode {
   double init_wall_ = -1, start_wall_ = 0, last_sample_ = -1e9, last_pct_ = 0;
   ros::Time start_time_;
   std::future<GoalRequestResult> request_;
-  double request_started_sim_ = 0, last_response_sim_ = 0, goal_sent_sim_ = 0, retry_after_wall_ = 0;
+  double end_elapsed_ = -1, last_response_sim_ = 0, goal_sent_sim_ = 0, retry_after_wall_ = 0;
   int request_failures_ = 0;
   std::optional<geometry_msgs::PoseStamped> current_goal_, pending_goal_;
   std::vector<geometry_msgs::Point> blacklist_;
