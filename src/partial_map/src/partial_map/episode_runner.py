@@ -1,0 +1,242 @@
+"""Run one episode as an isolated ROS graph (issue 8): own master on a free 127.0.0.1 port,
+own ROS_LOG_DIR and ROS_HOME, the whole stack started by launch/explore.launch, stopped by
+process group on completion, crash, hang or timeout. Results land in the episode folder.
+"""
+import os
+import re
+import shlex
+import shutil
+import subprocess
+import threading
+import time
+import uuid
+from dataclasses import dataclass, field
+
+from partial_map import episode_results as results
+from partial_map.loopback_port import free_loopback_port
+from partial_map.process_cleanup import EPISODE_MARKER_VARIABLE, stop_episode, sweep
+
+# Tests replace the launch with a small script (never set it for real experiments):
+# the value is split like a shell command and receives the same name:=value arguments.
+COMMAND_OVERRIDE_VARIABLE = "PARTIAL_MAP_EPISODE_COMMAND"
+WALL_TIMEOUT_VARIABLE = "PARTIAL_MAP_WALL_TIMEOUT_S"
+DIED_LINE = re.compile(r"^.*(process has died|has died!).*$", re.MULTILINE)
+PORT_IN_USE = re.compile(r"Address already in use|Unable to start XML-RPC server|port .* in use", re.I)
+LAUNCH_LOG = "launch.log"
+
+
+@dataclass
+class RunnerConfig:
+    out_dir: str
+    launch_file: str
+    time_limit_s: float
+    start: str = None                 # "X,Y,YAW" in the world frame, or None for the world's pose
+    sync: bool = True                 # SPEC §4 item 7: experiments default to sync mode
+    wall_timeout_s: float = None      # None: derived from the simulated time limit
+    stall_timeout_s: float = 300.0    # no new timeseries row / launch output for this long = hung
+    died_grace_s: float = 20.0        # after a node dies, wait this long for the navigator's summary
+    poll_s: float = 0.25
+    port_retries: int = 3
+    extra_env: dict = field(default_factory=dict)
+
+    def effective_wall_timeout(self):
+        if self.wall_timeout_s is not None:
+            return self.wall_timeout_s
+        override = os.environ.get(WALL_TIMEOUT_VARIABLE)
+        if override:
+            return float(override)
+        # Generous: the simulator runs faster than real time; the stall watchdog catches hangs sooner.
+        return 120.0 + float(self.time_limit_s)
+
+
+def launch_arguments(episode, episode_dir, config):
+    args = ["world:=" + episode.world_path,
+            "strategy:=" + episode.strategy,
+            "alpha:=%r" % float(episode.alpha),
+            "seed:=%d" % episode.seed,
+            "results_dir:=" + episode_dir,
+            "time_limit:=%g" % float(config.time_limit_s),
+            "sync:=" + ("true" if config.sync else "false")]
+    if config.start:
+        args.append("start:=" + config.start)
+    return args
+
+
+def episode_command(episode, episode_dir, config, port):
+    override = os.environ.get(COMMAND_OVERRIDE_VARIABLE)
+    if override:
+        return shlex.split(override) + launch_arguments(episode, episode_dir, config)
+    # -p: roslaunch starts the master itself on this port (ROS_MASTER_URI points there).
+    return ["roslaunch", "-p", str(port), config.launch_file] + launch_arguments(episode, episode_dir, config)
+
+
+def episode_environment(port, episode_dir, token, extra=None):
+    env = dict(os.environ)
+    env.update({
+        "ROS_MASTER_URI": "http://127.0.0.1:%d" % port,
+        "ROS_IP": "127.0.0.1",
+        "ROS_HOSTNAME": "127.0.0.1",
+        "ROS_LOG_DIR": os.path.join(episode_dir, "logs"),
+        "ROS_HOME": os.path.join(episode_dir, "ros_home"),
+        "PYTHONUNBUFFERED": "1",
+        EPISODE_MARKER_VARIABLE: token,
+    })
+    env.pop("ROS_NAMESPACE", None)
+    env.update(extra or {})
+    return env
+
+
+def prepare_directory(episode_dir):
+    """Clear what an interrupted attempt left (no valid summary), so its rows do not mix with the new run."""
+    if os.path.isdir(episode_dir):
+        shutil.rmtree(episode_dir)
+    os.makedirs(os.path.join(episode_dir, "logs"))
+    os.makedirs(os.path.join(episode_dir, "ros_home"))
+
+
+class EpisodeInterrupted(Exception):
+    """The sweep was stopped by the user; the episode is left unrecorded so a resume reruns it."""
+
+
+class EpisodeRun:
+    """One attempt: start the launch, watch it, stop it, write summary.json."""
+
+    def __init__(self, episode, config):
+        self.episode = episode
+        self.config = config
+        self.directory = episode.directory(config.out_dir)
+        self.started_at = None
+
+    def run(self, stop_event=None):
+        stop_event = stop_event or threading.Event()
+        prepare_directory(self.directory)
+        self.started_at = time.monotonic()
+        for attempt in range(self.config.port_retries):
+            port = free_loopback_port()
+            outcome = self._attempt(port, stop_event)
+            if outcome != "port_in_use":
+                return outcome
+        return self._record_crash("the ROS master could not bind a free port after %d tries"
+                                  % self.config.port_retries)
+
+    def elapsed(self):
+        return time.monotonic() - self.started_at if self.started_at else 0.0
+
+    def _attempt(self, port, stop_event):
+        token = uuid.uuid4().hex
+        log_path = os.path.join(self.directory, "logs", LAUNCH_LOG)
+        command = episode_command(self.episode, self.directory, self.config, port)
+        env = episode_environment(port, self.directory, token, self.config.extra_env)
+        with open(log_path, "ab") as log:
+            log.write(("$ " + " ".join(shlex.quote(part) for part in command) + "\n").encode())
+            log.flush()
+            try:
+                popen = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                                         env=env, cwd=self.directory, start_new_session=True)
+            except OSError as error:
+                return self._record_crash("cannot start %s: %s" % (command[0], error))
+        try:
+            return self._watch(popen, token, log_path, stop_event)
+        finally:
+            if popen.poll() is None:
+                stop_episode(popen, token)
+            sweep(token)
+
+    def _watch(self, popen, token, log_path, stop_event):
+        wall_timeout = self.config.effective_wall_timeout()
+        died_at = None
+        last_change = time.monotonic()
+        last_signature = None
+        while True:
+            if stop_event.is_set():
+                stop_episode(popen, token)
+                raise EpisodeInterrupted(self.episode.key)
+            summary = results.read_summary(self.directory)
+            if summary is not None:
+                # The navigator is done; give roslaunch a moment to exit by itself (required node).
+                deadline = time.monotonic() + 5.0
+                while popen.poll() is None and time.monotonic() < deadline:
+                    time.sleep(0.1)
+                if popen.poll() is None:
+                    stop_episode(popen, token)
+                return self._record_finished(summary)
+            code = popen.poll()
+            if code is not None:
+                time.sleep(0.5)   # the summary may land just as the launch exits
+                summary = results.read_summary(self.directory)
+                if summary is not None:
+                    return self._record_finished(summary)
+                output = _read_tail(log_path)
+                if time.monotonic() - self.started_at < 30.0 and PORT_IN_USE.search(output):
+                    return "port_in_use"
+                return self._record_crash("launch exited with status %d before writing summary.json%s"
+                                          % (code, _died_suffix(output)))
+            now = time.monotonic()
+            signature = _progress_signature(self.directory, log_path)
+            if signature != last_signature:
+                last_signature, last_change = signature, now
+            if died_at is None and DIED_LINE.search(_read_tail(log_path)):
+                died_at = now
+            if died_at is not None and now - died_at > self.config.died_grace_s:
+                stop_episode(popen, token)
+                return self._record_crash("a node died and no summary followed within %.0f s%s"
+                                          % (self.config.died_grace_s, _died_suffix(_read_tail(log_path))))
+            if now - self.started_at > wall_timeout:
+                stop_episode(popen, token)
+                return self._record_crash("wall-clock timeout after %.0f s" % wall_timeout)
+            has_timeseries = os.path.exists(results.timeseries_path(self.directory))
+            if has_timeseries and now - last_change > self.config.stall_timeout_s:
+                stop_episode(popen, token)
+                return self._record_crash("no progress (timeseries and launch output unchanged) for %.0f s"
+                                          % self.config.stall_timeout_s)
+            time.sleep(self.config.poll_s)
+
+    def _record_finished(self, summary):
+        final = results.finalize_summary(self.episode, summary, self.elapsed(), self._log_dir())
+        results.write_json_atomic(results.summary_path(self.directory), final)
+        return final
+
+    def _record_crash(self, reason):
+        rows = results.read_timeseries(self.directory)
+        final = results.crashed_summary(self.episode, rows, reason, self.elapsed(), self._log_dir())
+        results.write_json_atomic(results.summary_path(self.directory), final)
+        return final
+
+    def _log_dir(self):
+        return os.path.relpath(os.path.join(self.directory, "logs"), self.config.out_dir)
+
+
+def _progress_signature(directory, log_path):
+    signature = []
+    for path in (results.timeseries_path(directory), log_path):
+        try:
+            stat = os.stat(path)
+            signature.append((stat.st_size, stat.st_mtime_ns))
+        except OSError:
+            signature.append(None)
+    return tuple(signature)
+
+
+def _read_tail(path, size=65536):
+    try:
+        with open(path, "rb") as handle:
+            handle.seek(0, os.SEEK_END)
+            handle.seek(max(0, handle.tell() - size))
+            return handle.read().decode("utf-8", "replace")
+    except OSError:
+        return ""
+
+
+def _died_suffix(output):
+    died = [match.group(0).strip() for match in DIED_LINE.finditer(output)]
+    return ("; " + " | ".join(died[-3:])) if died else ""
+
+
+def run_episode(episode, config, stop_event=None):
+    """Run (or rerun) one episode and return its final summary dict."""
+    return EpisodeRun(episode, config).run(stop_event)
+
+
+def is_finished(episode, out_dir):
+    """Resume rule: an episode with a readable summary.json is done (crashed ones included)."""
+    return results.read_summary(episode.directory(out_dir)) is not None

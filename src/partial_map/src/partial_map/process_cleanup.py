@@ -1,0 +1,96 @@
+"""Ending an episode's processes: its process group, then every process carrying its marker.
+
+roslaunch starts each node in a session of its own (os.setsid), so killing roslaunch's
+process group alone would leave nodes running. Every process of an episode inherits the
+environment variable EPISODE_MARKER_VARIABLE=<unique token>; the sweep finds those
+through /proc and ends exactly them (never anything matched by name).
+"""
+import os
+import signal
+import time
+
+EPISODE_MARKER_VARIABLE = "PARTIAL_MAP_EPISODE_TOKEN"
+
+
+def processes_with_marker(token):
+    """PIDs of our processes whose environment holds EPISODE_MARKER_VARIABLE=token."""
+    needle = ("%s=%s" % (EPISODE_MARKER_VARIABLE, token)).encode()
+    found = []
+    for name in os.listdir("/proc"):
+        if not name.isdigit():
+            continue
+        try:
+            with open("/proc/%s/environ" % name, "rb") as handle:
+                entries = handle.read().split(b"\0")
+        except OSError:   # gone, or not ours
+            continue
+        if needle in entries:
+            found.append(int(name))
+    return found
+
+
+def _signal_group(pgid, sig):
+    try:
+        os.killpg(pgid, sig)
+        return True
+    except (ProcessLookupError, PermissionError):
+        return False
+
+
+def _signal_pids(pids, sig):
+    for pid in pids:
+        try:
+            os.kill(pid, sig)
+        except (ProcessLookupError, PermissionError):
+            pass
+
+
+def _alive(pids):
+    alive = []
+    for pid in pids:
+        try:
+            with open("/proc/%d/stat" % pid) as handle:
+                state = handle.read().rsplit(")", 1)[1].split()[0]
+            if state != "Z":
+                alive.append(pid)
+        except (OSError, IndexError):
+            pass
+    return alive
+
+
+def stop_episode(popen, token, interrupt_grace_s=10.0, terminate_grace_s=5.0):
+    """SIGINT (roslaunch's clean shutdown), then SIGTERM, then SIGKILL, to the group and the marked processes.
+
+    `popen` is the episode's subprocess.Popen, started with start_new_session=True
+    (its pid is its process group id). Returns the list of PIDs that needed SIGKILL.
+    """
+    pgid = popen.pid
+    for sig, grace in ((signal.SIGINT, interrupt_grace_s), (signal.SIGTERM, terminate_grace_s)):
+        _signal_group(pgid, sig)
+        _signal_pids(processes_with_marker(token), sig)
+        deadline = time.monotonic() + grace
+        while time.monotonic() < deadline:
+            popen.poll()
+            if popen.returncode is not None and not _alive(processes_with_marker(token)):
+                return []
+            time.sleep(0.1)
+    stubborn = _alive(processes_with_marker(token))
+    _signal_group(pgid, signal.SIGKILL)
+    _signal_pids(stubborn, signal.SIGKILL)
+    try:
+        popen.wait(timeout=5)
+    except Exception:  # subprocess.TimeoutExpired: a zombie we cannot reap is reported below
+        pass
+    return stubborn
+
+
+def sweep(token):
+    """Kill whatever of the episode survived its launch (nodes orphaned by a dead roslaunch)."""
+    leftovers = _alive(processes_with_marker(token))
+    if leftovers:
+        _signal_pids(leftovers, signal.SIGTERM)
+        deadline = time.monotonic() + 3.0
+        while time.monotonic() < deadline and _alive(leftovers):
+            time.sleep(0.1)
+        _signal_pids(_alive(leftovers), signal.SIGKILL)
+    return leftovers
