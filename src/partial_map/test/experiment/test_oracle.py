@@ -1,0 +1,122 @@
+"""Oracle bound on small synthetic grids with hand-checked answers: ray casting, set cover, tour, paths."""
+import math
+
+import numpy as np
+import pytest
+
+from partial_map.ground_truth_grid import GroundTruthGrid
+from partial_map.grid_shortest_paths import GridGraph, UnreachableStart, reachable_from
+from partial_map.oracle_bound import compute_oracle
+from partial_map.tour_heuristic import nearest_neighbour, path_length, short_tour, two_opt
+from partial_map.viewpoint_set_cover import greedy_cover
+from partial_map.viewpoint_visibility import VisibilityCaster
+
+
+def walled(rows, cols):
+    """Free interior with a one-cell wall all around."""
+    free = np.zeros((rows, cols), dtype=bool)
+    free[1:-1, 1:-1] = True
+    return free
+
+
+def test_ray_casting_stops_at_walls_and_at_range():
+    free = walled(21, 41)
+    free[:, 20] = False                       # a full wall splits the room
+    caster = VisibilityCaster(free, range_cells=10)
+    seen = set(caster.visible(10, 10).tolist())
+    cells = {(i // 41, i % 41) for i in seen}
+    assert all(free[r, c] for r, c in cells)
+    assert all(c < 20 for _, c in cells), "a ray went through the wall"
+    assert all(math.hypot(r - 10, c - 10) <= 10.8 for r, c in cells), "a ray went beyond its range"
+    assert (10, 19) in cells and (10, 1) in cells and (1, 10) in cells   # within 10 cells, in line of sight
+    assert (10, 0) not in cells
+
+
+def test_ray_casting_sees_a_whole_convex_room():
+    free = walled(12, 12)
+    caster = VisibilityCaster(free, range_cells=30)
+    assert len(caster.visible(5, 5)) == free.sum()
+
+
+def test_greedy_cover_picks_the_hand_computed_sets():
+    sets = [np.array([0, 1, 2]), np.array([2, 3]), np.array([3, 4]), np.array([4])]
+    picked, covered = greedy_cover(sets, 5)
+    assert picked == [0, 2] and covered.all()
+    picked, covered = greedy_cover(sets, 5, initially_covered=np.array([3, 4]))
+    assert picked == [0]
+
+
+def test_tour_heuristics_on_a_line():
+    xs = [0.0, 1.0, -2.0, 3.5]
+    d = [[abs(a - b) for b in xs] for a in xs]
+    nn = nearest_neighbour(d)
+    assert nn == [0, 1, 3, 2] and path_length(d, nn) == pytest.approx(9.0)   # 1 + 2.5 + 5.5
+    # 2-opt cannot reach the optimum 0 -> -2 -> 1 -> 3.5 (7.5) from there: it is a local search.
+    order, length = short_tour(d)
+    assert order[0] == 0 and sorted(order) == [0, 1, 2, 3] and length == pytest.approx(9.0)
+
+
+def test_two_opt_fixes_a_crossing_left_by_nearest_neighbour():
+    points = np.array([[3.0, 1.0], [0.0, 0.0], [3.0, 4.0], [2.0, 3.0], [2.0, 4.0]])
+    d = np.linalg.norm(points[:, None] - points[None], axis=2)
+    nn = nearest_neighbour(d)
+    assert nn == [0, 3, 4, 2, 1] and path_length(d, nn) == pytest.approx(math.sqrt(5) + 1 + 1 + 5)
+    order, length = short_tour(d)
+    assert order == [0, 2, 4, 3, 1]                 # the optimum (checked over all 24 orders)
+    assert length == pytest.approx(3 + 1 + 1 + math.sqrt(13))
+
+
+def test_two_opt_never_lengthens_and_keeps_the_start():
+    rng = np.random.default_rng(4)
+    points = rng.uniform(0, 10, size=(12, 2))
+    d = np.linalg.norm(points[:, None] - points[None], axis=2)
+    nn = nearest_neighbour(d, 0)
+    better = two_opt(d, nn)
+    assert better[0] == 0 and sorted(better) == list(range(12))
+    assert path_length(d, better) <= path_length(d, nn) + 1e-9
+
+
+def test_grid_paths_do_not_cut_corners():
+    reachable = np.ones((3, 4), dtype=bool)
+    assert GridGraph(reachable, 1.0).pairwise([(0, 0), (2, 3)])[0, 1] == pytest.approx(1 + 2 * math.sqrt(2))
+    reachable[1, 1] = False
+    assert GridGraph(reachable, 1.0).pairwise([(0, 0), (2, 2)])[0, 1] == pytest.approx(4.0)
+
+
+def test_start_inside_a_wall_is_a_clear_error():
+    free = walled(30, 30)
+    free[5:25, 5:25] = False
+    with pytest.raises(UnreachableStart):
+        reachable_from(free, (15, 15), snap_cells=3)
+
+
+def test_oracle_in_a_single_room_is_the_start_alone():
+    grid = GroundTruthGrid(walled(50, 50), 0.1, (0.0, 0.0), (2.5, 2.5, 0.0), 10.0)
+    oracle = compute_oracle(grid)
+    assert oracle["viewpoints"] == 1 and oracle["length_m"] == 0.0 and oracle["seen_pct"] == 100.0
+
+
+def test_oracle_in_a_long_corridor_drives_until_the_far_end_is_in_range():
+    # 1 m x 30 m corridor (0.1 m cells), laser range 10 m, start at the west end: the last cell
+    # (x = 29.95) is seen only from x >= 19.95 -> the tour is about 19.5 m (19.45 ... 20 m).
+    free = np.zeros((12, 302), dtype=bool)
+    free[1:11, 1:301] = True
+    grid = GroundTruthGrid(free, 0.1, (-0.1, -0.1), (0.45, 0.45, 0.0), 10.0)
+    oracle = compute_oracle(grid)
+    assert oracle["seen_pct"] == 100.0 and oracle["unseeable_cells"] == 0
+    assert 19.4 <= oracle["length_m"] <= 20.1
+    assert oracle["time_s"] == pytest.approx(oracle["length_m"] / 0.5)
+    assert oracle["tour"][0] == pytest.approx([0.45, 0.45], abs=0.11)
+
+
+def test_oracle_sees_every_free_cell_of_rooms_behind_doors():
+    # Two 4 x 4 m rooms joined by a 1 m door in a wall; the far room's corners are hidden from the first.
+    free = walled(82, 42)
+    free[41, :] = False
+    free[41, 16:26] = True
+    grid = GroundTruthGrid(free, 0.1, (0.0, 0.0), (2.0, 2.0, 0.0), 10.0)
+    oracle = compute_oracle(grid)
+    assert oracle["target_cells"] == int(free.sum())
+    assert oracle["seen_pct"] == 100.0 and oracle["viewpoints"] >= 2
+    # At least as far as the door line (y = 4.1 m) minus the ~2 m from which the hidden corners show.
+    assert oracle["length_m"] > 1.0
