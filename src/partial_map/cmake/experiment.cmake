@@ -1,1 +1,9 @@
-# experiment component: targets, install rules and tests.
+# experiment component: the Python experiment runner (module src/partial_map/, script scripts/experiment),
+# installed through catkin_python_setup() in the package CMakeLists, and its pytest suite.
+catkin_install_python(PROGRAMS scripts/experiment DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_run_tests_target("pytest" experiment "pytest-experiment.xml"
+    COMMAND "${PYTHON_EXECUTABLE} -m pytest -q ${PROJECT_SOURCE_DIR}/test/experiment --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-experiment.xml"
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()

@@ -1,0 +1,167 @@
+"""`rosrun partial_map experiment`: the command line of SPEC §7 (thesis chapter 6 as one command).
+
+    experiment --worlds W[,W...] --strategies S[,S...] [--alpha A[,A...]] [--runs N] [--seed S0]
+               [--jobs J] [--time-limit SECONDS] [--start X,Y,YAW] --out DIR
+"""
+import argparse
+import json
+import os
+import shlex
+import subprocess
+import sys
+import time
+from datetime import datetime, timezone
+
+from partial_map import episode_results as results
+from partial_map import summary_table
+from partial_map.episode_matrix import build_matrix
+from partial_map.episode_runner import COMMAND_OVERRIDE_VARIABLE, RunnerConfig
+from partial_map.episode_scheduler import run_all, split_finished
+from partial_map.experiment_report import write_report
+from partial_map.ground_truth_grid import load_ground_truth
+from partial_map.oracle_bound import cached_oracle
+from partial_map.wall_time_estimate import estimate, format_duration
+from partial_map.world_resolution import repository_root, resolve_worlds
+
+DEFAULT_STRATEGIES = "nbv,layout,layout_es"
+
+
+def _floats(text, what):
+    try:
+        return [float(part) for part in text.split(",") if part.strip()]
+    except ValueError:
+        raise argparse.ArgumentTypeError("%s: comma-separated numbers expected, got %r" % (what, text))
+
+
+def _alphas(text):
+    values = _floats(text, "--alpha")
+    if not values or any(not 0.0 <= v <= 1.0 for v in values):
+        raise argparse.ArgumentTypeError("--alpha values must lie in [0, 1], got %r" % text)
+    return values
+
+
+def _start(text):
+    values = _floats(text, "--start")
+    if len(values) != 3:
+        raise argparse.ArgumentTypeError("--start needs X,Y,YAW (metres, metres, radians), got %r" % text)
+    return values
+
+
+def _positive_int(text):
+    value = int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError("must be at least 1, got %s" % text)
+    return value
+
+
+def parser():
+    p = argparse.ArgumentParser(
+        prog="experiment", description="Run an exploration experiment matrix (thesis chapter 6): every "
+        "episode its own ROS graph, in parallel, resumable; writes DIR/summary.csv and DIR/report.md.")
+    p.add_argument("--worlds", required=True, help="bundled names (worlds/<name>/<name>.world) or .world/.yaml paths")
+    p.add_argument("--strategies", default=DEFAULT_STRATEGIES,
+                   help="exploration strategies (nbv = without L, layout = with L, layout_es = with L + ES, "
+                   "nearest ...); default %(default)s")
+    p.add_argument("--alpha", type=_alphas, default=[0.5], help="criteria weight(s) α of Eq. 4.1; default 0.5")
+    p.add_argument("--runs", type=_positive_int, default=10, help="runs per cell (seeds S0..S0+N-1); default 10")
+    p.add_argument("--seed", type=int, default=0, help="first seed S0; default 0")
+    p.add_argument("--jobs", type=_positive_int, default=1, help="episodes in parallel; default 1")
+    p.add_argument("--time-limit", type=float, default=7200.0,
+                   help="simulated seconds per episode before termination time_limit; default 7200")
+    p.add_argument("--start", type=_start, default=None, help="robot start pose X,Y,YAW in the world frame "
+                   "(default: the world file's robot pose)")
+    p.add_argument("--out", required=True, help="results folder (re-running with the same DIR resumes)")
+    return p
+
+
+def _free_areas(worlds):
+    areas, grids = {}, {}
+    for key, path in worlds:
+        try:
+            grids[key] = load_ground_truth(path)
+            areas[key] = grids[key].free_area_m2
+        except (ValueError, OSError) as error:
+            print("warning: cannot read the map of %s (%s); no oracle for it" % (key, error), file=sys.stderr)
+    return areas, grids
+
+
+def _git_revision(root):
+    try:
+        return subprocess.run(["git", "-C", root, "describe", "--always", "--dirty"], capture_output=True,
+                              text=True, timeout=10).stdout.strip() or "unknown"
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+
+
+def build_outputs(out_dir, worlds, grids, start, command_line, timing_line):
+    """summary.csv, the oracles and report.md from everything DIR holds."""
+    rows = summary_table.collect(out_dir)
+    summary_table.write_csv(rows, os.path.join(out_dir, "summary.csv"))
+    oracles = {}
+    for key, path in worlds:
+        if key in grids:
+            try:
+                oracles[key] = cached_oracle(path, grids[key], os.path.join(out_dir, "oracle"), start)
+            except (ValueError, RuntimeError) as error:
+                print("warning: no oracle for %s: %s" % (key, error), file=sys.stderr)
+    header = ["Command: `%s`" % command_line, "",
+              "Workspace revision %s; %s; machine: %d CPU cores." % (
+                  _git_revision(repository_root()), timing_line, os.cpu_count() or 0), ""]
+    return write_report(out_dir, rows, oracles, header), rows
+
+
+def main(argv=None):
+    args = parser().parse_args(argv)
+    command_line = "experiment " + " ".join(shlex.quote(a) for a in (sys.argv[1:] if argv is None else argv))
+    try:
+        worlds = resolve_worlds(args.worlds)
+        strategies = [s.strip() for s in args.strategies.split(",") if s.strip()]
+        episodes = build_matrix(worlds, strategies, args.alpha, args.runs, args.seed)
+    except ValueError as error:
+        print("experiment: %s" % error, file=sys.stderr)
+        return 2
+    launch_file = os.path.join(repository_root(), "launch", "explore.launch")
+    if not os.environ.get(COMMAND_OVERRIDE_VARIABLE) and not os.path.isfile(launch_file):
+        print("experiment: %s does not exist (is the workspace complete?)" % launch_file, file=sys.stderr)
+        return 2
+    out_dir = os.path.abspath(args.out)
+    os.makedirs(out_dir, exist_ok=True)
+    start = ",".join("%g" % v for v in args.start) if args.start else None
+    config = RunnerConfig(out_dir=out_dir, launch_file=launch_file, time_limit_s=args.time_limit, start=start)
+    done, pending = split_finished(episodes, out_dir)
+    areas, grids = _free_areas(worlds)
+    finished = [results.read_summary(os.path.join(out_dir, row["episode_dir"]))
+                for row in summary_table.collect(out_dir)]
+    guess = estimate(pending, [s for s in finished if s], areas, args.jobs, config.effective_wall_timeout())
+    print("%d episodes (%d worlds x %d strategies x %d alpha x %d runs): %d finished before, %d to run with "
+          "%d jobs" % (len(episodes), len(worlds), len(set(strategies)), len(args.alpha), args.runs, len(done),
+                       len(pending), args.jobs))
+    print("estimated wall time: %s (%s)" % (format_duration(guess.total_s), guess.basis), flush=True)
+    _log_invocation(out_dir, command_line, len(pending), guess.total_s)
+    began = time.monotonic()
+    interrupted = False
+    try:
+        run_all(pending, config, args.jobs,
+                on_result=lambda *_: summary_table.write_csv(summary_table.collect(out_dir),
+                                                             os.path.join(out_dir, "summary.csv")))
+    except KeyboardInterrupt:
+        interrupted = True
+        print("\ninterrupted: the running episodes were stopped and left unrecorded; run the same command "
+              "again to resume", file=sys.stderr)
+    actual = time.monotonic() - began
+    timing = "sweep wall time %s for %d episodes with %d jobs (estimated %s)" % (
+        format_duration(actual), len(pending), args.jobs, format_duration(guess.total_s))
+    report, rows = build_outputs(out_dir, worlds, grids, args.start, command_line, timing)
+    crashed = sum(1 for r in rows if r["termination"] == "crashed")
+    print("actual wall time: %s (estimated %s)" % (format_duration(actual), format_duration(guess.total_s)))
+    print("wrote %s and %s (%d episodes, %d crashed)" % (os.path.join(out_dir, "summary.csv"), report,
+                                                         len(rows), crashed))
+    return 130 if interrupted else 0
+
+
+def _log_invocation(out_dir, command_line, pending, estimate_s):
+    path = os.path.join(out_dir, "invocations.jsonl")
+    with open(path, "a") as handle:
+        handle.write(json.dumps({"utc": datetime.now(timezone.utc).isoformat(timespec="seconds"),
+                                 "command": command_line, "to_run": pending,
+                                 "estimated_wall_s": round(estimate_s, 1)}) + "\n")

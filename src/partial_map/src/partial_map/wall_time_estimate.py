@@ -1,0 +1,58 @@
+"""Estimated wall time of a sweep, printed before it starts (issue 8).
+
+Per episode: the mean wall time of finished episodes of the same world and strategy in DIR,
+else of the same world, else scaled from any finished episode by free area, else a prior:
+simulated time ≈ SIM_SECONDS_PER_M2 × free area (thesis Tables 6.1/6.12: 1.2-1.7 s/m²),
+run SIM_SPEEDUP times faster than real time, plus start-up. Episodes share `jobs` slots.
+"""
+from dataclasses import dataclass
+
+SIM_SECONDS_PER_M2 = 1.5
+SIM_SPEEDUP = 5.0           # simulated seconds per wall second of a whole episode (prior only)
+STARTUP_S = 15.0
+
+
+@dataclass
+class Estimate:
+    total_s: float
+    per_episode_s: dict
+    basis: str
+
+
+def estimate(pending, finished_summaries, free_area_m2, jobs, cap_s=None):
+    """`pending` episodes, `finished_summaries` dicts in DIR, `free_area_m2` {world: m²}."""
+    by_cell, by_world, per_m2 = {}, {}, []
+    for s in finished_summaries:
+        wall = s.get("wall_time_s")
+        if not wall or s.get("termination") == "crashed":
+            continue
+        by_cell.setdefault((s["world"], s["strategy"]), []).append(wall)
+        by_world.setdefault(s["world"], []).append(wall)
+        area = free_area_m2.get(s["world"])
+        if area:
+            per_m2.append(wall / area)
+    mean = lambda values: sum(values) / len(values)   # noqa: E731
+    per_episode, bases = {}, set()
+    for episode in pending:
+        area = free_area_m2.get(episode.world) or 1000.0
+        if (episode.world, episode.strategy) in by_cell:
+            value, basis = mean(by_cell[(episode.world, episode.strategy)]), "finished episodes of the same cell"
+        elif episode.world in by_world:
+            value, basis = mean(by_world[episode.world]), "finished episodes of the same world"
+        elif per_m2:
+            value, basis = mean(per_m2) * area, "finished episodes scaled by free area"
+        else:
+            value = STARTUP_S + SIM_SECONDS_PER_M2 * area / SIM_SPEEDUP
+            basis = "prior: %.1f sim s/m² at %.0fx real time + %.0f s start-up" % (
+                SIM_SECONDS_PER_M2, SIM_SPEEDUP, STARTUP_S)
+        if cap_s:
+            value = min(value, cap_s)
+        per_episode[episode.key] = value
+        bases.add(basis)
+    total = sum(per_episode.values()) / max(1, min(jobs, len(pending) or 1))
+    return Estimate(total, per_episode, "; ".join(sorted(bases)) or "nothing to run")
+
+
+def format_duration(seconds):
+    seconds = int(round(seconds))
+    return "%d:%02d:%02d" % (seconds // 3600, seconds % 3600 // 60, seconds % 60)

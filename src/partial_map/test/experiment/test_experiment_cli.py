@@ -1,0 +1,64 @@
+"""The experiment command end to end with the fake launch: matrix, estimate, episodes, oracle, report, resume."""
+import csv
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+from partial_map.experiment_cli import main, parser
+from test_worlds import write_tiny_world
+
+
+def test_cli_contract_and_bad_input(tmp_path, capsys):
+    args = parser().parse_args(["--worlds", "a,b", "--strategies", "nbv", "--alpha", "0.25,0.5", "--runs", "3",
+                                "--seed", "7", "--jobs", "2", "--time-limit", "900", "--start", "1,2,0.5",
+                                "--out", "D"])
+    assert (args.alpha, args.runs, args.seed, args.jobs, args.time_limit, args.start) == (
+        [0.25, 0.5], 3, 7, 2, 900.0, [1.0, 2.0, 0.5])
+    for bad in (["--alpha", "2"], ["--start", "1,2"], ["--runs", "0"], ["--jobs", "x"]):
+        with pytest.raises(SystemExit):
+            parser().parse_args(["--worlds", "a", "--out", "D"] + bad)
+    assert main(["--worlds", str(tmp_path / "missing.world"), "--out", str(tmp_path / "o")]) == 2
+    assert "does not exist" in capsys.readouterr().err
+
+
+def test_sweep_writes_results_report_and_resumes(tmp_path, fake_launch, capsys):
+    world = write_tiny_world(str(tmp_path))
+    out = str(tmp_path / "out")
+    argv = ["--worlds", world, "--strategies", "nbv,layout,layout_es", "--runs", "2", "--jobs", "2",
+            "--time-limit", "300", "--out", out]
+    assert main(argv) == 0
+    printed = capsys.readouterr().out
+    assert "6 episodes" in printed and "0 finished before, 6 to run" in printed
+    assert "estimated wall time: " in printed and "actual wall time: " in printed
+    for strategy in ("nbv", "layout", "layout_es"):
+        for seed in (0, 1):
+            folder = os.path.join(out, "episodes", "tiny", strategy, "a0.5", "s%d" % seed)
+            summary = json.load(open(os.path.join(folder, "summary.json")))
+            assert summary["world"] == "tiny" and summary["seed"] == seed
+            assert os.path.isfile(os.path.join(folder, "timeseries.csv"))
+    with open(os.path.join(out, "summary.csv")) as handle:
+        assert len(list(csv.DictReader(handle))) == 6
+    report = open(os.path.join(out, "report.md")).read()
+    assert "## Table 6.12 form" in report and "## Oracle bound" in report
+    assert "figures/tiny_a0.5_explored_vs_time.png" in report
+    assert os.path.isfile(os.path.join(out, "figures", "tiny_a0.5_explored_vs_time.png"))
+    # Resume: nothing left to run, same results.
+    mtime = os.path.getmtime(os.path.join(out, "episodes", "tiny", "nbv", "a0.5", "s0", "summary.json"))
+    assert main(argv) == 0
+    printed = capsys.readouterr().out
+    assert "6 finished before, 0 to run" in printed and "finished episodes of the same cell" not in printed
+    assert os.path.getmtime(os.path.join(out, "episodes", "tiny", "nbv", "a0.5", "s0", "summary.json")) == mtime
+    # Growing the matrix runs only the new cells, and the estimate now uses the finished ones.
+    assert main(argv[:3] + ["nbv,layout,layout_es,nearest"] + argv[4:]) == 0
+    printed = capsys.readouterr().out
+    assert "8 episodes" in printed and "6 finished before, 2 to run" in printed
+    assert "finished episodes of the same world" in printed
+
+
+def test_script_runs_under_rosrun_layout(tmp_path, fake_launch):
+    script = os.path.join(os.path.dirname(__file__), "..", "..", "scripts", "experiment")
+    done = subprocess.run([sys.executable, script, "--help"], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0 and "--time-limit" in done.stdout
