@@ -227,9 +227,18 @@ def _read_tail(path, size=65536):
         return ""
 
 
+ANSI_ESCAPE = re.compile(r"\x1b\[[0-9;]*[A-Za-z]|\x1b\][^\x07]*\x07")
+ERROR_LINE = re.compile(r"^.*(Exception|ERROR|Error:|error:).*$", re.MULTILINE)
+
+
 def _died_suffix(output):
+    """The launch output's own account of the failure: died nodes, else its last error line."""
+    output = ANSI_ESCAPE.sub("", output)
     died = [match.group(0).strip() for match in DIED_LINE.finditer(output)]
-    return ("; " + " | ".join(died[-3:])) if died else ""
+    if died:
+        return "; " + " | ".join(died[-3:])
+    errors = [match.group(0).strip() for match in ERROR_LINE.finditer(output)]
+    return ("; " + errors[-1][:300]) if errors else ""
 
 
 def run_episode(episode, config, stop_event=None):

@@ -213,6 +213,8 @@ def _curves(out_dir, fig_dir, series, worlds, strategies, alphas, oracles, cells
             out += ["### %s (α = %s)" % (world, format_alpha(alpha)), "",
                     "![%s explored vs time](%s) ![%s explored vs distance](%s)" % (
                         world, os.path.relpath(t, out_dir), world, os.path.relpath(d, out_dir)), ""]
+        if not any(cell.completed for (w, s, a), cell in cells.items() if a == alpha):
+            continue
         bars = figures.time_per_world(cells, worlds, strategies, alpha,
                                       os.path.join(fig_dir, "time_per_world_a%s.png" % format_alpha(alpha)))
         out += ["### Time to termination per world (Figs 6.37/6.40 form, α = %s)" % format_alpha(alpha), "",

@@ -71,8 +71,11 @@ def time_per_world(cells, worlds, strategies, alpha, path):
             cell = cells.get((world, strategy, alpha))
             means.append(cell.mean["sim_time_s"] if cell else np.nan)
             stds.append(cell.std["sim_time_s"] if cell else np.nan)
-        ax.bar(positions + (index - (len(strategies) - 1) / 2) * width, means, width,
-               yerr=np.nan_to_num(stds), capsize=3, label=label(strategy))
+        shown = [i for i, m in enumerate(means) if np.isfinite(m)]
+        if not shown:
+            continue
+        ax.bar(positions[shown] + (index - (len(strategies) - 1) / 2) * width, [means[i] for i in shown], width,
+               yerr=np.nan_to_num([stds[i] for i in shown]), capsize=3, label=label(strategy))
     ax.set_xticks(positions)
     ax.set_xticklabels(worlds, rotation=30, ha="right")
     ax.set_ylabel("time to termination [s]")

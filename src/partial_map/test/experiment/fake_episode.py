@@ -3,6 +3,7 @@
 Takes the same name:=value arguments, checks nothing itself but records what it saw
 (environment, arguments) in seen.json, binds the master port like a master would, and
 then behaves according to the strategy name:
+  broken  -> roslaunch-like error line, exit 1 (a launch file that does not load)
   crash   -> a few timeseries rows, a roslaunch-like "process has died" line, exit 1
   hang    -> a timeseries row, a child in its own session (like a roslaunch node), then sleeps
   linger  -> writes its results, then waits for SIGINT like roslaunch with a non-required node
@@ -29,6 +30,9 @@ def main():
                    "env": {k: os.environ.get(k) for k in ("ROS_MASTER_URI", "ROS_IP", "ROS_HOSTNAME",
                                                           "ROS_LOG_DIR", "ROS_HOME")}}, handle)
     strategy, seed = args["strategy"], int(args["seed"])
+    if strategy == "broken":
+        print("\x1b[31mRLException: while processing explore.launch: no such file\x1b[0m", flush=True)
+        sys.exit(1)
     speed = {"nbv": 1.0, "layout": 1.15, "layout_es": 1.3}.get(strategy, 1.0) + 0.01 * seed
     rows = []
     for step in range(11):

@@ -63,6 +63,12 @@ def test_crash_is_recorded_with_reason_partial_rows_and_logs(tmp_path, fake_laun
     assert "process has died" in open(log).read()
 
 
+def test_launch_error_is_quoted_in_the_crash_reason(tmp_path, fake_launch):
+    summary = run_episode(_episode("broken"), _config(tmp_path))
+    assert summary["termination"] == "crashed" and summary["explored_pct"] == 0.0
+    assert summary["crash_reason"].endswith("; RLException: while processing explore.launch: no such file")
+
+
 def test_hang_is_killed_on_timeout_including_children_in_other_sessions(tmp_path, fake_launch):
     start = time.monotonic()
     summary = run_episode(_episode("hang"), _config(tmp_path, wall_timeout_s=2.0))
