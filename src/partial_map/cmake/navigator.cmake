@@ -4,11 +4,20 @@
 add_executable(navigator_node nodes/navigator_node.cpp nodes/ros_conversions.cpp)
 set_target_properties(navigator_node PROPERTIES OUTPUT_NAME navigator PREFIX "")
 add_dependencies(navigator_node ${catkin_EXPORTED_TARGETS})
-target_link_libraries(navigator_node partial_map_exploration ${catkin_LIBRARIES})
+target_link_libraries(navigator_node ${PROJECT_NAME}_exploration ${catkin_LIBRARIES})
 install(TARGETS navigator_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_install_python(PROGRAMS test/rostest/navigator_node_check.py
     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/rostest/navigator_node.test DEPENDENCIES navigator_node)
+endif()
+
+# End-to-end rostests of the whole stack on the bundled `small` world (need stage_like_sim and map_analyzer).
+if(CATKIN_ENABLE_TESTING)
+  catkin_install_python(PROGRAMS test/rostest/e2e_check.py test/rostest/e2e_wall_goal_check.py
+    DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  foreach(t e2e_layout_es e2e_nbv e2e_analyzer_killed e2e_wall_goal)
+    add_rostest(test/rostest/${t}.test DEPENDENCIES exploration_node navigator_node)
+  endforeach()
 endif()
