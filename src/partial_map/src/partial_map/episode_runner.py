@@ -23,6 +23,7 @@ WALL_TIMEOUT_VARIABLE = "PARTIAL_MAP_WALL_TIMEOUT_S"
 DIED_LINE = re.compile(r"^.*(process has died|has died!).*$", re.MULTILINE)
 PORT_IN_USE = re.compile(r"Address already in use|Unable to start XML-RPC server|port .* in use", re.I)
 LAUNCH_LOG = "launch.log"
+PROGRESS_FILE = "progress.json"   # latest /exploration/status, kept by map_snapshots
 
 
 @dataclass
@@ -36,6 +37,7 @@ class RunnerConfig:
     stall_timeout_s: float = 300.0    # no new timeseries row / launch output for this long = hung
     died_grace_s: float = 20.0        # after a node dies, wait this long for the navigator's summary
     poll_s: float = 0.25
+    snapshots: bool = False           # also run map_snapshots in the episode's graph (Figs 6.38/6.39 maps)
     port_retries: int = 3
     extra_env: dict = field(default_factory=dict)
 
@@ -106,6 +108,7 @@ class EpisodeRun:
         self.config = config
         self.directory = episode.directory(config.out_dir)
         self.started_at = None
+        self._snapshot_process = None
 
     def run(self, stop_event=None):
         stop_event = stop_event or threading.Event()
@@ -135,12 +138,33 @@ class EpisodeRun:
                                          env=env, cwd=self.directory, start_new_session=True)
             except OSError as error:
                 return self._record_crash("cannot start %s: %s" % (command[0], error))
+        if self.config.snapshots and not os.environ.get(COMMAND_OVERRIDE_VARIABLE):
+            self._start_snapshot_node(env)
         try:
             return self._watch(popen, token, log_path, stop_event)
         finally:
             if popen.poll() is None:
                 stop_episode(popen, token)
             sweep(token)
+            if self._snapshot_process is not None:
+                try:
+                    self._snapshot_process.wait(timeout=5)   # reap it (the sweep ended it)
+                except subprocess.TimeoutExpired:
+                    self._snapshot_process.kill()
+                self._snapshot_process = None
+
+    def _start_snapshot_node(self, env):
+        """map_snapshots in the same graph; it carries the episode's marker, so the sweep ends it too."""
+        command = ["rosrun", "partial_map", "map_snapshots",
+                   "_out_dir:=" + os.path.join(self.directory, "snapshots"),
+                   "_progress_file:=" + os.path.join(self.directory, PROGRESS_FILE)]
+        with open(os.path.join(self.directory, "logs", "map_snapshots.log"), "ab") as log:
+            try:
+                self._snapshot_process = subprocess.Popen(
+                    command, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, env=env,
+                    cwd=self.directory, start_new_session=True)
+            except OSError as error:   # no snapshots is not worth failing the episode
+                log.write(("cannot start map_snapshots: %s\n" % error).encode())
 
     def _watch(self, popen, token, log_path, stop_event):
         wall_timeout = self.config.effective_wall_timeout()
@@ -184,10 +208,10 @@ class EpisodeRun:
             if now - self.started_at > wall_timeout:
                 stop_episode(popen, token)
                 return self._record_crash("wall-clock timeout after %.0f s" % wall_timeout)
-            has_timeseries = os.path.exists(results.timeseries_path(self.directory))
-            if has_timeseries and now - last_change > self.config.stall_timeout_s:
+            has_progress = any(os.path.exists(path) for path in _progress_paths(self.directory))
+            if has_progress and now - last_change > self.config.stall_timeout_s:
                 stop_episode(popen, token)
-                return self._record_crash("no progress (timeseries and launch output unchanged) for %.0f s"
+                return self._record_crash("no progress (timeseries, status and launch output unchanged) for %.0f s"
                                           % self.config.stall_timeout_s)
             time.sleep(self.config.poll_s)
 
@@ -206,9 +230,13 @@ class EpisodeRun:
         return os.path.relpath(os.path.join(self.directory, "logs"), self.config.out_dir)
 
 
+def _progress_paths(directory):
+    return (results.timeseries_path(directory), os.path.join(directory, PROGRESS_FILE))
+
+
 def _progress_signature(directory, log_path):
     signature = []
-    for path in (results.timeseries_path(directory), log_path):
+    for path in _progress_paths(directory) + (log_path,):
         try:
             stat = os.stat(path)
             signature.append((stat.st_size, stat.st_mtime_ns))

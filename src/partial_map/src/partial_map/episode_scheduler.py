@@ -1,5 +1,6 @@
 """Run the pending episodes in parallel, up to --jobs at once, with a tqdm bar over episodes
 and a live line naming the running ones (elapsed wall time, explored % so far)."""
+import json
 import os
 import threading
 import time
@@ -8,7 +9,7 @@ from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
 from tqdm import tqdm
 
 from partial_map import episode_results as results
-from partial_map.episode_runner import EpisodeRun, is_finished
+from partial_map.episode_runner import PROGRESS_FILE, EpisodeRun, is_finished
 
 
 def split_finished(episodes, out_dir):
@@ -20,7 +21,12 @@ def split_finished(episodes, out_dir):
 
 
 def last_explored_pct(episode_dir):
-    """The explored % of the last complete timeseries row, read from the file's end (cheap)."""
+    """The latest explored %: the status map_snapshots keeps, else the last timeseries row (file end, cheap)."""
+    try:
+        with open(os.path.join(episode_dir, PROGRESS_FILE)) as handle:
+            return float(json.load(handle)["explored_pct"])
+    except (OSError, ValueError, KeyError, TypeError):
+        pass
     try:
         with open(results.timeseries_path(episode_dir), "rb") as handle:
             handle.seek(0, os.SEEK_END)

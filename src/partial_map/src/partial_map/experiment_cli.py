@@ -127,7 +127,8 @@ def main(argv=None):
     out_dir = os.path.abspath(args.out)
     os.makedirs(out_dir, exist_ok=True)
     start = ",".join("%g" % v for v in args.start) if args.start else None
-    config = RunnerConfig(out_dir=out_dir, launch_file=launch_file, time_limit_s=args.time_limit, start=start)
+    config = RunnerConfig(out_dir=out_dir, launch_file=launch_file, time_limit_s=args.time_limit, start=start,
+                          snapshots=True)
     done, pending = split_finished(episodes, out_dir)
     areas, grids = _free_areas(worlds)
     finished = [results.read_summary(os.path.join(out_dir, row["episode_dir"]))

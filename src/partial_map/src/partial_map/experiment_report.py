@@ -3,6 +3,7 @@ oracle ratio) for whatever episodes DIR holds, readable on its own."""
 import math
 import os
 
+from partial_map import layout_snapshots
 from partial_map import report_figures as figures
 from partial_map import strategy_comparison as comparison
 from partial_map.episode_matrix import format_alpha
@@ -158,14 +159,22 @@ def _overall(cells, gains, alpha):
 
 def _all_strategies(cells, worlds, strategies, alpha):
     out = ["### Every strategy (α = %s)" % format_alpha(alpha), "",
-           "| world | strategy | completed/runs | time | distance | g.f.r. |", "|---|---|---|---|---|---|"]
+           "Layout calls and fallbacks are means per completed run; a fallback is a goal request scored "
+           "with the *without L* gain because the layout service was unavailable, failed, timed out or tied "
+           "no frontier (SPEC §4 item 3), so many fallbacks make *with L* closer to *without L*.", "",
+           "| world | strategy | completed/runs | time | distance | g.f.r. | layout calls | fallbacks | "
+           "layout latency p50 / p95 [ms] |", "|---|---|---|---|---|---|---|---|---|"]
     for world in worlds:
         for strategy in strategies:
             cell = cells.get((world, strategy, alpha))
             if cell:
-                cols = _cell_cols(cell)
+                done = list(cell.by_seed.values())
+                extra = [_num(comparison.mean_std([r["layout_calls"] for r in done])[0], "%.1f"),
+                         _num(comparison.mean_std([r["fallbacks"] for r in done])[0], "%.1f"),
+                         "%s / %s" % (_num(comparison.mean_std([r["layout_latency_p50_ms"] for r in done])[0]),
+                                      _num(comparison.mean_std([r["layout_latency_p95_ms"] for r in done])[0]))]
                 out.append("| %s | %s | %d/%d | %s |" % (world, comparison.label(strategy), cell.completed,
-                                                          cell.runs, " | ".join(cols)))
+                                                          cell.runs, " | ".join(_cell_cols(cell) + extra)))
     return out + [""]
 
 
@@ -242,20 +251,27 @@ def _alpha_sweep(fig_dir, cells, worlds, strategies, alphas):
 
 
 def _snapshots(out_dir, rows):
-    """Layout snapshots at 20/40/60/80/90/95 % explored (Figs 6.38/6.39), when the episodes saved them."""
+    """Layout snapshots at 20/40/60/80/90/95 % explored (Figs 6.38/6.39), one episode per world."""
     out = []
-    for row in rows:
-        folder = os.path.join(out_dir, row["episode_dir"], "snapshots")
-        if not os.path.isdir(folder):
+    for world in sorted({row["world"] for row in rows}):
+        row = layout_snapshots.pick_episode(rows, world, out_dir)
+        if row is None:
             continue
-        images = sorted(name for name in os.listdir(folder) if name.endswith(".png"))
-        if images:
-            if not out:
-                out = ["## Layout snapshots (Figs 6.38/6.39 form)", ""]
-            out.append("%s / %s / seed %s: " % (row["world"], comparison.label(row["strategy"]), row["seed"]) +
-                       " ".join("![%s](%s)" % (name, os.path.relpath(os.path.join(folder, name), out_dir))
-                                for name in images))
-            out.append("")
+        if not out:
+            out = ["## Layout snapshots (Figs 6.38/6.39 form)", "",
+                   "The map when the explored area first reached each level, with the layout the offline "
+                   "analyzer reconstructs and predicts from it (`rosrun map_analyzer layout MAP`).", ""]
+        out += ["### %s: %s, α = %s, seed %s" % (world, comparison.label(row["strategy"]),
+                                                 format_alpha(float(row["alpha"])), row["seed"]), ""]
+        cells, notes = [], []
+        for pct, map_yaml in layout_snapshots.snapshot_maps(os.path.join(out_dir, row["episode_dir"])):
+            image, error = layout_snapshots.render_layout(map_yaml)
+            if image:
+                cells.append("![%d %%](%s)" % (pct, os.path.relpath(image, out_dir)))
+                notes.append("%d %%" % pct)
+            else:
+                notes.append("%d %%: %s" % (pct, error))
+        out += [" ".join(cells), "", "Levels: " + "; ".join(notes) + ".", ""]
     return out
 
 
