@@ -20,6 +20,7 @@
 
   <arg name="world_path" value="$(eval arg('world') if ('/' in arg('world') or arg('world').endswith(('.world', '.yaml'))) else dirname() + '/../worlds/' + arg('world') + '/' + arg('world') + '.world')"/>
   <arg name="world_name" value="$(eval arg('world').split('/')[-1].rsplit('.', 1)[0])"/>
+  <arg name="bag_path" value="$(eval (arg('results_dir') or '.') + '/explore.bag')"/>
   <arg name="uses_layout" value="$(eval arg('strategy') in ('layout', 'layout_es'))"/>
 
   <param name="/use_sim_time" value="true"/>
@@ -53,5 +54,5 @@
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/rviz/explore.rviz"/>
 
   <node if="$(arg record)" pkg="rosbag" type="record" name="record"
-        args="-O $(eval (arg('results_dir') or '.') + '/explore.bag') /map /tf /tf_static /scan /odom /base_pose_ground_truth /move_base/plan /exploration/markers /map_analyzer/markers /exploration/status /clock"/>
+        args="-O $(arg bag_path) /map /tf /tf_static /scan /odom /base_pose_ground_truth /move_base/plan /exploration/markers /map_analyzer/markers /exploration/status /clock"/>
 </launch>
