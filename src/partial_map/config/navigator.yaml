@@ -5,6 +5,7 @@ goal_timeout: 180.0          # s (sim); a goal not reached by then counts as fai
 same_goal_radius: 0.5        # m; a new goal this close to the current one is the same target
 preempt_explored_goals: true # switch goal when the current goal's frontier vanished while driving
 max_request_failures: 20     # consecutive failed next_goal calls before termination "crashed"
+move_base_lost_timeout: 10.0 # s wall without the move_base action server before termination "crashed"
 ground_truth_wait: 20.0      # s wall to wait for /simulator/ground_truth before running without it
 layout_service: /map_analyzer/predict_layout
 layout_service_wait: 60.0    # s wall to wait for it (layout strategies only) before starting anyway

@@ -68,6 +68,7 @@ class NavigatorNode {
     pnh.param("same_goal_radius", same_goal_radius_, 0.5);
     pnh.param("preempt_explored_goals", preempt_explored_goals_, true);
     pnh.param("max_request_failures", max_request_failures_, 20);
+    pnh.param("move_base_lost_timeout", move_base_lost_timeout_, 10.0);
     pnh.param("shutdown_when_done", shutdown_when_done_, true);
     pnh.param<std::string>("map_frame", map_frame_, "map");
     pnh.param<std::string>("robot_frame", robot_frame_, "base_link");
@@ -341,6 +342,17 @@ class NavigatorNode {
       finish("time_limit");
       return;
     }
+    // A dead move_base would leave goals pending forever: end the run as crashed instead.
+    if (!move_base_.isServerConnected()) {
+      if (move_base_lost_wall_ < 0) move_base_lost_wall_ = wallNow();
+      if (wallNow() - move_base_lost_wall_ > move_base_lost_timeout_) {
+        ROS_ERROR("navigator: the move_base action server is gone for %.0f s", move_base_lost_timeout_);
+        finish("crashed");
+        return;
+      }
+    } else {
+      move_base_lost_wall_ = -1;
+    }
     checkCurrentGoal();
     if (request_.valid()) {
       if (request_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
@@ -416,6 +428,7 @@ class NavigatorNode {
   double init_wall_ = -1, start_wall_ = 0, last_sample_ = -1e9, last_pct_ = 0;
   ros::Time start_time_;
   std::future<GoalRequestResult> request_;
+  double move_base_lost_wall_ = -1, move_base_lost_timeout_ = 10;
   double end_elapsed_ = -1, last_response_sim_ = 0, goal_sent_sim_ = 0, retry_after_wall_ = 0;
   int request_failures_ = 0;
   std::optional<geometry_msgs::PoseStamped> current_goal_, pending_goal_;
