@@ -9,7 +9,7 @@ OUT="${1:-$WS/results/explore_demo}"
 shift || true
 WALL_LIMIT="${EXPLORE_DEMO_WALL_LIMIT:-570}"   # s; the main job must end within 10 min
 
-if [ ! -f "$WS/devel/setup.bash" ]; then bash "$WS/setup/install.sh"; fi
+bash "$WS/setup/install.sh"   # idempotent: installs and builds only what is missing
 # shellcheck disable=SC1091
 source "$WS/env.sh"
 rm -rf "$OUT"
