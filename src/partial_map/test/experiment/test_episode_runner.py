@@ -125,6 +125,27 @@ def test_half_written_summary_counts_as_unfinished(tmp_path):
     assert split_finished([episode], str(tmp_path)) == ([], [episode])
 
 
+def test_ctrl_c_stops_running_episodes_and_leaves_them_for_resume(tmp_path, fake_launch):
+    import _thread
+    import threading
+
+    import pytest
+    episodes = [_episode("hang", seed) for seed in range(3)]
+    timer = threading.Timer(3.0, _thread.interrupt_main)
+    timer.start()
+    start = time.monotonic()
+    with pytest.raises(KeyboardInterrupt):
+        run_all(episodes, _config(tmp_path), jobs=2, show_progress=False)
+    timer.cancel()
+    assert time.monotonic() - start < 30
+    done, pending = split_finished(episodes, str(tmp_path))
+    assert done == [] and pending == episodes
+    for episode in episodes[:2]:
+        seen = os.path.join(episode.directory(str(tmp_path)), "seen.json")
+        if os.path.exists(seen):
+            assert not _alive(json.load(open(seen))["pid"])
+
+
 def test_no_marked_process_outlives_the_tests():
     # Guard against leaks from the tests above: any process with an episode marker whose working
     # directory is a pytest temporary folder was started by them.
