@@ -20,6 +20,7 @@ from partial_map.episode_scheduler import run_all, split_finished
 from partial_map.experiment_report import write_report
 from partial_map.ground_truth_grid import load_ground_truth
 from partial_map.oracle_bound import cached_oracle
+from partial_map.results_lock import FolderBusy, ResultsLock
 from partial_map.wall_time_estimate import estimate, format_duration
 from partial_map.world_resolution import repository_root, resolve_worlds
 
@@ -126,6 +127,15 @@ def main(argv=None):
         return 2
     out_dir = os.path.abspath(args.out)
     os.makedirs(out_dir, exist_ok=True)
+    try:
+        with ResultsLock(out_dir):
+            return _sweep(args, command_line, worlds, strategies, episodes, launch_file, out_dir)
+    except FolderBusy as error:
+        print("experiment: %s" % error, file=sys.stderr)
+        return 2
+
+
+def _sweep(args, command_line, worlds, strategies, episodes, launch_file, out_dir):
     start = ",".join("%g" % v for v in args.start) if args.start else None
     config = RunnerConfig(out_dir=out_dir, launch_file=launch_file, time_limit_s=args.time_limit, start=start,
                           snapshots=True)

@@ -62,3 +62,13 @@ def test_script_runs_under_rosrun_layout(tmp_path, fake_launch):
     script = os.path.join(os.path.dirname(__file__), "..", "..", "scripts", "experiment")
     done = subprocess.run([sys.executable, script, "--help"], capture_output=True, text=True, timeout=60)
     assert done.returncode == 0 and "--time-limit" in done.stdout
+
+
+def test_a_second_sweep_in_the_same_folder_is_refused(tmp_path, capsys):
+    from partial_map.results_lock import ResultsLock
+    world = write_tiny_world(str(tmp_path))
+    out = tmp_path / "out"
+    out.mkdir()
+    with ResultsLock(str(out)):
+        assert main(["--worlds", world, "--runs", "1", "--out", str(out)]) == 2
+    assert "another experiment (pid %d)" % os.getpid() in capsys.readouterr().err
