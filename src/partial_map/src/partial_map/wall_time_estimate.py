@@ -31,7 +31,6 @@ def estimate(pending, finished_summaries, free_area_m2, jobs, cap_s=None):
         area = free_area_m2.get(s["world"])
         if area:
             per_m2.append(wall / area)
-    mean = lambda values: sum(values) / len(values)   # noqa: E731
     per_episode, bases = {}, set()
     for episode in pending:
         area = free_area_m2.get(episode.world) or 1000.0
@@ -51,6 +50,10 @@ def estimate(pending, finished_summaries, free_area_m2, jobs, cap_s=None):
         bases.add(basis)
     total = sum(per_episode.values()) / max(1, min(jobs, len(pending) or 1))
     return Estimate(total, per_episode, "; ".join(sorted(bases)) or "nothing to run")
+
+
+def mean(values):
+    return sum(values) / len(values)
 
 
 def format_duration(seconds):

@@ -13,11 +13,11 @@ def repository_root():
     root = os.environ.get("EXPLORE_WS")
     if root and os.path.isdir(os.path.join(root, "worlds")):
         return os.path.abspath(root)
+    # This file is <root>/src/partial_map/src/partial_map/world_resolution.py.
     here = os.path.dirname(os.path.abspath(__file__))
-    for candidate in (os.path.join(here, "..", "..", "..", ".."),):   # src/partial_map/src/partial_map
-        candidate = os.path.abspath(candidate)
-        if os.path.isdir(os.path.join(candidate, "launch")) or os.path.isdir(os.path.join(candidate, "worlds")):
-            return candidate
+    candidate = os.path.abspath(os.path.join(here, "..", "..", "..", ".."))
+    if os.path.isdir(os.path.join(candidate, "launch")) or os.path.isdir(os.path.join(candidate, "worlds")):
+        return candidate
     try:
         import rospkg
         return os.path.abspath(os.path.join(rospkg.RosPack().get_path("partial_map"), "..", ".."))
