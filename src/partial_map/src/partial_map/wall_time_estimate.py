@@ -1,7 +1,9 @@
 """Estimated wall time of a sweep, printed before it starts (issue 8).
 
 Per episode: the mean wall time of finished episodes of the same world and strategy in DIR,
-else of the same world, else scaled from any finished episode by free area, else a prior:
+else scaled by free area from finished episodes of the same strategy (layout strategies cost more
+wall time than nbv: the analyzer runs while simulated time is paused), else of the same world,
+else scaled from any finished episode by free area, else a prior:
 simulated time ≈ SIM_SECONDS_PER_M2 × free area (thesis Tables 6.1/6.12: 1.2-1.7 s/m²),
 run SIM_SPEEDUP times faster than real time, plus start-up. Episodes share `jobs` slots.
 """
@@ -21,7 +23,7 @@ class Estimate:
 
 def estimate(pending, finished_summaries, free_area_m2, jobs, cap_s=None):
     """`pending` episodes, `finished_summaries` dicts in DIR, `free_area_m2` {world: m²}."""
-    by_cell, by_world, per_m2 = {}, {}, []
+    by_cell, by_world, per_m2, per_m2_strategy = {}, {}, [], {}
     for s in finished_summaries:
         wall = s.get("wall_time_s")
         if not wall or s.get("termination") == "crashed":
@@ -31,11 +33,15 @@ def estimate(pending, finished_summaries, free_area_m2, jobs, cap_s=None):
         area = free_area_m2.get(s["world"])
         if area:
             per_m2.append(wall / area)
+            per_m2_strategy.setdefault(s["strategy"], []).append(wall / area)
     per_episode, bases = {}, set()
     for episode in pending:
         area = free_area_m2.get(episode.world) or 1000.0
         if (episode.world, episode.strategy) in by_cell:
             value, basis = mean(by_cell[(episode.world, episode.strategy)]), "finished episodes of the same cell"
+        elif episode.strategy in per_m2_strategy:
+            value = mean(per_m2_strategy[episode.strategy]) * area
+            basis = "finished episodes of the same strategy scaled by free area"
         elif episode.world in by_world:
             value, basis = mean(by_world[episode.world]), "finished episodes of the same world"
         elif per_m2:
