@@ -108,6 +108,9 @@ def build_outputs(out_dir, worlds, grids, start, command_line, timing_line):
     header = ["Command: `%s`" % command_line, "",
               "Workspace revision %s; %s; machine: %d CPU cores." % (
                   _git_revision(repository_root()), timing_line, os.cpu_count() or 0), ""]
+    history = _sweep_history(out_dir)
+    if history:
+        header += ["Sweeps that ran the episodes in this folder:", ""] + history + [""]
     return write_report(out_dir, rows, oracles, header), rows
 
 
@@ -162,6 +165,7 @@ def _sweep(args, command_line, worlds, strategies, episodes, launch_file, out_di
     actual = time.monotonic() - began
     timing = "sweep wall time %s for %d episodes with %d jobs (estimated %s)" % (
         format_duration(actual), len(pending), args.jobs, format_duration(guess.total_s))
+    _log_invocation(out_dir, command_line, len(pending), guess.total_s, actual)
     report, rows = build_outputs(out_dir, worlds, grids, args.start, command_line, timing)
     crashed = sum(1 for r in rows if r["termination"] == "crashed")
     print("actual wall time: %s (estimated %s)" % (format_duration(actual), format_duration(guess.total_s)))
@@ -170,9 +174,27 @@ def _sweep(args, command_line, worlds, strategies, episodes, launch_file, out_di
     return 130 if interrupted else 0
 
 
-def _log_invocation(out_dir, command_line, pending, estimate_s):
-    path = os.path.join(out_dir, "invocations.jsonl")
-    with open(path, "a") as handle:
-        handle.write(json.dumps({"utc": datetime.now(timezone.utc).isoformat(timespec="seconds"),
-                                 "command": command_line, "to_run": pending,
-                                 "estimated_wall_s": round(estimate_s, 1)}) + "\n")
+def _log_invocation(out_dir, command_line, pending, estimate_s, actual_s=None):
+    """One line when a sweep starts and one when it ends (with its actual wall time)."""
+    record = {"utc": datetime.now(timezone.utc).isoformat(timespec="seconds"), "command": command_line,
+              "to_run": pending, "estimated_wall_s": round(estimate_s, 1)}
+    if actual_s is not None:
+        record["actual_wall_s"] = round(actual_s, 1)
+    with open(os.path.join(out_dir, "invocations.jsonl"), "a") as handle:
+        handle.write(json.dumps(record) + "\n")
+
+
+def _sweep_history(out_dir):
+    """Report lines for every finished sweep in DIR: command, episodes run, estimated and actual time."""
+    lines = []
+    try:
+        with open(os.path.join(out_dir, "invocations.jsonl")) as handle:
+            records = [json.loads(line) for line in handle if line.strip()]
+    except (OSError, ValueError):
+        return lines
+    for record in records:
+        if "actual_wall_s" in record and record.get("to_run"):
+            lines.append("- %s UTC: `%s`: %d episodes in %s (estimated %s)" % (
+                record["utc"], record["command"], record["to_run"], format_duration(record["actual_wall_s"]),
+                format_duration(record["estimated_wall_s"])))
+    return lines

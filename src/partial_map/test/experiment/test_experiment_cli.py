@@ -44,6 +44,7 @@ def test_sweep_writes_results_report_and_resumes(tmp_path, fake_launch, capsys):
     report = open(os.path.join(out, "report.md")).read()
     assert "## Table 6.12 form" in report and "## Oracle bound" in report
     assert "figures/tiny_a0.5_explored_vs_time.png" in report
+    assert "Sweeps that ran the episodes in this folder" in report and ": 6 episodes in 0:00:" in report
     assert os.path.isfile(os.path.join(out, "figures", "tiny_a0.5_explored_vs_time.png"))
     # Resume: nothing left to run, same results.
     mtime = os.path.getmtime(os.path.join(out, "episodes", "tiny", "nbv", "a0.5", "s0", "summary.json"))
