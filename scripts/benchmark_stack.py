@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
 """Whole-stack real-time factor (issue 6): runs launch/explore.launch headless in sync mode with the
-simulator as fast as possible, for each strategy on a world (default: the largest bundled one), and
+simulator capped at --real-time-factor (at 0, "as fast as possible", grid_slam cannot keep up), for each strategy on a world (default: the largest bundled one), and
 prints the achieved real-time factor (simulated s per wall s) and where the CPU time went per node
 (simulator, grid_slam, planner, exploration, map_analyzer, navigator), read from /proc while it runs.
 
   source env.sh && python3 scripts/benchmark_stack.py [--world NAME] [--strategies layout_es,nbv]
-                                                      [--time-limit SIM_S] [--out DIR]
+                                                      [--time-limit SIM_S] [--real-time-factor CAP] [--out DIR]
 """
 import argparse
 import json
@@ -35,12 +35,16 @@ def largest_world():
     return best
 
 
-def node_cpu_seconds():
-    """CPU seconds (user + system, with reaped children) per ROS node name, from /proc."""
+def node_cpu_seconds(token):
+    """CPU seconds (user + system, with reaped children) per ROS node name, from /proc, counting only
+    the processes of this run (they inherit BENCHMARK_TOKEN; other runs on the machine do not)."""
     out = {}
+    marker = ("BENCHMARK_TOKEN=" + token).encode()
     for pid in filter(str.isdigit, os.listdir("/proc")):
         try:
             cmd = open("/proc/%s/cmdline" % pid, "rb").read().split(b"\0")
+            if marker not in open("/proc/%s/environ" % pid, "rb").read().split(b"\0"):
+                continue
             stat = open("/proc/%s/stat" % pid).read()
         except OSError:
             continue
@@ -52,17 +56,18 @@ def node_cpu_seconds():
     return out
 
 
-def run(world, strategy, time_limit, out):
+def run(world, strategy, time_limit, rtf_cap, out):
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(out)
     s = socket.socket()
     s.bind(("127.0.0.1", 0))
     port = s.getsockname()[1]
     s.close()
-    env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port, ROS_HOSTNAME="localhost",
+    token = "%d-%d" % (os.getpid(), port)
+    env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port, ROS_HOSTNAME="localhost", BENCHMARK_TOKEN=token,
                ROS_HOME=os.path.join(out, "ros_home"))
     cmd = ["roslaunch", "-p", str(port), os.path.join(WS, "launch", "explore.launch"), "world:=" + world,
-           "strategy:=" + strategy, "sync:=true", "real_time_factor:=0", "results_dir:=" + out,
+           "strategy:=" + strategy, "sync:=true", "real_time_factor:=%g" % rtf_cap, "results_dir:=" + out,
            "time_limit:=%g" % time_limit]
     cpu = {}
     t0 = time.monotonic()
@@ -71,7 +76,7 @@ def run(world, strategy, time_limit, out):
                              start_new_session=True)
         try:
             while p.poll() is None:
-                for k, v in node_cpu_seconds().items():
+                for k, v in node_cpu_seconds(token).items():
                     cpu[k] = max(cpu.get(k, 0.0), v)  # keep the last reading before a node exits
                 time.sleep(0.5)
         except KeyboardInterrupt:
@@ -90,12 +95,15 @@ def main():
     ap.add_argument("--world", default=None, help="bundled world name (default: the largest)")
     ap.add_argument("--strategies", default="layout_es,nbv")
     ap.add_argument("--time-limit", type=float, default=900.0, help="simulated seconds per run")
+    ap.add_argument("--real-time-factor", type=float, default=50.0, help="simulator cap")
     ap.add_argument("--out", default=os.path.join(WS, "results", "benchmark"))
     a = ap.parse_args()
     world = a.world or largest_world()
-    print("benchmark: world %s, %d cores, sync mode, simulator as fast as possible" % (world, os.cpu_count()))
+    load = os.getloadavg()[0]
+    print("benchmark: load average %.1f at the start (other jobs on the machine slow the stack down)" % load)
+    print("benchmark: world %s, %d cores, sync mode, simulator capped at %gx" % (world, os.cpu_count(), a.real_time_factor))
     for strategy in a.strategies.split(","):
-        s, cpu, wall = run(world, strategy, a.time_limit, os.path.join(a.out, strategy))
+        s, cpu, wall = run(world, strategy, a.time_limit, a.real_time_factor, os.path.join(a.out, strategy))
         rtf = s["sim_time_s"] / s["wall_time_s"] if s["wall_time_s"] > 0 else float("nan")
         print("\n%s: %s after %.0f simulated s, %.1f %% explored" % (strategy, s["termination"], s["sim_time_s"],
                                                                      s["explored_pct"]))

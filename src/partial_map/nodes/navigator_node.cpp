@@ -68,12 +68,15 @@ class NavigatorNode {
     pnh.param("same_goal_radius", same_goal_radius_, 0.5);
     pnh.param("preempt_explored_goals", preempt_explored_goals_, true);
     pnh.param("max_request_failures", max_request_failures_, 20);
+    pnh.param("move_base_lost_timeout", move_base_lost_timeout_, 10.0);
     pnh.param("shutdown_when_done", shutdown_when_done_, true);
     pnh.param<std::string>("map_frame", map_frame_, "map");
     pnh.param<std::string>("robot_frame", robot_frame_, "base_link");
     pnh.param<std::string>("next_goal_service", next_goal_service_, "/exploration/next_goal");
     pnh.param<std::string>("ground_truth_service", ground_truth_service_, "/simulator/ground_truth");
     pnh.param("ground_truth_wait", ground_truth_wait_, 20.0);
+    pnh.param<std::string>("layout_service", layout_service_, "/map_analyzer/predict_layout");
+    pnh.param("layout_service_wait", layout_service_wait_, 60.0);
     map_sub_ = nh_.subscribe("map", 1, &NavigatorNode::onMap, this);
     gt_sub_ = nh_.subscribe("base_pose_ground_truth", 10, &NavigatorNode::onGroundTruthPose, this);
     status_pub_ = nh_.advertise<explore_msgs::ExplorationStatus>("/exploration/status", 10, true);
@@ -158,6 +161,16 @@ class NavigatorNode {
         ROS_WARN_ONCE("navigator: no ground truth (%s); explored_pct will stay 0", ground_truth_service_.c_str());
       }
     }
+    // The layout strategies would only fall back while the analyzer is still starting (its Python
+    // imports take seconds), so wait for it, up to ~layout_service_wait.
+    if (summary_.strategy.rfind("layout", 0) == 0 && !ros::service::exists(layout_service_, false)) {
+      if (wallNow() - init_wall_ < layout_service_wait_) {
+        ROS_INFO_THROTTLE(5.0, "navigator: waiting for %s", layout_service_.c_str());
+        return false;
+      }
+      ROS_WARN_ONCE("navigator: %s is not up after %.0f s; starting anyway (nbv fallbacks)", layout_service_.c_str(),
+                    layout_service_wait_);
+    }
     start_time_ = ros::Time::now();
     start_wall_ = wallNow();
     started_ = true;
@@ -166,7 +179,8 @@ class NavigatorNode {
     return true;
   }
 
-  double simElapsed() const { return (ros::Time::now() - start_time_).toSec(); }
+  // Simulated seconds since the start; frozen once the run is over (finish() may wait for a call).
+  double simElapsed() const { return end_elapsed_ >= 0.0 ? end_elapsed_ : (ros::Time::now() - start_time_).toSec(); }
 
   void sample(const std::string& state) {
     nav_msgs::OccupancyGrid::ConstPtr map;
@@ -214,7 +228,6 @@ class NavigatorNode {
     if (!robotPose(&job.srv.request.robot_pose)) return;
     job.srv.request.blacklist = blacklist_;
     job.srv.request.strategy = summary_.strategy;
-    request_started_sim_ = simElapsed();
     if (sync_) callSim(pause_);  // SPEC §4 item 7: simulated time stands still while the goal is computed
     const std::string service = next_goal_service_;
     request_ = std::async(std::launch::async, [job, service]() mutable {
@@ -329,6 +342,17 @@ class NavigatorNode {
       finish("time_limit");
       return;
     }
+    // A dead move_base would leave goals pending forever: end the run as crashed instead.
+    if (!move_base_.isServerConnected()) {
+      if (move_base_lost_wall_ < 0) move_base_lost_wall_ = wallNow();
+      if (wallNow() - move_base_lost_wall_ > move_base_lost_timeout_) {
+        ROS_ERROR("navigator: the move_base action server is gone for %.0f s", move_base_lost_timeout_);
+        finish("crashed");
+        return;
+      }
+    } else {
+      move_base_lost_wall_ = -1;
+    }
     checkCurrentGoal();
     if (request_.valid()) {
       if (request_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
@@ -344,6 +368,7 @@ class NavigatorNode {
 
   void finish(const std::string& reason) {
     if (finished_) return;
+    end_elapsed_ = started_ ? std::max(0.0, simElapsed()) : 0.0;
     finished_ = true;
     if (request_.valid()) {
       request_.wait_for(std::chrono::seconds(5));
@@ -389,7 +414,8 @@ class NavigatorNode {
   std::string map_frame_, robot_frame_, next_goal_service_, ground_truth_service_, results_dir_;
   bool sync_ = false, preempt_explored_goals_ = true, shutdown_when_done_ = true;
   double time_limit_ = 0, sample_period_ = 1, replan_period_ = 5, goal_timeout_ = 180, same_goal_radius_ = 0.5;
-  double ground_truth_wait_ = 20;
+  double ground_truth_wait_ = 20, layout_service_wait_ = 60;
+  std::string layout_service_;
   int max_request_failures_ = 20;
 
   std::mutex data_mutex_;
@@ -402,7 +428,8 @@ class NavigatorNode {
   double init_wall_ = -1, start_wall_ = 0, last_sample_ = -1e9, last_pct_ = 0;
   ros::Time start_time_;
   std::future<GoalRequestResult> request_;
-  double request_started_sim_ = 0, last_response_sim_ = 0, goal_sent_sim_ = 0, retry_after_wall_ = 0;
+  double move_base_lost_wall_ = -1, move_base_lost_timeout_ = 10;
+  double end_elapsed_ = -1, last_response_sim_ = 0, goal_sent_sim_ = 0, retry_after_wall_ = 0;
   int request_failures_ = 0;
   std::optional<geometry_msgs::PoseStamped> current_goal_, pending_goal_;
   std::vector<geometry_msgs::Point> blacklist_;

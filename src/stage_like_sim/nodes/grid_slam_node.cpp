@@ -4,6 +4,7 @@
 //   out: /map + /map_metadata (latched), tf map -> odom, service dynamic_map (nav_msgs/GetMap)
 // Parameter names follow gmapping where a gmapping parameter means the same thing.
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -50,7 +51,7 @@ class GridSlamNode {
     base_frame_ = pnh_.param<std::string>("base_frame", "base_link");
     const double map_update_interval = positiveParam(pnh_, "map_update_interval", 1.0);
     transform_publish_period_ = pnh_.param("transform_publish_period", 0.05);
-    tf_timeout_ = positiveParam(pnh_, "tf_timeout", 0.2);
+    tf_timeout_ = positiveParam(pnh_, "tf_timeout", 0.5);
 
     slam::GridSlamParams p;
     p.resolution = positiveParam(pnh_, "resolution", p.resolution);
@@ -90,15 +91,22 @@ class GridSlamNode {
              p.angular_update, map_update_interval);
   }
 
-  ~GridSlamNode() {
+  // Cost summary (also the figures doc/grid_slam.md quotes), logged when the node stops.
+  void logSummary() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    logSummaryLocked();
+  }
+
+ private:
+  void logSummaryLocked() {
     const long long n = slam_->processedScans();
     ROS_INFO("grid_slam: %lld scans received, %lld dropped before reaching the node, %lld processed, "
              "%lld matched; %.2f ms mean, %.2f ms max per processed scan",
              slam_->receivedScans(), dropped_scans_, n, slam_->matchedScans(),
              n > 0 ? 1e3 * slam_->totalSeconds() / n : 0.0, 1e3 * slam_->maxSeconds());
+    std::fflush(stdout);
   }
 
- private:
   double probabilityParam(const std::string& name, double fallback, double lo, double hi) {
     const double v = pnh_.param(name, fallback);
     if (v > lo && v < hi) return v;
@@ -174,6 +182,9 @@ class GridSlamNode {
     geometry_msgs::TransformStamped t;
     // Future-dated by one period, as gmapping does, so lookups at "now" never need to extrapolate.
     t.header.stamp = ros::Time::now() + ros::Duration(transform_publish_period_);
+    // Under a fast /clock two timer events can see the same time; tf2 rejects repeated stamps.
+    if (t.header.stamp <= last_tf_stamp_) return;
+    last_tf_stamp_ = t.header.stamp;
     t.header.frame_id = map_frame_;
     t.child_frame_id = odom_frame_;
     t.transform.translation.x = m2o.x;
@@ -190,6 +201,11 @@ class GridSlamNode {
   void onMapTimer(const ros::TimerEvent&) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (slam_->grid().version() != published_version_) publishMapLocked();
+    const ros::Time now = ros::Time::now();
+    if (now >= next_summary_) {  // once a simulated minute: what SLAM costs so far
+      if (!next_summary_.isZero()) logSummaryLocked();
+      next_summary_ = now + ros::Duration(60.0);
+    }
   }
 
   void fillMapLocked(nav_msgs::OccupancyGrid* msg) {
@@ -233,12 +249,14 @@ class GridSlamNode {
 
   std::string map_frame_, odom_frame_, base_frame_;
   double transform_publish_period_ = 0.05;
-  double tf_timeout_ = 0.2;
+  double tf_timeout_ = 0.5;
   slam::ExportParams export_;
   std::unique_ptr<slam::GridSlam> slam_;
   std::map<std::string, slam::Pose2D> laser_poses_;
   std::mutex mutex_;
   std::uint64_t published_version_ = 0;
+  ros::Time last_tf_stamp_;
+  ros::Time next_summary_;
   bool first_map_published_ = false;
   bool have_seq_ = false;
   std::uint32_t last_seq_ = 0;
@@ -251,5 +269,6 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "grid_slam");
   GridSlamNode node;
   ros::spin();
+  node.logSummary();
   return 0;
 }

@@ -14,6 +14,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -31,6 +32,7 @@ class PlannerNode {
     pnh_.param<std::string>("robot_base_frame", base_frame_, "base_link");
     pnh_.param("controller_frequency", controller_frequency_, 10.0);
     pnh_.param("transform_patience", transform_patience_, 5.0);
+    pnh_.param("publish_costmap", publish_costmap_, true);
 
     pnh_.param("robot_radius", inflation_.robot_radius, inflation_.robot_radius);
     pnh_.param("inflation_radius", inflation_.inflation_radius, inflation_.inflation_radius);
@@ -67,7 +69,12 @@ class PlannerNode {
 
     cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
     plan_pub_ = pnh_.advertise<nav_msgs::Path>("plan", 1, true);
+    // Same name as move_base's global costmap, so rviz configurations carry over.
+    if (publish_costmap_) costmap_pub_ = pnh_.advertise<nav_msgs::OccupancyGrid>("global_costmap/costmap", 1, true);
     map_sub_ = nh_.subscribe("map", 1, &PlannerNode::onMap, this);
+    // As move_base: a PoseStamped on /move_base_simple/goal (rviz's 2D Nav Goal) becomes an action goal.
+    simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &PlannerNode::onSimpleGoal, this);
+    action_goal_pub_ = nh_.advertise<move_base_msgs::MoveBaseActionGoal>("move_base/goal", 1);
     make_plan_srv_ = pnh_.advertiseService("make_plan", &PlannerNode::onMakePlan, this);
     server_.registerGoalCallback([this] { onGoal(); });
     server_.registerPreemptCallback([this] { onPreempt(); });
@@ -75,6 +82,14 @@ class PlannerNode {
     timer_ = nh_.createTimer(ros::Duration(1.0 / controller_frequency_), &PlannerNode::onTimer, this);
     ROS_INFO("move_base stand-in ready: robot radius %.2f m, inflation radius %.2f m, frames %s -> %s",
              inflation_.robot_radius, inflation_.inflation_radius, global_frame_.c_str(), base_frame_.c_str());
+  }
+
+ // Printed (not logged) because rosconsole is already shut down when ros::spin() returns.
+  void printStatistics() const {
+    std::printf("move_base: %ld control steps, %.3f ms mean, %.2f ms max; %ld maps, %.2f ms mean inflation\n",
+                steps_, steps_ ? 1e3 * step_seconds_ / steps_ : 0.0, 1e3 * step_max_, maps_,
+                maps_ ? 1e3 * map_seconds_ / maps_ : 0.0);
+    std::fflush(stdout);
   }
 
  private:
@@ -95,7 +110,18 @@ class PlannerNode {
     grid.geometry.origin_y = msg->info.origin.position.y;
     grid.data = msg->data;
     try {
-      executive_->setCostmap(std::make_shared<const sp::Costmap>(sp::inflateOccupancyGrid(grid, inflation_)));
+      const ros::WallTime t0 = ros::WallTime::now();
+      auto costmap = std::make_shared<const sp::Costmap>(sp::inflateOccupancyGrid(grid, inflation_));
+      executive_->setCostmap(costmap);
+      map_seconds_ += (ros::WallTime::now() - t0).toSec();
+      ++maps_;
+      if (publish_costmap_) {  // latched, so rviz started later still gets it
+        nav_msgs::OccupancyGrid out;
+        out.header = msg->header;
+        out.info = msg->info;
+        out.data = sp::costmapToOccupancyValues(*costmap);
+        costmap_pub_.publish(out);
+      }
     } catch (const std::exception& e) {
       ROS_ERROR("ignoring a bad /map (keeping the previous one): %s", e.what());
     }
@@ -105,7 +131,7 @@ class PlannerNode {
     try {
       const geometry_msgs::TransformStamped t = tf_buffer_.lookupTransform(global_frame_, base_frame_, ros::Time(0));
       pose = {t.transform.translation.x, t.transform.translation.y, tf2::getYaw(t.transform.rotation)};
-      last_tf_ok_ = ros::Time::now();
+      last_tf_ok_ = ros::WallTime::now();
       return true;
     } catch (const tf2::TransformException& e) {
       ROS_WARN_THROTTLE(5.0, "no robot pose (%s -> %s): %s", global_frame_.c_str(), base_frame_.c_str(), e.what());
@@ -150,9 +176,16 @@ class PlannerNode {
       finish(sp::GoalState::kAborted, "rejected goal: " + error);
       return;
     }
-    goal_accepted_ = ros::Time::now();
+    goal_accepted_ = ros::WallTime::now();
     ROS_INFO("new goal (%.2f, %.2f, %.2f rad) in %s", g.x, g.y, g.yaw, global_frame_.c_str());
     executive_->setGoal(g, has_heading, ros::Time::now().toSec());
+  }
+
+  void onSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& goal) {
+    move_base_msgs::MoveBaseActionGoal action_goal;
+    action_goal.header.stamp = ros::Time::now();
+    action_goal.goal.target_pose = *goal;
+    action_goal_pub_.publish(action_goal);
   }
 
   void onPreempt() {
@@ -168,11 +201,17 @@ class PlannerNode {
     sp::Pose2D robot;
     if (!robotPose(robot)) {
       stop();
-      if ((ros::Time::now() - std::max(last_tf_ok_, goal_accepted_)).toSec() > transform_patience_)
+      // Wall time: with a fast simulator a few simulated seconds of tf lag are only milliseconds.
+      if ((ros::WallTime::now() - std::max(last_tf_ok_, goal_accepted_)).toSec() > transform_patience_)
         finish(sp::GoalState::kAborted, "no robot pose: tf " + global_frame_ + " -> " + base_frame_ + " unavailable");
       return;
     }
+    const ros::WallTime t0 = ros::WallTime::now();
     const sp::ExecutiveOutput out = executive_->step(robot, ros::Time::now().toSec());
+    const double dt = (ros::WallTime::now() - t0).toSec();
+    step_seconds_ += dt;
+    step_max_ = std::max(step_max_, dt);
+    ++steps_;
     if (out.path_changed) publishPath(executive_->path());
     if (out.state != sp::GoalState::kActive) {
       char buf[128];
@@ -269,15 +308,19 @@ class PlannerNode {
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction> server_;
-  ros::Publisher cmd_pub_, plan_pub_;
-  ros::Subscriber map_sub_;
+  ros::Publisher cmd_pub_, plan_pub_, costmap_pub_;
+  bool publish_costmap_ = true;
+  ros::Subscriber map_sub_, simple_goal_sub_;
+  ros::Publisher action_goal_pub_;
   ros::ServiceServer make_plan_srv_;
   ros::Timer timer_;
   std::string global_frame_, base_frame_;
   double controller_frequency_ = 10.0, transform_patience_ = 5.0;
-  ros::Time last_tf_ok_, goal_accepted_;
+  ros::WallTime last_tf_ok_, goal_accepted_;
   sp::InflationParams inflation_;
   std::unique_ptr<sp::NavigationExecutive> executive_;
+  long steps_ = 0, maps_ = 0;  // timing figures, logged at shutdown
+  double step_seconds_ = 0.0, step_max_ = 0.0, map_seconds_ = 0.0;
 };
 
 }  // namespace
@@ -286,5 +329,6 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "move_base");
   PlannerNode node;
   ros::spin();
+  node.printStatistics();
   return 0;
 }

@@ -19,11 +19,13 @@
 #include <explore_msgs/GetGroundTruth.h>
 
 #include <atomic>
+#include <future>
 #include <cmath>
 #include <iostream>
 #include <mutex>
 #include <sstream>
 
+#include "stage_like_sim/world/laser_selection.h"
 #include "stage_like_sim/world/simulation.h"
 #include "stage_like_sim/world/world_loader.h"
 
@@ -153,11 +155,7 @@ int main(int argc, char** argv) {
   cfg.robot_radius = lo.robot_radius;
   const auto& rangers = world.description.robot.rangers;
   const std::string laser_name = param<std::string>(pnh, "laser_name", "");
-  const sls::RangerSpec* chosen = nullptr;
-  for (const auto& r : rangers) {
-    if (!laser_name.empty() ? r.name == laser_name : (!chosen || r.samples > chosen->samples)) chosen = &r;
-    if (!laser_name.empty() && chosen) break;
-  }
+  const sls::RangerSpec* chosen = sls::selectLaser(rangers, laser_name);
   if (!laser_name.empty() && !chosen) {
     ROS_FATAL("simulator: ~laser_name '%s' matches no ranger of robot '%s'", laser_name.c_str(),
               world.description.robot.name.c_str());
@@ -210,14 +208,22 @@ int main(int argc, char** argv) {
   cfg.odom_noise.error_yaw = oe[2];
 
   sls::Simulation sim(world.grid, world.start, cfg);
-  const auto& reach = sim.reachable();
-  ROS_INFO("simulator: world %s: grid %d x %d at %.3f m, start (%.2f, %.2f, %.1f deg), reachable free area %.1f m^2",
-           world_path.c_str(), sim.grid().width(), sim.grid().height(), sim.grid().resolution(), world.start.x,
-           world.start.y, world.start.yaw * 180 / M_PI, reach.area_m2);
-  explore_msgs::GetGroundTruth::Response gt;
-  gt.reachable = groundTruthGrid(sim.grid(), reach, gt_res);
-  gt.start_pose = toPose(world.start);
-  gt.reachable_area_m2 = reach.area_m2;
+  ROS_INFO("simulator: world %s: grid %d x %d at %.3f m, start (%.2f, %.2f, %.1f deg)", world_path.c_str(),
+           sim.grid().width(), sim.grid().height(), sim.grid().resolution(), world.start.x, world.start.y,
+           world.start.yaw * 180 / M_PI);
+  // The ground truth (a flood fill and a distance transform over the whole grid) is
+  // computed in the background so the simulation starts at once; the service waits
+  // for it. Only this task calls sim.reachable(), which reads the immutable grid.
+  std::shared_future<explore_msgs::GetGroundTruth::Response> gt_future =
+      std::async(std::launch::async, [&sim, &world, gt_res]() {
+        const auto& reach = sim.reachable();
+        explore_msgs::GetGroundTruth::Response r;
+        r.reachable = groundTruthGrid(sim.grid(), reach, gt_res);
+        r.start_pose = toPose(world.start);
+        r.reachable_area_m2 = reach.area_m2;
+        ROS_INFO("simulator: reachable free area %.2f m^2", reach.area_m2);
+        return r;
+      }).share();
 
   ros::Publisher clock_pub = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
   ros::Publisher scan_pub = nh.advertise<sensor_msgs::LaserScan>("/scan", 10);
@@ -251,7 +257,8 @@ int main(int argc, char** argv) {
       });
   ros::ServiceServer gt_srv = nh.advertiseService<explore_msgs::GetGroundTruth::Request, explore_msgs::GetGroundTruth::Response>(
       "/simulator/ground_truth", [&](explore_msgs::GetGroundTruth::Request&, explore_msgs::GetGroundTruth::Response& res) {
-        res = gt;
+        res = gt_future.get();
+        std::lock_guard<std::mutex> lock(mtx);
         res.reachable.header.stamp = ros::Time(sim.time());
         return true;
       });
@@ -320,9 +327,11 @@ int main(int argc, char** argv) {
     sls::Pose2D truth, odom;
     double v, w;
     bool stall;
+    // The lock covers the step and its publications, so once /simulator/pause has
+    // returned no message of a later step can appear.
+    std::lock_guard<std::mutex> lock(mtx);
+    if (paused) continue;
     {
-      std::lock_guard<std::mutex> lock(mtx);
-      if (paused) continue;
       ev = sim.step();
       t = sim.time();
       truth = sim.truePose();

@@ -14,8 +14,10 @@ class LayoutParams:
     speckle_max_area: float = 0.03
     # Morphological closing radius of the wall image before Canny [m] (0 = none).
     wall_closing: float = 0.1
-    # Gaussian blur of the wall image before Canny, sigma [m] (0 = none).
-    canny_blur_sigma: float = 0.1
+    # Gaussian blur of the wall image before Canny, sigma in *pixels* (0 = none): it smooths
+    # the pixel staircase of walls at an angle, a raster effect, so it does not scale with the
+    # resolution (in metres it would wash out thin walls on finer maps).
+    canny_blur_sigma_px: float = 1.0
     # Canny hysteresis thresholds on the 8-bit wall image (grey levels).
     canny_low: float = 50.0
     canny_high: float = 150.0
@@ -35,6 +37,9 @@ class LayoutParams:
     # Spatial clustering (§4.3.1): largest distance between parallel lines of one wall [m]
     # (thesis: 0.9 m, about a doorway).
     spatial_cluster_distance: float = 0.9
+    # Segments closer than this across join one wall even without overlapping along it
+    # (pieces of a wall on both sides of a door); farther ones must overlap [m].
+    collinear_distance: float = 0.35
     # A wall (spatial cluster) whose segments cover less than this is dropped [m].
     min_wall_length: float = 0.8
     # Gaps in a wall up to this width between two free-standing jambs are doorways and count

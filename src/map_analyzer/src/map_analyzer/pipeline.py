@@ -92,12 +92,13 @@ def predict_layout(grid, frontiers=(), params=None):
     if len(segs):
         seg_len = np.hypot(*(segs[:, 2:4] - segs[:, 0:2]).T)
         a_lab, a_cent = angular_clustering.cluster_directions(
-            angular_clustering.segment_directions(segs), p.meanshift_bandwidth_deg, seg_len)
+            angular_clustering.segment_directions(segs), p.meanshift_bandwidth_deg, seg_len ** 2)
         a_lab = angular_clustering.drop_minor_directions(a_lab, seg_len, p.direction_min_fraction)
     else:
         a_lab, a_cent = np.zeros(0, dtype=int), np.zeros(0)
     clock.lap("angular_clustering")
-    w_lab, w_ang = spatial_clustering.spatial_clusters(segs, a_lab, a_cent, p.spatial_cluster_distance)
+    w_lab, w_ang = spatial_clustering.spatial_clusters(segs, a_lab, a_cent, p.spatial_cluster_distance,
+                                                      p.collinear_distance)
     clock.lap("spatial_clustering")
     lines = representative_lines.representative_lines(segs, w_lab, w_ang, a_cent, p.min_wall_length,
                                                       p.door_width, img == grid_image.OCCUPIED, res)

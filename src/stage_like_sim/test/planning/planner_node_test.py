@@ -149,6 +149,53 @@ class PlannerNodeTest(unittest.TestCase):
         self.assertEqual(self.client.get_state(), GoalStatus.ABORTED)
         self.assertIn('transform', self.client.get_goal_status_text())
 
+    def test_5b_simple_goal_topic_starts_a_goal(self):
+        status = []
+        from actionlib_msgs.msg import GoalStatusArray
+        sub = rospy.Subscriber('/move_base/status', GoalStatusArray, lambda m: status.extend(m.status_list))
+        pub = rospy.Publisher('/move_base_simple/goal', PoseStamped, queue_size=1, latch=True)
+        goal = PoseStamped()
+        goal.header.frame_id = 'map'
+        goal.pose.position.x, goal.pose.position.y = self.robot.x + 0.1, self.robot.y
+        goal.pose.orientation.w = 1.0
+        sent = rospy.Time.now()
+        pub.publish(goal)
+        # Only goals the server accepted after this publish count (the status list keeps old ones).
+        done = lambda: any(s.status == GoalStatus.SUCCEEDED and s.goal_id.stamp >= sent for s in status)
+        deadline = rospy.Time.now() + rospy.Duration(15.0)
+        while rospy.Time.now() < deadline and not done():
+            rospy.sleep(0.1)
+        sub.unregister()
+        self.assertTrue(done(), status[-1:] if status else 'no status')
+
+    def test_6_costmap_is_published(self):
+        cm = rospy.wait_for_message('/move_base/global_costmap/costmap', OccupancyGrid, 10.0)
+        self.assertEqual((cm.info.width, cm.info.height), (W, H))
+        at = lambda x, y: cm.data[y * W + x]
+        self.assertEqual(at(40, 5), 100)   # the wall
+        self.assertEqual(at(39, 5), 99)    # inscribed next to it
+        self.assertEqual(at(20, 15), 0)    # the middle of the left room
+        self.assertTrue(1 <= at(37, 5) <= 98, at(37, 5))  # inflated, 0.25 m from the wall
+
+    def test_7_malformed_map_is_ignored(self):
+        bad = two_rooms()
+        bad.data = bad.data[:-7]  # fewer values than cells
+        self.map_pub.publish(bad)
+        rospy.sleep(0.3)
+        empty = OccupancyGrid()
+        empty.header.frame_id = 'map'
+        self.map_pub.publish(empty)
+        rospy.sleep(0.5)
+        # The node is alive and still plans on the last good map.
+        make_plan = rospy.ServiceProxy('/move_base/make_plan', GetPlan)
+        req = GetPlanRequest()
+        req.start.header.frame_id = req.goal.header.frame_id = 'map'
+        req.start.pose.position.x, req.start.pose.position.y = 1.0, 1.5
+        req.goal.pose.position.x, req.goal.pose.position.y = 7.0, 1.0
+        req.start.pose.orientation.w = req.goal.pose.orientation.w = 1.0
+        self.assertGreater(len(make_plan(req).plan.poses), 30)
+        self.map_pub.publish(two_rooms())
+
 
 if __name__ == '__main__':
     rostest.rosrun('stage_like_sim', 'planner_node', PlannerNodeTest)
