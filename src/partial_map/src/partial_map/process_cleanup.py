@@ -77,6 +77,7 @@ def stop_episode(popen, token, interrupt_grace_s=10.0, terminate_grace_s=5.0):
     stubborn = _alive(processes_with_marker(token))
     _signal_group(pgid, signal.SIGKILL)
     _signal_pids(stubborn, signal.SIGKILL)
+    _wait_gone(stubborn, 5.0)
     try:
         popen.wait(timeout=5)
     except Exception:  # subprocess.TimeoutExpired: a zombie we cannot reap is reported below
@@ -93,4 +94,12 @@ def sweep(token):
         while time.monotonic() < deadline and _alive(leftovers):
             time.sleep(0.1)
         _signal_pids(_alive(leftovers), signal.SIGKILL)
+        _wait_gone(leftovers, 5.0)
     return leftovers
+
+
+def _wait_gone(pids, timeout_s):
+    """SIGKILL is asynchronous: wait until the processes are really gone (or zombies), under load too."""
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline and _alive(pids):
+        time.sleep(0.05)

@@ -148,17 +148,24 @@ def test_ctrl_c_stops_running_episodes_and_leaves_them_for_resume(tmp_path, fake
 
 def test_no_marked_process_outlives_the_tests():
     # Guard against leaks from the tests above: any process with an episode marker whose working
-    # directory is a pytest temporary folder was started by them.
-    leaked = []
-    for name in os.listdir("/proc"):
-        if not name.isdigit():
-            continue
-        try:
-            env = open("/proc/%s/environ" % name, "rb").read().split(b"\0")
-            cwd = os.readlink("/proc/%s/cwd" % name)
-        except OSError:
-            continue
-        if any(entry.startswith(b"PARTIAL_MAP_EPISODE_TOKEN=") for entry in env) and "pytest-of-" in cwd:
-            leaked.append(int(name))
-    assert leaked == []
+    # directory is a pytest temporary folder was started by them. Killed processes may take a moment
+    # to disappear on a loaded machine, so survivors get a few seconds.
+    def leaked():
+        found = []
+        for name in os.listdir("/proc"):
+            if not name.isdigit():
+                continue
+            try:
+                env = open("/proc/%s/environ" % name, "rb").read().split(b"\0")
+                cwd = os.readlink("/proc/%s/cwd" % name)
+            except OSError:
+                continue
+            if any(e.startswith(b"PARTIAL_MAP_EPISODE_TOKEN=") for e in env) and "pytest-of-" in cwd:
+                found.append(int(name))
+        return [pid for pid in found if _alive(pid)]
+    deadline = time.monotonic() + 10
+    while leaked() and time.monotonic() < deadline:
+        time.sleep(0.2)
+    survivors = leaked()
+    assert survivors == [], survivors
     assert processes_with_marker("not-a-token") == []
