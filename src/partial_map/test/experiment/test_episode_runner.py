@@ -125,19 +125,47 @@ def test_half_written_summary_counts_as_unfinished(tmp_path):
     assert split_finished([episode], str(tmp_path)) == ([], [episode])
 
 
+def test_ctrl_c_stops_running_episodes_and_leaves_them_for_resume(tmp_path, fake_launch):
+    import _thread
+    import threading
+
+    import pytest
+    episodes = [_episode("hang", seed) for seed in range(3)]
+    timer = threading.Timer(3.0, _thread.interrupt_main)
+    timer.start()
+    start = time.monotonic()
+    with pytest.raises(KeyboardInterrupt):
+        run_all(episodes, _config(tmp_path), jobs=2, show_progress=False)
+    timer.cancel()
+    assert time.monotonic() - start < 30
+    done, pending = split_finished(episodes, str(tmp_path))
+    assert done == [] and pending == episodes
+    for episode in episodes[:2]:
+        seen = os.path.join(episode.directory(str(tmp_path)), "seen.json")
+        if os.path.exists(seen):
+            assert not _alive(json.load(open(seen))["pid"])
+
+
 def test_no_marked_process_outlives_the_tests():
     # Guard against leaks from the tests above: any process with an episode marker whose working
-    # directory is a pytest temporary folder was started by them.
-    leaked = []
-    for name in os.listdir("/proc"):
-        if not name.isdigit():
-            continue
-        try:
-            env = open("/proc/%s/environ" % name, "rb").read().split(b"\0")
-            cwd = os.readlink("/proc/%s/cwd" % name)
-        except OSError:
-            continue
-        if any(entry.startswith(b"PARTIAL_MAP_EPISODE_TOKEN=") for entry in env) and "pytest-of-" in cwd:
-            leaked.append(int(name))
-    assert leaked == []
+    # directory is a pytest temporary folder was started by them. Killed processes may take a moment
+    # to disappear on a loaded machine, so survivors get a few seconds.
+    def leaked():
+        found = []
+        for name in os.listdir("/proc"):
+            if not name.isdigit():
+                continue
+            try:
+                env = open("/proc/%s/environ" % name, "rb").read().split(b"\0")
+                cwd = os.readlink("/proc/%s/cwd" % name)
+            except OSError:
+                continue
+            if any(e.startswith(b"PARTIAL_MAP_EPISODE_TOKEN=") for e in env) and "pytest-of-" in cwd:
+                found.append(int(name))
+        return [pid for pid in found if _alive(pid)]
+    deadline = time.monotonic() + 10
+    while leaked() and time.monotonic() < deadline:
+        time.sleep(0.2)
+    survivors = leaked()
+    assert survivors == [], survivors
     assert processes_with_marker("not-a-token") == []

@@ -44,6 +44,7 @@ def test_sweep_writes_results_report_and_resumes(tmp_path, fake_launch, capsys):
     report = open(os.path.join(out, "report.md")).read()
     assert "## Table 6.12 form" in report and "## Oracle bound" in report
     assert "figures/tiny_a0.5_explored_vs_time.png" in report
+    assert "Sweeps that ran the episodes in this folder" in report and ": 6 episodes in 0:00:" in report
     assert os.path.isfile(os.path.join(out, "figures", "tiny_a0.5_explored_vs_time.png"))
     # Resume: nothing left to run, same results.
     mtime = os.path.getmtime(os.path.join(out, "episodes", "tiny", "nbv", "a0.5", "s0", "summary.json"))
@@ -62,3 +63,13 @@ def test_script_runs_under_rosrun_layout(tmp_path, fake_launch):
     script = os.path.join(os.path.dirname(__file__), "..", "..", "scripts", "experiment")
     done = subprocess.run([sys.executable, script, "--help"], capture_output=True, text=True, timeout=60)
     assert done.returncode == 0 and "--time-limit" in done.stdout
+
+
+def test_a_second_sweep_in_the_same_folder_is_refused(tmp_path, capsys):
+    from partial_map.results_lock import ResultsLock
+    world = write_tiny_world(str(tmp_path))
+    out = tmp_path / "out"
+    out.mkdir()
+    with ResultsLock(str(out)):
+        assert main(["--worlds", world, "--runs", "1", "--out", str(out)]) == 2
+    assert "another experiment (pid %d)" % os.getpid() in capsys.readouterr().err
