@@ -10,7 +10,7 @@
   <arg name="seed" default="0" doc="simulator noise seed"/>
   <arg name="sync" default="true" doc="pause simulated time while a goal / layout is computed"/>
   <arg name="rviz" default="false"/>
-  <arg name="record" default="false" doc="rosbag of map, tf, scan, plans, markers, status into results_dir"/>
+  <arg name="record" default="false" doc="rosbag of map, tf, scan, plans, markers, status into results_dir (not /clock: rosbag play --clock regenerates it)"/>
   <arg name="results_dir" default="" doc="summary.json, timeseries.csv, goals.csv (and the bag) go here"/>
   <arg name="time_limit" default="0" doc="simulated seconds, 0 = none"/>
   <arg name="start" default="" doc="X,Y,YAW start pose in the world frame (empty: the world file's pose)"/>
@@ -54,5 +54,5 @@
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/rviz/explore.rviz"/>
 
   <node if="$(arg record)" pkg="rosbag" type="record" name="record"
-        args="-O $(arg bag_path) /map /tf /tf_static /scan /odom /base_pose_ground_truth /move_base/plan /exploration/markers /map_analyzer/markers /exploration/status /clock"/>
+        args="-O $(arg bag_path) /map /tf /tf_static /scan /odom /base_pose_ground_truth /move_base/plan /exploration/markers /map_analyzer/markers /exploration/status"/>
 </launch>
