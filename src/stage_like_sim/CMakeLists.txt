@@ -12,8 +12,8 @@ pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
 pkg_check_modules(FCL REQUIRED fcl)
 find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
 
-# One ROS-free library per component; the three nodes are thin adapters.
-set(STAGE_LIKE_SIM_LIBRARIES ${PROJECT_NAME}_world ${PROJECT_NAME}_slam ${PROJECT_NAME}_planning)
+# One ROS-free library per component, all on a shared geometry library; the three nodes are thin adapters.
+set(STAGE_LIKE_SIM_LIBRARIES ${PROJECT_NAME}_geometry ${PROJECT_NAME}_world ${PROJECT_NAME}_slam ${PROJECT_NAME}_planning)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${STAGE_LIKE_SIM_LIBRARIES}
@@ -28,6 +28,7 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 # Each component keeps its targets, install rules and tests in its own file.
+include(cmake/geometry.cmake)    # poses, angles, grid traversal shared by the three components
 include(cmake/simulator.cmake)   # world loading, ray casting, robot, the simulator node
 include(cmake/grid_slam.cmake)   # occupancy mapping, scan matching, the grid_slam node
 include(cmake/planner.cmake)     # costmap, A*, local controller, the move_base stand-in

@@ -5,15 +5,15 @@
 add_library(${PROJECT_NAME}_slam
   src/slam/beam_update.cpp
   src/slam/correlative_scan_matcher.cpp
-  src/slam/grid_ray_traversal.cpp
   src/slam/grid_slam.cpp
   src/slam/laser_scan.cpp
   src/slam/likelihood_field.cpp
   src/slam/log_odds_grid.cpp
   src/slam/motion_gate.cpp
   src/slam/occupancy_export.cpp
-  src/slam/pose2d.cpp
   src/slam/wall_surfels.cpp)
+
+target_link_libraries(${PROJECT_NAME}_slam ${PROJECT_NAME}_geometry)
 
 add_executable(grid_slam nodes/grid_slam_node.cpp)
 add_dependencies(grid_slam ${catkin_EXPORTED_TARGETS})
@@ -32,11 +32,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_slam_library
     test/slam/synthetic_world.cpp
     test/slam/test_beam_update.cpp
-    test/slam/test_grid_ray_traversal.cpp
     test/slam/test_grid_slam.cpp
     test/slam/test_log_odds_grid.cpp
     test/slam/test_main.cpp
-    test/slam/test_pose2d.cpp
     test/slam/test_scan_matcher.cpp
     test/slam/test_wall_surfels.cpp)
   if(TARGET test_slam_library)

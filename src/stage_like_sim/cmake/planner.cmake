@@ -7,10 +7,10 @@ add_library(${PROJECT_NAME}_planning
   src/planning/costmap_inflation.cpp
   src/planning/disc_footprint_check.cpp
   src/planning/goal_validation.cpp
-  src/planning/grid_geometry.cpp
   src/planning/navigation_executive.cpp
   src/planning/path_follower.cpp
   src/planning/progress_monitor.cpp)
+target_link_libraries(${PROJECT_NAME}_planning ${PROJECT_NAME}_geometry)
 
 add_executable(planner nodes/planner_node.cpp)
 add_dependencies(planner ${catkin_EXPORTED_TARGETS})

@@ -18,7 +18,7 @@ add_library(${PROJECT_NAME}_world
   src/world/world_rasterizer.cpp
   src/world/worldfile_parser.cpp
   src/world/worldfile_tokenizer.cpp)
-target_link_libraries(${PROJECT_NAME}_world ${YAML_CPP_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_world ${PROJECT_NAME}_geometry ${YAML_CPP_LIBRARIES})
 
 # The node: a thin adapter between ROS messages and the library.
 add_executable(simulator nodes/simulator_node.cpp)

@@ -29,8 +29,8 @@ namespace slam = stage_like_sim::slam;
 
 namespace {
 
-slam::Pose2D poseFromTransform(const geometry_msgs::Transform& t) {
-  return slam::Pose2D{t.translation.x, t.translation.y, tf2::getYaw(t.rotation)};
+stage_like_sim::Pose2D poseFromTransform(const geometry_msgs::Transform& t) {
+  return stage_like_sim::Pose2D{t.translation.x, t.translation.y, tf2::getYaw(t.rotation)};
 }
 
 template <typename T>
@@ -115,7 +115,7 @@ class GridSlamNode {
   }
 
   // The laser's mounting on the robot; static, so looked up once per frame id.
-  bool laserPose(const std::string& frame, slam::Pose2D* pose) {
+  bool laserPose(const std::string& frame, stage_like_sim::Pose2D* pose) {
     const auto it = laser_poses_.find(frame);
     if (it != laser_poses_.end()) {
       *pose = it->second;
@@ -142,7 +142,7 @@ class GridSlamNode {
                         msg->ranges.size(), msg->range_max);
       return;
     }
-    slam::Pose2D laser;
+    stage_like_sim::Pose2D laser;
     if (!laserPose(msg->header.frame_id, &laser)) return;
     geometry_msgs::TransformStamped odom_tf;
     try {
@@ -174,7 +174,7 @@ class GridSlamNode {
   }
 
   void onTfTimer(const ros::TimerEvent&) {
-    slam::Pose2D m2o;
+    stage_like_sim::Pose2D m2o;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       m2o = slam_->mapToOdom();
@@ -190,7 +190,7 @@ class GridSlamNode {
     t.transform.translation.x = m2o.x;
     t.transform.translation.y = m2o.y;
     tf2::Quaternion q;
-    q.setRPY(0.0, 0.0, m2o.theta);
+    q.setRPY(0.0, 0.0, m2o.yaw);
     t.transform.rotation.x = q.x();
     t.transform.rotation.y = q.y();
     t.transform.rotation.z = q.z();
@@ -252,7 +252,7 @@ class GridSlamNode {
   double tf_timeout_ = 0.5;
   slam::ExportParams export_;
   std::unique_ptr<slam::GridSlam> slam_;
-  std::map<std::string, slam::Pose2D> laser_poses_;
+  std::map<std::string, stage_like_sim::Pose2D> laser_poses_;
   std::mutex mutex_;
   std::uint64_t published_version_ = 0;
   ros::Time last_tf_stamp_;

@@ -127,7 +127,7 @@ class PlannerNode {
     }
   }
 
-  bool robotPose(sp::Pose2D& pose) {
+  bool robotPose(stage_like_sim::Pose2D& pose) {
     try {
       const geometry_msgs::TransformStamped t = tf_buffer_.lookupTransform(global_frame_, base_frame_, ros::Time(0));
       pose = {t.transform.translation.x, t.transform.translation.y, tf2::getYaw(t.transform.rotation)};
@@ -140,7 +140,7 @@ class PlannerNode {
   }
 
   // A pose in any frame tf knows, expressed in the global frame.
-  bool toGlobal(const geometry_msgs::PoseStamped& in, sp::Pose2D& out, bool& has_heading, std::string& error) {
+  bool toGlobal(const geometry_msgs::PoseStamped& in, stage_like_sim::Pose2D& out, bool& has_heading, std::string& error) {
     const auto& q = in.pose.orientation;
     const double norm = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
     if (!std::isfinite(norm) || norm < 1e-6 || !std::isfinite(in.pose.position.x) || !std::isfinite(in.pose.position.y)) {
@@ -169,7 +169,7 @@ class PlannerNode {
 
   void onGoal() {
     const move_base_msgs::MoveBaseGoal::ConstPtr goal = server_.acceptNewGoal();  // preempts an active goal
-    sp::Pose2D g;
+    stage_like_sim::Pose2D g;
     bool has_heading = false;
     std::string error;
     if (!toGlobal(goal->target_pose, g, has_heading, error)) {
@@ -198,7 +198,7 @@ class PlannerNode {
 
   void onTimer(const ros::TimerEvent&) {
     if (!server_.isActive() || executive_->state() != sp::GoalState::kActive) return;
-    sp::Pose2D robot;
+    stage_like_sim::Pose2D robot;
     if (!robotPose(robot)) {
       stop();
       // Wall time: with a fast simulator a few simulated seconds of tf lag are only milliseconds.
@@ -249,7 +249,7 @@ class PlannerNode {
 
   void stop() { cmd_pub_.publish(geometry_msgs::Twist()); }
 
-  nav_msgs::Path toPath(const std::vector<sp::Point2D>& points, const double* final_yaw) const {
+  nav_msgs::Path toPath(const std::vector<stage_like_sim::Point2D>& points, const double* final_yaw) const {
     nav_msgs::Path path;
     path.header.frame_id = global_frame_;
     path.header.stamp = ros::Time::now();
@@ -270,13 +270,13 @@ class PlannerNode {
     return path;
   }
 
-  void publishPath(const std::vector<sp::Point2D>& points) { plan_pub_.publish(toPath(points, nullptr)); }
+  void publishPath(const std::vector<stage_like_sim::Point2D>& points) { plan_pub_.publish(toPath(points, nullptr)); }
 
   // nav_msgs/GetPlan as move_base offers it: an empty start frame means "from the robot".
   bool onMakePlan(nav_msgs::GetPlan::Request& req, nav_msgs::GetPlan::Response& resp) {
     resp.plan.header.frame_id = global_frame_;
     resp.plan.header.stamp = ros::Time::now();
-    sp::Pose2D start, goal;
+    stage_like_sim::Pose2D start, goal;
     bool heading = false;
     std::string error;
     if (req.start.header.frame_id.empty()) {
@@ -293,7 +293,7 @@ class PlannerNode {
       return true;
     }
     std::string reason;
-    const std::vector<sp::Point2D> points =
+    const std::vector<stage_like_sim::Point2D> points =
         executive_->makePlan({start.x, start.y}, {goal.x, goal.y}, std::isfinite(req.tolerance) ? req.tolerance : 0.0,
                              reason);
     if (points.empty()) {

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "stage_like_sim/slam/grid_ray_traversal.h"
+#include "stage_like_sim/geometry/grid_traversal.h"
 
 namespace stage_like_sim {
 namespace slam {
@@ -14,7 +14,9 @@ int BeamUpdater::integrate(LogOddsGrid& grid, const Pose2D& laser_pose, const st
   std::vector<double> ex(points.size()), ey(points.size());
   CellIndex lo = grid.cellOf(laser_pose.x, laser_pose.y), hi = lo;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    transformPoint(laser_pose, points[i].x, points[i].y, &ex[i], &ey[i]);
+    const Point2D e = transformPoint(laser_pose, {points[i].x, points[i].y});
+    ex[i] = e.x;
+    ey[i] = e.y;
     const CellIndex c = grid.cellOf(ex[i], ey[i]);
     lo.x = std::min(lo.x, c.x);
     lo.y = std::min(lo.y, c.y);

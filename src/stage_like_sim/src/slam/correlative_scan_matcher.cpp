@@ -67,9 +67,8 @@ double CorrelativeScanMatcher::penalty(double dx, double dy, double dtheta) cons
 double CorrelativeScanMatcher::meanLikelihood(const std::vector<ScanPoint>& pts, const Pose2D& pose) const {
   double sum = 0.0;
   for (const ScanPoint& p : pts) {
-    double x, y;
-    transformPoint(pose, p.x, p.y, &x, &y);
-    sum += field_.interpolate(x, y);
+    const Point2D q = transformPoint(pose, {p.x, p.y});
+    sum += field_.interpolate(q.x, q.y);
   }
   return pts.empty() ? 0.0 : sum / pts.size();
 }
@@ -83,7 +82,7 @@ Pose2D CorrelativeScanMatcher::refine(const WallSurfels& surfels, const std::vec
     Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
     Eigen::Vector3d g = Eigen::Vector3d::Zero();
     int used = 0;
-    const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+    const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
     for (const ScanPoint& p : pts) {
       const double rx = c * p.x - s * p.y, ry = s * p.x + c * p.y;  // rotated endpoint
       const double qx = pose.x + rx, qy = pose.y + ry;
@@ -127,12 +126,12 @@ Pose2D CorrelativeScanMatcher::refine(const WallSurfels& surfels, const std::vec
     // a corridor) the pose stays there instead of sliding on noise.
     const double lambda = 0.02 * used;
     H += lambda * Eigen::Matrix3d::Identity();
-    g += lambda * Eigen::Vector3d(pose.x - start.x, pose.y - start.y, normalizeAngle(pose.theta - start.theta));
+    g += lambda * Eigen::Vector3d(pose.x - start.x, pose.y - start.y, normalizeAngle(pose.yaw - start.yaw));
     const Eigen::Vector3d delta = -H.ldlt().solve(g);
     if (!delta.allFinite()) break;
     pose.x += delta(0);
     pose.y += delta(1);
-    pose.theta = normalizeAngle(pose.theta + delta(2));
+    pose.yaw = normalizeAngle(pose.yaw + delta(2));
     if (std::hypot(delta(0), delta(1)) < 1e-4 && std::abs(delta(2)) < 1e-5) break;
   }
   return pose;
@@ -171,11 +170,10 @@ ScanMatch CorrelativeScanMatcher::match(const LogOddsGrid& grid, const WallSurfe
   const std::size_t n = pts.size();
   std::vector<CellIndex> cells(static_cast<std::size_t>(n_rot) * n);
   for (int a = 0; a < n_rot; ++a) {
-    const Pose2D pose{prediction.x, prediction.y, prediction.theta + (a - n_angles) * dtheta};
+    const Pose2D pose{prediction.x, prediction.y, prediction.yaw + (a - n_angles) * dtheta};
     for (std::size_t j = 0; j < n; ++j) {
-      double x, y;
-      transformPoint(pose, pts[j].x, pts[j].y, &x, &y);
-      cells[a * n + j] = grid.cellOf(x, y);
+      const Point2D q = transformPoint(pose, {pts[j].x, pts[j].y});
+      cells[a * n + j] = grid.cellOf(q.x, q.y);
     }
   }
 
@@ -228,13 +226,13 @@ ScanMatch CorrelativeScanMatcher::match(const LogOddsGrid& grid, const WallSurfe
   }
 
   Pose2D pose{prediction.x + best_dx * res, prediction.y + best_dy * res,
-              normalizeAngle(prediction.theta + (best_a - n_angles) * dtheta)};
+              normalizeAngle(prediction.yaw + (best_a - n_angles) * dtheta)};
 
   // 3. Sub-cell refinement; a refinement that wanders off the grid optimum is not trusted.
   if (params_.refine && surfels) {
     const Pose2D refined = refine(*surfels, pts, pose, res, &result.evaluated);
     if (std::hypot(refined.x - pose.x, refined.y - pose.y) <= 1.5 * res &&
-        std::abs(normalizeAngle(refined.theta - pose.theta)) <= 2.0 * dtheta)
+        std::abs(normalizeAngle(refined.yaw - pose.yaw)) <= 2.0 * dtheta)
       pose = refined;
   }
 

@@ -30,7 +30,9 @@ SlamUpdate GridSlam::addScan(const LaserScan2D& scan, const Pose2D& odom, double
     std::vector<ScanPoint> in_base(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) {
       in_base[i] = points[i];
-      transformPoint(laser_pose_, points[i].x, points[i].y, &in_base[i].x, &in_base[i].y);
+      const Point2D b = transformPoint(laser_pose_, {points[i].x, points[i].y});
+      in_base[i].x = b.x;
+      in_base[i].y = b.y;
     }
     update.match = matcher_.match(grid_, &surfels_, in_base, update.prediction);
     if (update.match.accepted) {

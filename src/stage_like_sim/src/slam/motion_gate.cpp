@@ -11,7 +11,7 @@ MotionGate::MotionGate(double linear_update, double angular_update, double tempo
 bool MotionGate::shouldProcess(const Pose2D& odom, double stamp) {
   if (have_last_) {
     linear_ += std::hypot(odom.x - last_odom_.x, odom.y - last_odom_.y);
-    angular_ += std::abs(normalizeAngle(odom.theta - last_odom_.theta));
+    angular_ += std::abs(normalizeAngle(odom.yaw - last_odom_.yaw));
   }
   last_odom_ = odom;
   have_last_ = true;

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "stage_like_sim/world/grid_traversal.h"
+#include "stage_like_sim/world/ray_casting.h"
 
 namespace stage_like_sim {
 
@@ -12,7 +12,7 @@ LaserModel::LaserModel(const LaserConfig& config) : config_(config) {}
 
 void LaserModel::scan(const GridMap& grid, const Pose2D& robot, std::mt19937_64& rng,
                       std::vector<float>& ranges) const {
-  const Pose2D laser = robot.compose(config_.mount);
+  const Pose2D laser = compose(robot, config_.mount);
   ranges.resize(config_.samples);
   std::normal_distribution<double> noise(0.0, 1.0);
   const double a0 = laser.yaw + config_.angleMin(), inc = config_.angleIncrement();

@@ -13,7 +13,7 @@ OdometryModel::OdometryModel(const OdometryNoise& noise, std::mt19937_64& rng) :
 }
 
 const Pose2D& OdometryModel::update(const Pose2D& before, const Pose2D& after) {
-  const Pose2D d = after.relativeTo(before);  // true increment in the robot frame
+  const Pose2D d = between(before, after);  // true increment in the robot frame
   const double trans = std::hypot(d.x, d.y), rot = std::fabs(d.yaw);
   std::normal_distribution<double> n01(0.0, 1.0);
   const double st = noise_.sigma_trans * std::sqrt(trans), sr = noise_.sigma_rot * std::sqrt(trans + rot);
@@ -23,7 +23,7 @@ const Pose2D& OdometryModel::update(const Pose2D& before, const Pose2D& after) {
   noisy.x = d.x * (1.0 + bias_x_) + (st > 0 ? st * n01(rng_) : 0.0);
   noisy.y = d.y + d.x * bias_y_ + (st > 0 ? st * n01(rng_) : 0.0);
   noisy.yaw = d.yaw * (1.0 + bias_yaw_) + (sr > 0 ? sr * n01(rng_) : 0.0);
-  odom_ = odom_.compose(noisy);
+  odom_ = compose(odom_, noisy);
   return odom_;
 }
 

@@ -101,7 +101,7 @@ class StageDescriber {
 
   // A static model: its body (bitmap, blocks or the default unit square), then its children.
   void model(const Entity& e, const Pose2D& parent) {
-    const Pose2D pose = parent.compose(readPose(e, "pose"));
+    const Pose2D pose = compose(parent, readPose(e, "pose"));
     if (e.number("obstacle_return", 1.0) != 0.0) body(e, pose);
     for (const Entity& c : e.children) {
       if (c.type == "model" || c.type == "position") model(c, pose);
@@ -116,7 +116,7 @@ class StageDescriber {
 
   void body(const Entity& e, const Pose2D& pose) {
     const std::string label = e.where.str() + " (" + nameOf(e) + ")";
-    const Pose2D frame = pose.compose(readPose(e, "origin"));
+    const Pose2D frame = compose(pose, readPose(e, "origin"));
     std::vector<const Entity*> blocks;
     for (const Entity& c : e.children)
       if (c.type == "block") blocks.push_back(&c);
@@ -264,7 +264,7 @@ class StageDescriber {
   // Range sensors anywhere below the robot, posed in the robot frame.
   void sensors(const Entity& parent, const Pose2D& rel) {
     for (const Entity& c : parent.children) {
-      const Pose2D pose = rel.compose(readPose(c, "pose"));
+      const Pose2D pose = compose(rel, readPose(c, "pose"));
       if (c.type == "ranger") {
         if (c.has("scount")) stage3Sonars(c, pose);
         for (const Entity& s : c.children)
@@ -288,7 +288,7 @@ class StageDescriber {
   void stage4Sensor(const Entity& ranger, const Entity& s, const Pose2D& ranger_pose) {
     RangerSpec rs;
     rs.name = ranger.has("name") ? nameOf(ranger) : ranger.macro;
-    rs.pose = ranger_pose.compose(readPose(s, "pose"));
+    rs.pose = compose(ranger_pose, readPose(s, "pose"));
     rs.where = s.where;
     const auto range = s.tuple("range");
     if (!range.empty()) {
@@ -312,7 +312,7 @@ class StageDescriber {
     for (int i = 0; i < n; ++i) {
       RangerSpec rs;
       rs.name = nameOf(c) + "[" + std::to_string(i) + "]";
-      rs.pose = ranger_pose.compose(readPose(c, "spose[" + std::to_string(i) + "]"));
+      rs.pose = compose(ranger_pose, readPose(c, "spose[" + std::to_string(i) + "]"));
       rs.where = c.locationOf("spose[" + std::to_string(i) + "]");
       rs.range_min = view.size() == 3 ? len(view[0]) : 0.0;
       rs.range_max = view.size() == 3 ? len(view[1]) : 5.0;

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "stage_like_sim/world/grid_traversal.h"
+#include "stage_like_sim/world/ray_casting.h"
 
 namespace stage_like_sim {
 namespace {

@@ -11,6 +11,7 @@
 #include "stage_like_sim/planning/disc_footprint_check.h"
 #include "stage_like_sim/planning/path_follower.h"
 
+using namespace stage_like_sim;  // shared geometry (Pose2D, Point2D, normalizeAngle)
 using namespace stage_like_sim::planning;
 
 namespace {

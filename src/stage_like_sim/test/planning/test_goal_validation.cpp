@@ -5,6 +5,7 @@
 #include "grid_fixtures.h"
 #include "stage_like_sim/planning/goal_validation.h"
 
+using namespace stage_like_sim;  // shared geometry (Pose2D, Point2D, normalizeAngle)
 using namespace stage_like_sim::planning;
 
 namespace {

@@ -10,6 +10,7 @@
 #include "stage_like_sim/planning/navigation_executive.h"
 #include "unicycle_fixture.h"
 
+using namespace stage_like_sim;  // shared geometry (Pose2D, Point2D, normalizeAngle)
 using namespace stage_like_sim::planning;
 
 namespace {

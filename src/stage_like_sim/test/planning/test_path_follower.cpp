@@ -9,6 +9,7 @@
 #include "stage_like_sim/planning/path_follower.h"
 #include "unicycle_fixture.h"
 
+using namespace stage_like_sim;  // shared geometry (Pose2D, Point2D, normalizeAngle)
 using namespace stage_like_sim::planning;
 
 namespace {

@@ -4,6 +4,7 @@
 
 #include "stage_like_sim/planning/progress_monitor.h"
 
+using namespace stage_like_sim;  // shared geometry (Pose2D, Point2D, normalizeAngle)
 using namespace stage_like_sim::planning;
 
 TEST(ProgressMonitor, TimesOutWhenStill) {

@@ -11,7 +11,7 @@
 namespace fixtures {
 
 struct UnicycleRobot {
-  stage_like_sim::planning::Pose2D pose;
+  stage_like_sim::Pose2D pose;
   double min_clearance = 0.3;  // smallest centre-to-obstacle distance seen (looking up to 0.3 m)
 
   void apply(const stage_like_sim::planning::VelocityCommand& cmd, double dt,
@@ -21,7 +21,7 @@ struct UnicycleRobot {
       const double h = dt / substeps;
       pose.x += cmd.v * h * std::cos(pose.yaw + 0.5 * cmd.w * h);
       pose.y += cmd.v * h * std::sin(pose.yaw + 0.5 * cmd.w * h);
-      pose.yaw = stage_like_sim::planning::normalizeAngle(pose.yaw + cmd.w * h);
+      pose.yaw = stage_like_sim::normalizeAngle(pose.yaw + cmd.w * h);
       min_clearance = std::min(min_clearance, stage_like_sim::planning::segmentClearance(
                                                   world, {pose.x, pose.y}, {pose.x, pose.y}, 0.3));
     }

@@ -38,7 +38,7 @@ LaserScan2D SyntheticWorld::scan(const Pose2D& laser_pose, const LaserConfig& co
   scan.range_max = config.range_max;
   std::normal_distribution<double> noise(0.0, config.sigma);
   for (int i = 0; i < config.beams; ++i) {
-    const double a = laser_pose.theta + scan.angle_min + i * scan.angle_increment;
+    const double a = laser_pose.yaw + scan.angle_min + i * scan.angle_increment;
     double r = castRay(laser_pose.x, laser_pose.y, a, config.range_max);
     if (std::isinf(r)) r = config.range_max;
     else if (rng && config.sigma > 0.0) r = std::min(config.range_max - 1e-3, std::max(0.0, r + noise(*rng)));

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "stage_like_sim/slam/laser_scan.h"
-#include "stage_like_sim/slam/pose2d.h"
+#include "stage_like_sim/geometry/pose2d.h"
 
 namespace stage_like_sim {
 namespace slam {

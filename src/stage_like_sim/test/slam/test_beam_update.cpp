@@ -7,6 +7,7 @@
 #include "stage_like_sim/slam/beam_update.h"
 #include "synthetic_world.h"
 
+using namespace stage_like_sim;  // shared geometry (Pose2D, Point2D, normalizeAngle)
 using namespace stage_like_sim::slam;
 using stage_like_sim::slam::testing::LaserConfig;
 using stage_like_sim::slam::testing::SyntheticWorld;

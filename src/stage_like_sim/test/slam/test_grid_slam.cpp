@@ -9,6 +9,7 @@
 #include "stage_like_sim/slam/grid_slam.h"
 #include "synthetic_world.h"
 
+using namespace stage_like_sim;  // shared geometry (Pose2D, Point2D, normalizeAngle)
 using namespace stage_like_sim::slam;
 using stage_like_sim::slam::testing::LaserConfig;
 using stage_like_sim::slam::testing::makeOfficeWorld;
@@ -23,15 +24,15 @@ std::vector<Pose2D> trajectory(const std::vector<std::pair<double, double>>& way
     Pose2D p = out.back();
     const double tx = waypoints[i].first, ty = waypoints[i].second;
     const double heading = std::atan2(ty - p.y, tx - p.x);
-    while (std::abs(normalizeAngle(heading - p.theta)) > 1e-9) {
-      const double d = normalizeAngle(heading - p.theta);
-      p.theta = normalizeAngle(p.theta + std::max(-w * dt, std::min(w * dt, d)));
+    while (std::abs(normalizeAngle(heading - p.yaw)) > 1e-9) {
+      const double d = normalizeAngle(heading - p.yaw);
+      p.yaw = normalizeAngle(p.yaw + std::max(-w * dt, std::min(w * dt, d)));
       out.push_back(p);
     }
     while (std::hypot(tx - p.x, ty - p.y) > 1e-9) {
       const double step = std::min(v * dt, std::hypot(tx - p.x, ty - p.y));
-      p.x += step * std::cos(p.theta);
-      p.y += step * std::sin(p.theta);
+      p.x += step * std::cos(p.yaw);
+      p.y += step * std::sin(p.yaw);
       out.push_back(p);
     }
   }
@@ -57,7 +58,7 @@ void drive(const SyntheticWorld& world, const std::vector<Pose2D>& truth, SlamRu
       Pose2D inc = between(truth[i - 1], truth[i]);
       inc.x = inc.x * 1.03 + 0.002 * noise(rng);
       inc.y = inc.y * 1.03 + 0.002 * noise(rng);
-      inc.theta = inc.theta * 1.04 + 0.002 * noise(rng);
+      inc.yaw = inc.yaw * 1.04 + 0.002 * noise(rng);
       odom = compose(odom, inc);
     }
     run->slam.addScan(world.scan(truth[i], laser, &rng), odom, 0.1 * i);
@@ -137,7 +138,7 @@ TEST(GridSlam, MapToOdomStartsAsIdentityAndCarriesTheCorrection) {
   LaserConfig laser;
   slam.addScan(world.scan(Pose2D{}, laser, nullptr), Pose2D{}, 0.0);
   EXPECT_DOUBLE_EQ(slam.mapToOdom().x, 0.0);
-  EXPECT_DOUBLE_EQ(slam.mapToOdom().theta, 0.0);
+  EXPECT_DOUBLE_EQ(slam.mapToOdom().yaw, 0.0);
   // The robot really moved 0.3 m, odometry says 0.45 m: the correction pulls it back.
   const Pose2D truth{0.3, 0.0, 0.0}, odom{0.45, 0.0, 0.0};
   const SlamUpdate u = slam.addScan(world.scan(truth, laser, nullptr), odom, 1.0);

@@ -3,6 +3,7 @@
 #include "stage_like_sim/slam/log_odds_grid.h"
 #include "stage_like_sim/slam/occupancy_export.h"
 
+using namespace stage_like_sim;  // shared geometry (Pose2D, Point2D, normalizeAngle)
 using namespace stage_like_sim::slam;
 
 TEST(LogOddsGrid, UnknownUntilUpdated) {

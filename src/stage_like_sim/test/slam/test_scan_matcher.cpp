@@ -8,6 +8,7 @@
 #include "stage_like_sim/slam/correlative_scan_matcher.h"
 #include "synthetic_world.h"
 
+using namespace stage_like_sim;  // shared geometry (Pose2D, Point2D, normalizeAngle)
 using namespace stage_like_sim::slam;
 using stage_like_sim::slam::testing::LaserConfig;
 using stage_like_sim::slam::testing::makeOfficeWorld;
@@ -45,12 +46,12 @@ TEST_P(ScanMatcherRecoversOffset, FromAPerturbedPrediction) {
   LaserConfig laser;
   for (const Pose2D& truth : {Pose2D{3.1, 0.2, 0.15}, Pose2D{7.2, -0.3, -0.4}, Pose2D{2.2, 2.0, 1.0}}) {
     const Offset o = GetParam();
-    const Pose2D prediction{truth.x + o.dx, truth.y + o.dy, truth.theta + o.dtheta};
+    const Pose2D prediction{truth.x + o.dx, truth.y + o.dy, truth.yaw + o.dtheta};
     const ScanMatch m = matcher.match(map.grid, &map.surfels, scanToPoints(world.scan(truth, laser, &rng)), prediction);
     ASSERT_TRUE(m.accepted) << "score " << m.score;
     EXPECT_NEAR(m.pose.x, truth.x, 0.04);  // under half a cell, also along the corridor
     EXPECT_NEAR(m.pose.y, truth.y, 0.04);
-    EXPECT_NEAR(normalizeAngle(m.pose.theta - truth.theta), 0.0, 0.01);
+    EXPECT_NEAR(normalizeAngle(m.pose.yaw - truth.yaw), 0.0, 0.01);
     EXPECT_GT(m.score, 0.5);
     // The branch-and-bound search evaluates far fewer poses than the full fine grid.
     EXPECT_LT(m.evaluated, m.candidates / 2);
@@ -78,7 +79,7 @@ TEST(ScanMatcher, BranchAndBoundEqualsExhaustiveSearch) {
   const ScanMatch ma = a.match(map.grid, nullptr, points, prediction), mb = b.match(map.grid, nullptr, points, prediction);
   EXPECT_DOUBLE_EQ(ma.pose.x, mb.pose.x);
   EXPECT_DOUBLE_EQ(ma.pose.y, mb.pose.y);
-  EXPECT_DOUBLE_EQ(ma.pose.theta, mb.pose.theta);
+  EXPECT_DOUBLE_EQ(ma.pose.yaw, mb.pose.yaw);
   EXPECT_LT(mb.evaluated, ma.evaluated);
 }
 
@@ -90,7 +91,7 @@ TEST(ScanMatcher, RejectsMatchOnEmptyMapAndKeepsPrediction) {
   const ScanMatch m = matcher.match(empty, nullptr, scanToPoints(world.scan(prediction, LaserConfig(), nullptr)), prediction);
   EXPECT_FALSE(m.accepted);
   EXPECT_DOUBLE_EQ(m.pose.x, prediction.x);
-  EXPECT_DOUBLE_EQ(m.pose.theta, prediction.theta);
+  EXPECT_DOUBLE_EQ(m.pose.yaw, prediction.yaw);
 }
 
 TEST(ScanMatcher, RejectsScanThatDoesNotFitTheMap) {

@@ -5,6 +5,7 @@
 #include "stage_like_sim/slam/likelihood_field.h"
 #include "stage_like_sim/slam/wall_surfels.h"
 
+using namespace stage_like_sim;  // shared geometry (Pose2D, Point2D, normalizeAngle)
 using namespace stage_like_sim::slam;
 
 // Returns spread along a wall at y = 0.43 give a linear surfel on the wall, normal towards the sensor.

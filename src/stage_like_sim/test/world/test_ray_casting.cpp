@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "stage_like_sim/world/grid_traversal.h"
+#include "stage_like_sim/world/ray_casting.h"
 #include "stage_like_sim/world/laser_model.h"
 #include "test_helpers.h"
 

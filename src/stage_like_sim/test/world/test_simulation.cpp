@@ -59,7 +59,7 @@ TEST(Simulation, DefaultOdometryDriftsALittle) {
     if (k % 10 == 0) sim.setCommand(0.5, 0.0);
     sim.step();
   }
-  const Pose2D truth = sim.truePose().relativeTo(sim.start());
+  const Pose2D truth = between(sim.start(), sim.truePose());
   const Pose2D odom = sim.odomPose();
   EXPECT_GT(truth.x, 4.0);
   const double err = std::hypot(odom.x - truth.x, odom.y - truth.y);

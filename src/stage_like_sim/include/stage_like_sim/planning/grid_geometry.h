@@ -7,20 +7,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "stage_like_sim/geometry/pose2d.h"
+
 namespace stage_like_sim {
 namespace planning {
-
-struct Point2D {
-  double x = 0.0;
-  double y = 0.0;
-};
-
-// A planar pose (REP 103: metres, radians, counter-clockwise yaw).
-struct Pose2D {
-  double x = 0.0;
-  double y = 0.0;
-  double yaw = 0.0;
-};
 
 struct GridGeometry {
   int width = 0;
@@ -47,8 +37,6 @@ struct OccupancyGrid {
   GridGeometry geometry;
   std::vector<int8_t> data;
 };
-
-double normalizeAngle(double a);
 
 }  // namespace planning
 }  // namespace stage_like_sim

@@ -21,7 +21,7 @@
 #include "stage_like_sim/slam/laser_scan.h"
 #include "stage_like_sim/slam/likelihood_field.h"
 #include "stage_like_sim/slam/log_odds_grid.h"
-#include "stage_like_sim/slam/pose2d.h"
+#include "stage_like_sim/geometry/pose2d.h"
 #include "stage_like_sim/slam/wall_surfels.h"
 
 namespace stage_like_sim {

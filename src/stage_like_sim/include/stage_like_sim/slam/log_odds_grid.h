@@ -8,15 +8,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "stage_like_sim/geometry/cell_index.h"
+
 namespace stage_like_sim {
 namespace slam {
-
-struct CellIndex {
-  int x = 0;
-  int y = 0;
-};
-
-inline bool operator==(const CellIndex& a, const CellIndex& b) { return a.x == b.x && a.y == b.y; }
 
 class LogOddsGrid {
  public:

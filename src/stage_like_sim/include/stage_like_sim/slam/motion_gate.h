@@ -4,7 +4,7 @@
 // cost of SLAM follows the distance travelled, not the simulated seconds.
 #pragma once
 
-#include "stage_like_sim/slam/pose2d.h"
+#include "stage_like_sim/geometry/pose2d.h"
 
 namespace stage_like_sim {
 namespace slam {

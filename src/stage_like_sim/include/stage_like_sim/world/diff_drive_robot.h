@@ -10,7 +10,7 @@
 #pragma once
 
 #include "stage_like_sim/world/disc_collision.h"
-#include "stage_like_sim/world/pose2d.h"
+#include "stage_like_sim/geometry/pose2d.h"
 
 namespace stage_like_sim {
 

@@ -4,10 +4,11 @@
 // for the robot, and as empty space for rays (they leave the world).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
-#include "stage_like_sim/world/pose2d.h"
+#include "stage_like_sim/geometry/pose2d.h"
 
 namespace stage_like_sim {
 

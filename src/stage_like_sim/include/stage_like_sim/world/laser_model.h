@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "stage_like_sim/world/grid_map.h"
-#include "stage_like_sim/world/pose2d.h"
+#include "stage_like_sim/geometry/pose2d.h"
 
 namespace stage_like_sim {
 

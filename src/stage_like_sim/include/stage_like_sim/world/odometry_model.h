@@ -8,7 +8,7 @@
 
 #include <random>
 
-#include "stage_like_sim/world/pose2d.h"
+#include "stage_like_sim/geometry/pose2d.h"
 
 namespace stage_like_sim {
 

@@ -3,18 +3,19 @@
 // its range sensors. The rasterizer turns it into the ground-truth grid.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "stage_like_sim/world/pose2d.h"
+#include "stage_like_sim/geometry/pose2d.h"
 #include "stage_like_sim/world/world_error.h"
 
 namespace stage_like_sim {
 
 // An obstacle bitmap placed in the world: pixel (px, py) (y up, pixel units,
 // py = 0 the bottom row) covers the square [px, px+1] x [py, py+1] mapped by
-//   local = ((p - center) * scale),  world = frame.compose(local).
+//   local = ((p - center) * scale),  world = compose(frame, local).
 struct PlacedBitmap {
   int width = 0, height = 0;
   std::vector<uint8_t> obstacle;  // row-major, row 0 = bottom row (y up)

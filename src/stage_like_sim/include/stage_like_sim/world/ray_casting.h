@@ -1,12 +1,14 @@
-// Exact grid traversal (Amanatides & Woo, "A fast voxel traversal algorithm
-// for ray tracing", 1987): visits, in order, every cell a segment or ray
-// passes through, with the ray parameter at which it enters each cell. Used by
-// the laser (first occupied cell) and by the rasterizer (polygon edges).
+// Ray casting on the ground-truth grid by exact grid traversal (Amanatides & Woo,
+// "A fast voxel traversal algorithm for ray tracing", 1987; the stepping rule is shared,
+// geometry/grid_traversal.h): visits, in order, every cell a segment or ray passes through, with
+// the ray parameter at which it enters each cell. Used by the laser (first occupied cell) and by
+// the rasterizer (polygon edges).
 #pragma once
 
 #include <cmath>
 #include <limits>
 
+#include "stage_like_sim/geometry/grid_traversal.h"
 #include "stage_like_sim/world/grid_map.h"
 
 namespace stage_like_sim {
@@ -20,29 +22,17 @@ inline double traverseGrid(const GridMap& g, double x, double y, double dx, doub
                            Visit&& visit) {
   const double inv_res = 1.0 / g.resolution();
   const double gx = (x - g.origin().x) * inv_res, gy = (y - g.origin().y) * inv_res;
-  int ix = static_cast<int>(std::floor(gx)), iy = static_cast<int>(std::floor(gy));
   const double inf = std::numeric_limits<double>::infinity();
-  const int step_x = dx > 0 ? 1 : -1, step_y = dy > 0 ? 1 : -1;
   // Parameters are in cells along the ray until converted back with the resolution.
-  double t_max_x = dx != 0 ? ((ix + (dx > 0 ? 1 : 0)) - gx) / dx : inf;
-  double t_max_y = dy != 0 ? ((iy + (dy > 0 ? 1 : 0)) - gy) / dy : inf;
-  const double t_delta_x = dx != 0 ? std::fabs(1.0 / dx) : inf;
-  const double t_delta_y = dy != 0 ? std::fabs(1.0 / dy) : inf;
+  GridWalk walk(gx, gy, dx, dy);
   const double t_end = max_t * inv_res;
   double t = 0.0;
   const int w = g.width(), h = g.height();
   while (t <= t_end) {
+    const int ix = walk.cell.x, iy = walk.cell.y;
     if (ix < 0 || iy < 0 || ix >= w || iy >= h) return inf;
     if (!visit(ix, iy, t * g.resolution())) return t * g.resolution();
-    if (t_max_x < t_max_y) {
-      t = t_max_x;
-      t_max_x += t_delta_x;
-      ix += step_x;
-    } else {
-      t = t_max_y;
-      t_max_y += t_delta_y;
-      iy += step_y;
-    }
+    t = walk.nextStepIsX() ? walk.stepX() : walk.stepY();
   }
   return inf;
 }

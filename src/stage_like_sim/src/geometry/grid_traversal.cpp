@@ -1,7 +1,6 @@
-#include "stage_like_sim/slam/grid_ray_traversal.h"
+#include "stage_like_sim/geometry/grid_traversal.h"
 
 namespace stage_like_sim {
-namespace slam {
 
 std::vector<CellIndex> cellsOnSegment(double x0, double y0, double x1, double y1, double resolution) {
   std::vector<CellIndex> cells;
@@ -9,5 +8,4 @@ std::vector<CellIndex> cellsOnSegment(double x0, double y0, double x1, double y1
   return cells;
 }
 
-}  // namespace slam
 }  // namespace stage_like_sim

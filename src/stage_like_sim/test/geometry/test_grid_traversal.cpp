@@ -6,9 +6,9 @@
 #include <set>
 #include <utility>
 
-#include "stage_like_sim/slam/grid_ray_traversal.h"
+#include "stage_like_sim/geometry/grid_traversal.h"
 
-using namespace stage_like_sim::slam;
+using namespace stage_like_sim;
 
 namespace {
 // True when the segment crosses the open square of cell c (positive-length overlap), by clipping
