@@ -28,7 +28,7 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 # Each component keeps its targets, install rules and tests in its own file.
-include(cmake/geometry.cmake)    # poses, angles, grid traversal shared by the three components
+include(cmake/geometry.cmake)    # poses, angles, grid geometry, grid traversal shared by the three components
 include(cmake/simulator.cmake)   # world loading, ray casting, robot, the simulator node
 include(cmake/grid_slam.cmake)   # occupancy mapping, scan matching, the grid_slam node
 include(cmake/planner.cmake)     # costmap, A*, local controller, the move_base stand-in

@@ -1,5 +1,6 @@
 # Shared geometry: the ROS-free library ${PROJECT_NAME}_geometry that the world, slam and planning
-# libraries all build on (planar poses and angles, cell indices, exact grid traversal), and its gtests. Included from the package
+# libraries all build on (planar poses and angles, grid geometry and world <-> cell conversion, cell indices, exact
+# grid traversal), and its gtests. Included from the package
 # CMakeLists.txt before the component files.
 
 add_library(${PROJECT_NAME}_geometry

@@ -17,13 +17,6 @@ double offsetToSquareDistance(int dx, int dy, double resolution) {
 }
 }  // namespace
 
-double pointToCellDistance(const GridGeometry& g, const Point2D& p, int cx, int cy) {
-  const double x0 = g.origin_x + cx * g.resolution, y0 = g.origin_y + cy * g.resolution;
-  const double ex = std::max({x0 - p.x, 0.0, p.x - (x0 + g.resolution)});
-  const double ey = std::max({y0 - p.y, 0.0, p.y - (y0 + g.resolution)});
-  return std::hypot(ex, ey);
-}
-
 uint8_t inflatedCost(double d, const InflationParams& params) {
   if (d <= params.robot_radius) return kInscribed;
   if (d >= params.inflation_radius) return kFreeSpace;

@@ -23,17 +23,14 @@ DiscCollisionChecker::DiscCollisionChecker(const GridMap& grid, double radius) :
 }
 
 bool discOverlapsObstacle(const GridMap& grid, double x, double y, double radius) {
-  const double r = grid.resolution();
   if (!grid.inside(grid.cellX(x), grid.cellY(y))) return true;
   const int ix0 = grid.cellX(x - radius), ix1 = grid.cellX(x + radius);
   const int iy0 = grid.cellY(y - radius), iy1 = grid.cellY(y + radius);
   const double r2 = radius * radius;
   for (int iy = iy0; iy <= iy1; ++iy)
     for (int ix = ix0; ix <= ix1; ++ix) {
-      const double sx0 = grid.origin().x + ix * r, sy0 = grid.origin().y + iy * r;
-      const double dx = std::max({sx0 - x, 0.0, x - (sx0 + r)});
-      const double dy = std::max({sy0 - y, 0.0, y - (sy0 + r)});
-      if (dx * dx + dy * dy < r2 && grid.blocked(ix, iy)) return true;
+      const Point2D gap = pointToCellGap(grid.geometry(), {x, y}, ix, iy);
+      if (gap.x * gap.x + gap.y * gap.y < r2 && grid.blocked(ix, iy)) return true;
     }
   return false;
 }

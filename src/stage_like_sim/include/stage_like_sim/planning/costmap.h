@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "stage_like_sim/planning/grid_geometry.h"
+#include "stage_like_sim/planning/occupancy_grid.h"
 
 namespace stage_like_sim {
 namespace planning {

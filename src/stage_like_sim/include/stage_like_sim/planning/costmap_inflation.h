@@ -17,10 +17,6 @@ struct InflationParams {
   int occupied_threshold = 65;      // occupancy >= this is an obstacle (map_server's occupied_thresh 0.65)
 };
 
-// Distance (m) from a point to the nearest point of the axis-aligned square of cell (cx, cy);
-// 0 inside it. The exact clearance between a disc centre and a grid obstacle.
-double pointToCellDistance(const GridGeometry& g, const Point2D& p, int cx, int cy);
-
 // Cost of a free cell whose centre is at distance d (m) from the nearest obstacle cell's square.
 uint8_t inflatedCost(double d, const InflationParams& params);
 

@@ -2,7 +2,7 @@
 // (or turn) by a minimum amount within a timeout, otherwise the goal is given up.
 #pragma once
 
-#include "stage_like_sim/planning/grid_geometry.h"
+#include "stage_like_sim/planning/occupancy_grid.h"
 
 namespace stage_like_sim {
 namespace planning {

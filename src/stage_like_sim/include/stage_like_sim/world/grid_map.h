@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "stage_like_sim/geometry/pose2d.h"
+#include "stage_like_sim/geometry/grid_geometry.h"
 
 namespace stage_like_sim {
 
@@ -16,15 +16,15 @@ class GridMap {
  public:
   GridMap() = default;
   GridMap(int width, int height, double resolution, Point2D origin)
-      : width_(width), height_(height), resolution_(resolution), origin_(origin),
-        cells_(static_cast<size_t>(width) * height, 0) {}
+      : geometry_{width, height, resolution, origin.x, origin.y}, cells_(static_cast<size_t>(width) * height, 0) {}
 
-  int width() const { return width_; }
-  int height() const { return height_; }
-  double resolution() const { return resolution_; }
-  Point2D origin() const { return origin_; }
-  bool inside(int ix, int iy) const { return ix >= 0 && iy >= 0 && ix < width_ && iy < height_; }
-  size_t index(int ix, int iy) const { return static_cast<size_t>(iy) * width_ + ix; }
+  const GridGeometry& geometry() const { return geometry_; }
+  int width() const { return geometry_.width; }
+  int height() const { return geometry_.height; }
+  double resolution() const { return geometry_.resolution; }
+  Point2D origin() const { return {geometry_.origin_x, geometry_.origin_y}; }
+  bool inside(int ix, int iy) const { return geometry_.inBounds(ix, iy); }
+  size_t index(int ix, int iy) const { return static_cast<size_t>(iy) * geometry_.width + ix; }
   bool occupied(int ix, int iy) const { return cells_[index(ix, iy)] != 0; }
   // Outside the grid is treated as an obstacle (the robot cannot leave the world).
   bool blocked(int ix, int iy) const { return !inside(ix, iy) || occupied(ix, iy); }
@@ -33,11 +33,9 @@ class GridMap {
   std::vector<uint8_t>& cells() { return cells_; }
 
   // World coordinates -> cell (floor), and the centre of a cell.
-  int cellX(double x) const { return static_cast<int>(std::floor((x - origin_.x) / resolution_)); }
-  int cellY(double y) const { return static_cast<int>(std::floor((y - origin_.y) / resolution_)); }
-  Point2D cellCenter(int ix, int iy) const {
-    return {origin_.x + (ix + 0.5) * resolution_, origin_.y + (iy + 0.5) * resolution_};
-  }
+  int cellX(double x) const { return geometry_.cellX(x); }
+  int cellY(double y) const { return geometry_.cellY(y); }
+  Point2D cellCenter(int ix, int iy) const { return geometry_.cellCenter(ix, iy); }
   size_t occupiedCount() const {
     size_t n = 0;
     for (auto c : cells_) n += c != 0;
@@ -45,9 +43,7 @@ class GridMap {
   }
 
  private:
-  int width_ = 0, height_ = 0;
-  double resolution_ = 0.05;
-  Point2D origin_;
+  GridGeometry geometry_{0, 0, 0.05, 0.0, 0.0};
   std::vector<uint8_t> cells_;
 };
 
