@@ -20,6 +20,7 @@ observed room), and returns the best subset seen.
 """
 import cv2
 import numpy as np
+import shapely
 
 
 class RoomScorer:
@@ -28,7 +29,12 @@ class RoomScorer:
         self.p = params
         self.n_lines = int(arr.edge_line.max()) + 2 if len(arr.edge_line) else 1
         self.n_edges = len(arr.edge_length)
-        self.vertices = [np.asarray(poly.exterior.coords)[:-1].astype(np.float32) for poly in arr.polygons]
+        # One vectorised shapely call instead of a .coords per face (which cost ~0.3 ms each on
+        # the hundreds of faces of a large map); the same vertices, without each ring's closing point.
+        rings = shapely.get_exterior_ring(np.asarray(arr.polygons, dtype=object))
+        xy, owner = shapely.get_coordinates(rings, return_index=True)
+        bounds = np.searchsorted(owner, np.arange(len(arr.polygons) + 1))
+        self.vertices = [xy[a:max(a, b - 1)].astype(np.float32) for a, b in zip(bounds[:-1], bounds[1:])]
 
     def score(self, faces):
         arr = self.arr
