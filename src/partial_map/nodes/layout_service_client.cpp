@@ -29,10 +29,8 @@ LayoutPrediction LayoutServiceClient::predict(const GridMap& grid, const std::ve
     out.error = "no map given to the layout client";
     return out;
   }
-  if (!ros::service::exists(service_, false)) {
-    out.error = service_ + " is not available";
-    return out;
-  }
+  // No ros::service::exists() probe first: it costs a master look-up and a connection of its own,
+  // and a down service makes the call itself fail at once (reported below).
   auto call = std::make_shared<PendingCall>();
   call->srv.request.map = *map_;
   for (const Frontier& f : frontiers) call->srv.request.frontiers.push_back(toFrontierMsg(grid, f));

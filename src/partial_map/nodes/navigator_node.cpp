@@ -80,8 +80,10 @@ class NavigatorNode {
     map_sub_ = nh_.subscribe("map", 1, &NavigatorNode::onMap, this);
     gt_sub_ = nh_.subscribe("base_pose_ground_truth", 10, &NavigatorNode::onGroundTruthPose, this);
     status_pub_ = nh_.advertise<explore_msgs::ExplorationStatus>("/exploration/status", 10, true);
-    pause_ = nh_.serviceClient<std_srvs::Empty>("/simulator/pause");
-    resume_ = nh_.serviceClient<std_srvs::Empty>("/simulator/resume");
+    next_goal_client_ = std::make_shared<ros::ServiceClient>(
+        nh_.serviceClient<explore_msgs::GetNextGoal>(next_goal_service_, true));
+    pause_ = nh_.serviceClient<std_srvs::Empty>("/simulator/pause", true);
+    resume_ = nh_.serviceClient<std_srvs::Empty>("/simulator/resume", true);
   }
 
   void run() {
@@ -214,8 +216,13 @@ class NavigatorNode {
     status_pub_.publish(s);
   }
 
+  // Persistent connections: a pause/resume pair per goal request would otherwise cost two master
+  // look-ups and two TCP connections each time, all while the simulated time stands still. A broken
+  // connection (simulator restarted) is re-opened once.
   void callSim(ros::ServiceClient& c) {
     std_srvs::Empty e;
+    if (c.isValid() && c.call(e)) return;
+    c = nh_.serviceClient<std_srvs::Empty>(c.getService(), true);
     if (c.exists() && !c.call(e)) ROS_WARN("navigator: %s failed", c.getService().c_str());
   }
 
@@ -229,9 +236,18 @@ class NavigatorNode {
     job.srv.request.blacklist = blacklist_;
     job.srv.request.strategy = summary_.strategy;
     if (sync_) callSim(pause_);  // SPEC §4 item 7: simulated time stands still while the goal is computed
+    // One persistent connection, re-opened when it broke (exploration restarted); only one request
+    // runs at a time, so the async task owns the client while it runs.
+    auto client = next_goal_client_;
+    ros::NodeHandle nh = nh_;
     const std::string service = next_goal_service_;
-    request_ = std::async(std::launch::async, [job, service]() mutable {
-      job.ok = ros::service::exists(service, false) && ros::service::call(service, job.srv);
+    request_ = std::async(std::launch::async, [job, client, nh, service]() mutable {
+      if (client->isValid() && client->call(job.srv)) {
+        job.ok = true;
+        return job;
+      }
+      *client = nh.serviceClient<explore_msgs::GetNextGoal>(service, true);
+      job.ok = client->exists() && client->call(job.srv);
       return job;
     });
   }
@@ -410,6 +426,7 @@ class NavigatorNode {
   ros::Subscriber map_sub_, gt_sub_;
   ros::Publisher status_pub_;
   ros::ServiceClient pause_, resume_;
+  std::shared_ptr<ros::ServiceClient> next_goal_client_;
 
   std::string map_frame_, robot_frame_, next_goal_service_, ground_truth_service_, results_dir_;
   bool sync_ = false, preempt_explored_goals_ = true, shutdown_when_done_ = true;
