@@ -23,6 +23,7 @@
   <exec_depend>python3-opencv</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-sklearn</exec_depend>
+  <exec_depend>python3-threadpoolctl</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <!-- shapely 2 comes from the workspace venv (setup/requirements.txt); Debian 12 ships 1.8. -->
   <test_depend>rostest</test_depend>
