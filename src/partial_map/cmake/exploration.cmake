@@ -20,6 +20,8 @@ add_library(${PROJECT_NAME}_exploration
   src/visible_area_gain.cpp
 )
 target_compile_options(${PROJECT_NAME}_exploration PRIVATE -Wall -Wextra)
+find_package(Threads REQUIRED)
+target_link_libraries(${PROJECT_NAME}_exploration Threads::Threads)  # nbv gains scored in parallel
 
 add_executable(exploration_node nodes/exploration_node.cpp nodes/layout_service_client.cpp nodes/ros_conversions.cpp)
 set_target_properties(exploration_node PROPERTIES OUTPUT_NAME exploration PREFIX "")

@@ -7,6 +7,7 @@ laser_range: 10.0          # m, visible-area gain range
 nbv_samples: 5             # n view positions per candidate (nbv / nbv_exp / fallback gain)
 nbv_sample_radius: 0.5     # m
 nbv_rays: 0                # rays per position, 0 = one per cell at full range
+nbv_threads: 2             # threads scoring candidates (same gains; the stack is paused in sync mode)
 nbv_exp_lambda: 0.2        # 1/m, nbv_exp's A*exp(-lambda*L)
 blacklist_radius: 0.5      # m around a failed goal
 layout_service: /map_analyzer/predict_layout

@@ -143,3 +143,40 @@ TEST(SelectBestLocation, ArgmaxOverEvaluatedOnly) {
   EXPECT_EQ(selectBestLocation(e), 2);
   EXPECT_EQ(selectBestLocation({}), -1);
 }
+
+// Scoring the candidates on several threads gives exactly the single-threaded gains and utilities.
+TEST(NbvThreads, SameEvaluationsOnAnyNumberOfThreads) {
+  std::vector<std::string> rows;
+  for (int y = 0; y < 60; ++y) {
+    std::string r;
+    for (int x = 0; x < 80; ++x) {
+      const bool border = x == 0 || y == 0 || x == 79 || y == 59;
+      const bool pillar = (x % 9 == 4 && y % 7 == 3);
+      const bool unknown = ((x * 7 + y * 13) % 23 == 0) || (x > 60 && y % 11 < 4);
+      r += border || pillar ? '#' : (unknown ? '?' : '.');
+    }
+    rows.push_back(r);
+  }
+  const GridMap grid = asciiGrid(rows);
+  const Cell robot = at(rows, 2, 2);
+  NextGoalParams params;
+  params.frontier.min_size = 1;
+  GoalBlacklist blacklist{0.5};
+  StrategyParams sp;
+  sp.view.range = 2.0;
+  sp.view.num_threads = 1;
+  auto one = makeStrategy("nbv", sp, nullptr);
+  const auto a = selectNextGoal(grid, robot, *one, blacklist, params);
+  ASSERT_GT(a.frontiers.size(), 10u);
+  for (int threads : {2, 3, 64}) {
+    sp.view.num_threads = threads;
+    auto many = makeStrategy("nbv", sp, nullptr);
+    const auto b = selectNextGoal(grid, robot, *many, blacklist, params);
+    ASSERT_EQ(a.strategy.evaluations.size(), b.strategy.evaluations.size());
+    for (std::size_t k = 0; k < a.strategy.evaluations.size(); ++k) {
+      EXPECT_EQ(a.strategy.evaluations[k].gain, b.strategy.evaluations[k].gain) << threads << " threads, " << k;
+      EXPECT_EQ(a.strategy.evaluations[k].utility, b.strategy.evaluations[k].utility) << threads << " threads, " << k;
+    }
+    EXPECT_EQ(a.chosen_frontier_id, b.chosen_frontier_id);
+  }
+}

@@ -12,6 +12,7 @@ struct VisibleAreaParams {
   int num_rays = 0;           // rays per position; 0 = enough to hit every cell at full range
   int num_samples = 5;        // n: the candidate itself plus n-1 positions on a circle around it
   double sample_radius = 0.5; // radius of that circle [m]
+  int num_threads = 1;        // candidates scored in parallel (the gains do not depend on it)
 };
 
 // The candidate, then n-1 positions evenly spaced on the circle, keeping only free cells.

@@ -7,7 +7,7 @@ namespace partial_map {
 
 class NbvStrategy : public ExplorationStrategy {
  public:
-  NbvStrategy(double alpha, const VisibleAreaParams& view) : alpha_(alpha), gain_(view) {}
+  NbvStrategy(double alpha, const VisibleAreaParams& view) : alpha_(alpha), view_(view), gain_(view) {}
   std::string name() const override { return "nbv"; }
   StrategyResult evaluate(const StrategyContext& ctx) override;
   // Gains of the evaluated frontiers, then the weighted utility (also the layout strategy's fallback).
@@ -15,7 +15,8 @@ class NbvStrategy : public ExplorationStrategy {
 
  private:
   double alpha_;
-  VisibleAreaGain gain_;
+  VisibleAreaParams view_;
+  VisibleAreaGain gain_;  // the calling thread's scratch; the other threads get their own
 };
 
 }  // namespace partial_map
