@@ -25,6 +25,7 @@ class ExplorationNode {
     pnh.param("nbv_samples", strategy_params_.view.num_samples, 5);
     pnh.param("nbv_sample_radius", strategy_params_.view.sample_radius, 0.5);
     pnh.param("nbv_rays", strategy_params_.view.num_rays, 0);
+    pnh.param("nbv_threads", strategy_params_.view.num_threads, 2);
     pnh.param("frontier_min_size", goal_params_.frontier.min_size, 3);
     pnh.param("robot_radius", goal_params_.costmap.robot_radius, 0.2);
     pnh.param("inflation_radius", goal_params_.costmap.inflation_radius, 0.4);
@@ -110,9 +111,12 @@ class ExplorationNode {
       ++fallbacks_;
       ROS_WARN("exploration: fallback to the nbv gain (%u so far): %s", fallbacks_, res.fallback_reason.c_str());
     }
-    ROS_INFO("exploration [%s]: %zu frontiers, status %s%s, %.0f ms", name.c_str(), result.frontiers.size(),
+    // scripts/benchmark_stack.py sums these lines ("N ms", "layout M ms") to split the paused wall time.
+    char layout_ms[32] = "";
+    if (res.layout_latency_s >= 0.0) std::snprintf(layout_ms, sizeof layout_ms, " (layout %.0f ms)", 1000.0 * res.layout_latency_s);
+    ROS_INFO("exploration [%s]: %zu frontiers, status %s%s, %.0f ms%s", name.c_str(), result.frontiers.size(),
              result.status == GoalStatus::kGoal ? "GOAL" : (result.status == GoalStatus::kEarlyStop ? "EARLY_STOP" : "NO_FRONTIERS"),
-             result.message.empty() ? "" : (" (" + result.message + ")").c_str(), 1000.0 * res.compute_time_s);
+             result.message.empty() ? "" : (" (" + result.message + ")").c_str(), 1000.0 * res.compute_time_s, layout_ms);
     publishMarkers(grid, req, res);
     return true;
   }

@@ -192,13 +192,19 @@ class NavigatorNode {
       map = map_;
       d = distance_.distance();
     }
-    double pct = 0.0;
-    if (meter_ && map) {
-      GridMap grid;
-      std::string error;
-      if (toGridMap(*map, &grid, &error)) pct = meter_->exploredPct(grid);
+    // The explored share only changes with a new /map; at high real-time factors several samples
+    // fall between two maps, and converting a large map and testing every reachable cell is not free.
+    if (map != pct_map_) {
+      double pct = 0.0;
+      if (meter_ && map) {
+        GridMap grid;
+        std::string error;
+        if (toGridMap(*map, &grid, &error)) pct = meter_->exploredPct(grid);
+      }
+      last_pct_ = pct;
+      pct_map_ = map;
     }
-    last_pct_ = pct;
+    const double pct = last_pct_;
     const double t = std::max(0.0, simElapsed());
     record_.addSample({t, d, pct, summary_.goals_selected, summary_.goals_failed});
     last_sample_ = t;
@@ -437,6 +443,7 @@ class NavigatorNode {
 
   std::mutex data_mutex_;
   nav_msgs::OccupancyGrid::ConstPtr map_;
+  nav_msgs::OccupancyGrid::ConstPtr pct_map_;  // the map last_pct_ was measured on
   DistanceMeter distance_;
   std::optional<ExploredAreaMeter> meter_;
 
