@@ -56,6 +56,23 @@ def node_cpu_seconds(token):
     return out
 
 
+REQUEST_LOG = re.compile(r"exploration \[[\w]+\]: .*?, (\d+) ms(?: \(layout (\d+) ms\))?")
+
+
+def paused_wall_seconds(log_path):
+    """Wall seconds spent inside goal requests (sync mode pauses the simulator meanwhile), from the
+    exploration node's per-request log lines: (requests, total, of which in the layout service)."""
+    n, total, layout = 0, 0.0, 0.0
+    with open(log_path, errors="replace") as f:
+        for line in f:
+            m = REQUEST_LOG.search(line)
+            if m:
+                n += 1
+                total += int(m.group(1)) / 1e3
+                layout += int(m.group(2) or 0) / 1e3
+    return n, total, layout
+
+
 def run(world, strategy, time_limit, rtf_cap, out):
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(out)
@@ -107,8 +124,15 @@ def main():
         rtf = s["sim_time_s"] / s["wall_time_s"] if s["wall_time_s"] > 0 else float("nan")
         print("\n%s: %s after %.0f simulated s, %.1f %% explored" % (strategy, s["termination"], s["sim_time_s"],
                                                                      s["explored_pct"]))
+        print("  load average %.1f at the end" % os.getloadavg()[0])
         print("  real-time factor %.1fx (%.0f sim s / %.1f wall s in the navigator; %.1f s with start-up)"
               % (rtf, s["sim_time_s"], s["wall_time_s"], wall))
+        n, paused, layout = paused_wall_seconds(os.path.join(a.out, strategy, "launch.log"))
+        running = s["wall_time_s"] - paused
+        print("  wall time: %.1f s simulating (%.1fx while the clock ran), %.1f s in %d goal requests "
+              "(clock paused): %.1f s layout service, %.1f s exploration itself"
+              % (running, s["sim_time_s"] / running if running > 0 else float("nan"), paused, n, layout,
+                 paused - layout))
         total = sum(cpu.values()) or 1.0
         print("  CPU time per node (of %.1f s):" % total)
         for name in NODES:
