@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Whole-stack real-time factor (issue 6): runs launch/explore.launch headless in sync mode with the
 simulator capped at --real-time-factor (at 0, "as fast as possible", grid_slam cannot keep up), for each strategy on a world (default: the largest bundled one), and
-prints the achieved real-time factor (simulated s per wall s) and where the CPU time went per node
-(simulator, grid_slam, planner, exploration, map_analyzer, navigator), read from /proc while it runs.
+prints the achieved real-time factor (simulated s per wall s), where the wall time went (simulating vs
+paused in goal requests, split into layout service and exploration from the exploration node's log lines)
+and the CPU time per node (simulator, grid_slam, planner, exploration, map_analyzer, navigator), read from
+/proc while it runs.
 
   source env.sh && python3 scripts/benchmark_stack.py [--world NAME] [--strategies layout_es,nbv]
                                                       [--time-limit SIM_S] [--real-time-factor CAP] [--out DIR]
