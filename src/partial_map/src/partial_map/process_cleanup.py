@@ -74,15 +74,15 @@ def stop_episode(popen, token, interrupt_grace_s=10.0, terminate_grace_s=5.0):
             if popen.returncode is not None and not _alive(processes_with_marker(token)):
                 return []
             time.sleep(0.1)
-    stubborn = _alive(processes_with_marker(token))
+    survivors = _alive(processes_with_marker(token))
     _signal_group(pgid, signal.SIGKILL)
-    _signal_pids(stubborn, signal.SIGKILL)
-    _wait_gone(stubborn, 5.0)
+    _signal_pids(survivors, signal.SIGKILL)
+    _wait_gone(survivors, 5.0)
     try:
         popen.wait(timeout=5)
     except Exception:  # subprocess.TimeoutExpired: a zombie we cannot reap is reported below
         pass
-    return stubborn
+    return survivors
 
 
 def sweep(token):
