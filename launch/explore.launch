@@ -7,6 +7,7 @@
        doc="bundled world name (worlds/NAME/NAME.world), or a Stage .world / map_server .yaml path"/>
   <arg name="strategy" default="layout_es" doc="nearest | nbv | nbv_exp | layout | layout_es"/>
   <arg name="alpha" default="0.5" doc="criteria weight of Eq. 4.1"/>
+  <arg name="distance_metric" default="path" doc="d of Eq. 4.1: path | euclidean (thesis §4.2.4)"/>
   <arg name="seed" default="0" doc="simulator noise seed"/>
   <arg name="sync" default="true" doc="pause simulated time while a goal / layout is computed"/>
   <arg name="rviz" default="false"/>
@@ -38,6 +39,7 @@
     <arg name="strategy" value="$(arg strategy)"/>
     <arg name="alpha" value="$(arg alpha)"/>
     <arg name="layout_timeout" value="$(arg layout_timeout)"/>
+    <arg name="distance_metric" value="$(arg distance_metric)"/>
   </include>
 
   <include file="$(find partial_map)/launch/navigator.launch">

@@ -30,6 +30,14 @@ class ExplorationNode {
     pnh.param("robot_radius", goal_params_.costmap.robot_radius, 0.2);
     pnh.param("inflation_radius", goal_params_.costmap.inflation_radius, 0.4);
     pnh.param("blacklist_radius", blacklist_radius_, 0.5);
+    std::string distance_metric;
+    pnh.param<std::string>("distance_metric", distance_metric, "path");
+    if (distance_metric == "euclidean") {
+      goal_params_.distance_metric = DistanceMetric::kEuclidean;
+    } else if (distance_metric != "path") {
+      ROS_ERROR("exploration: unknown ~distance_metric '%s' (path | euclidean), using 'path'",
+                distance_metric.c_str());
+    }
     std::string layout_service;
     double layout_timeout;
     pnh.param<std::string>("layout_service", layout_service, "/map_analyzer/predict_layout");

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "ascii_grid.h"
 #include "partial_map/next_goal_selection.h"
 #include "partial_map/strategies/layout_oracle.h"
@@ -179,4 +181,38 @@ TEST(NbvThreads, SameEvaluationsOnAnyNumberOfThreads) {
     }
     EXPECT_EQ(a.chosen_frontier_id, b.chosen_frontier_id);
   }
+}
+
+// d of Eq. 4.1: the path length around a wall by default, the straight line (thesis §4.2.4) on request.
+TEST(DistanceMetric, PathGoesAroundTheWallEuclideanDoesNot) {
+  const std::vector<std::string> rows = {
+      "?########",
+      "?.......#",
+      "#######.#",
+      "#.......#",
+      "#########",
+  };
+  const GridMap grid = asciiGrid(rows);
+  const Cell robot = at(rows, 1, 3);
+  auto nearest = makeStrategy("nearest", StrategyParams{}, nullptr);
+  ASSERT_TRUE(nearest);
+  NextGoalParams params;
+  params.frontier.min_size = 1;
+  params.costmap.robot_radius = 0.0;
+  params.costmap.inflation_radius = 0.0;
+  const GoalBlacklist none(0.5);
+
+  const auto by_path = selectNextGoal(grid, robot, *nearest, none, params);
+  ASSERT_EQ(by_path.status, GoalStatus::kGoal);
+  ASSERT_EQ(by_path.strategy.evaluations.size(), 1u);
+  EXPECT_GT(by_path.strategy.evaluations[0].distance, 1.2);  // around the wall: about 1.3-1.4 m
+
+  params.distance_metric = DistanceMetric::kEuclidean;
+  const auto straight = selectNextGoal(grid, robot, *nearest, none, params);
+  ASSERT_EQ(straight.status, GoalStatus::kGoal);
+  ASSERT_EQ(straight.strategy.evaluations.size(), 1u);
+  const Point2 a = grid.cellCenter(robot), b = grid.cellCenter(straight.goal);
+  EXPECT_NEAR(straight.strategy.evaluations[0].distance, std::hypot(b.x - a.x, b.y - a.y), 1e-9);
+  EXPECT_LT(straight.strategy.evaluations[0].distance, 0.3);
+  EXPECT_TRUE(straight.strategy.evaluations[0].evaluated);
 }

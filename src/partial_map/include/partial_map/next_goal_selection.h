@@ -16,6 +16,7 @@ struct NextGoalParams {
   FrontierParams frontier;
   CostmapParams costmap;
   int robot_search_radius_cells = 5;  // the robot's cell may read occupied through SLAM noise
+  DistanceMetric distance_metric = DistanceMetric::kPath;  // d of Eq. 4.1 (thesis: Euclidean)
 };
 
 struct NextGoalResult {

@@ -10,8 +10,13 @@ std::vector<FrontierEvaluation> initialEvaluations(const StrategyContext& ctx) {
   for (const Frontier& f : ctx.frontiers) {
     FrontierEvaluation e;
     e.frontier_id = f.id;
-    const double d = ctx.distances.distanceTo(f.candidate);
-    e.evaluated = std::isfinite(d);
+    const double path = ctx.distances.distanceTo(f.candidate);
+    e.evaluated = std::isfinite(path);
+    double d = path;
+    if (e.evaluated && ctx.metric == DistanceMetric::kEuclidean) {
+      const Point2 a = ctx.grid.cellCenter(ctx.robot), b = ctx.grid.cellCenter(f.candidate);
+      d = std::hypot(b.x - a.x, b.y - a.y);
+    }
     e.distance = e.evaluated ? d : -1.0;
     evals.push_back(e);
   }

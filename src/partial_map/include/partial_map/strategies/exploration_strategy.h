@@ -19,11 +19,17 @@ struct FrontierEvaluation {
   bool evaluated = false;  // false: not a candidate for this strategy (never chosen)
 };
 
+// The distance criterion d of Eq. 4.1. Thesis §4.2.4 uses the Euclidean distance (cheaper, "a good
+// approximation"); the path length through the known free space is the default here, since it is what
+// the robot actually drives. Reachability always comes from the path field.
+enum class DistanceMetric { kPath, kEuclidean };
+
 struct StrategyContext {
   const GridMap& grid;
   Cell robot;
   const std::vector<Frontier>& frontiers;
   const PathDistanceField& distances;
+  DistanceMetric metric = DistanceMetric::kPath;
 };
 
 struct StrategyResult {
@@ -42,7 +48,7 @@ class ExplorationStrategy {
   virtual StrategyResult evaluate(const StrategyContext& ctx) = 0;
 };
 
-// Helper shared by the strategies: path distance of every candidate (unreachable -> not evaluated).
+// Helper shared by the strategies: distance of every candidate by ctx.metric (unreachable -> not evaluated).
 std::vector<FrontierEvaluation> initialEvaluations(const StrategyContext& ctx);
 
 }  // namespace partial_map
