@@ -45,17 +45,17 @@ def _signal_pids(pids, sig):
             pass
 
 
+def is_alive(pid):
+    """True while pid exists and is not a zombie (a zombie has exited; only its parent's wait is due)."""
+    try:
+        with open("/proc/%d/stat" % pid) as handle:
+            return handle.read().rsplit(")", 1)[1].split()[0] != "Z"
+    except (OSError, IndexError):
+        return False
+
+
 def _alive(pids):
-    alive = []
-    for pid in pids:
-        try:
-            with open("/proc/%d/stat" % pid) as handle:
-                state = handle.read().rsplit(")", 1)[1].split()[0]
-            if state != "Z":
-                alive.append(pid)
-        except (OSError, IndexError):
-            pass
-    return alive
+    return [pid for pid in pids if is_alive(pid)]
 
 
 def stop_episode(popen, token, interrupt_grace_s=10.0, terminate_grace_s=5.0):

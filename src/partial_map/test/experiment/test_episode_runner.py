@@ -7,7 +7,7 @@ from partial_map import episode_results as results
 from partial_map.episode_matrix import Episode, build_matrix
 from partial_map.episode_runner import RunnerConfig, episode_command, run_episode
 from partial_map.episode_scheduler import run_all, split_finished
-from partial_map.process_cleanup import processes_with_marker
+from partial_map.process_cleanup import is_alive, processes_with_marker
 
 
 def _config(out_dir, **kwargs):
@@ -17,14 +17,6 @@ def _config(out_dir, **kwargs):
 
 def _episode(strategy="nbv", seed=0, world="w"):
     return Episode(world, "/tmp/%s.world" % world, strategy, 0.5, seed)
-
-
-def _alive(pid):
-    try:
-        with open("/proc/%d/stat" % pid) as handle:
-            return handle.read().rsplit(")", 1)[1].split()[0] != "Z"
-    except OSError:
-        return False
 
 
 def test_default_command_is_roslaunch_with_the_contract_arguments(tmp_path, monkeypatch):
@@ -78,11 +70,11 @@ def test_hang_is_killed_on_timeout_including_children_in_other_sessions(tmp_path
     folder = _episode("hang").directory(str(tmp_path))
     child = int(open(os.path.join(folder, "child.pid")).read())
     deadline = time.monotonic() + 5
-    while _alive(child) and time.monotonic() < deadline:
+    while is_alive(child) and time.monotonic() < deadline:
         time.sleep(0.05)
-    assert not _alive(child), "a process of the episode survived the timeout"
+    assert not is_alive(child), "a process of the episode survived the timeout"
     seen = json.load(open(os.path.join(folder, "seen.json")))
-    assert not _alive(seen["pid"])
+    assert not is_alive(seen["pid"])
 
 
 def test_stall_watchdog_ends_an_episode_without_progress(tmp_path, fake_launch):
@@ -143,7 +135,7 @@ def test_ctrl_c_stops_running_episodes_and_leaves_them_for_resume(tmp_path, fake
     for episode in episodes[:2]:
         seen = os.path.join(episode.directory(str(tmp_path)), "seen.json")
         if os.path.exists(seen):
-            assert not _alive(json.load(open(seen))["pid"])
+            assert not is_alive(json.load(open(seen))["pid"])
 
 
 def test_no_marked_process_outlives_the_tests():
@@ -162,7 +154,7 @@ def test_no_marked_process_outlives_the_tests():
                 continue
             if any(e.startswith(b"PARTIAL_MAP_EPISODE_TOKEN=") for e in env) and "pytest-of-" in cwd:
                 found.append(int(name))
-        return [pid for pid in found if _alive(pid)]
+        return [pid for pid in found if is_alive(pid)]
     deadline = time.monotonic() + 10
     while leaked() and time.monotonic() < deadline:
         time.sleep(0.2)

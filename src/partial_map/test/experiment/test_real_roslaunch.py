@@ -8,6 +8,7 @@ import time
 from partial_map.episode_matrix import Episode
 from partial_map.episode_runner import RunnerConfig, run_episode
 from partial_map.episode_scheduler import run_all
+from partial_map.process_cleanup import is_alive
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -15,14 +16,6 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 def _config(out_dir, **kwargs):
     return RunnerConfig(out_dir=str(out_dir), launch_file=os.path.join(HERE, "fake_explore.launch"),
                         time_limit_s=60, poll_s=0.1, **kwargs)
-
-
-def _alive(pid):
-    try:
-        with open("/proc/%d/stat" % pid) as handle:
-            return handle.read().rsplit(")", 1)[1].split()[0] != "Z"
-    except OSError:
-        return False
 
 
 def _port_free(uri):
@@ -59,7 +52,7 @@ def test_timeout_ends_roslaunch_master_and_nodes(tmp_path, monkeypatch):
     assert summary["termination"] == "crashed" and "timeout" in summary["crash_reason"]
     assert time.monotonic() - start < 45
     info = json.load(open(os.path.join(episode.directory(str(tmp_path)), "seen.json")))
-    assert not _alive(info["pid"]), "the node (in its own session) survived"
+    assert not is_alive(info["pid"]), "the node (in its own session) survived"
     assert _port_free(info["master"])
     log = open(os.path.join(episode.directory(str(tmp_path)), "logs", "launch.log")).read()
     assert "roslaunch" in log
