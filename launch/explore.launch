@@ -8,6 +8,7 @@
   <arg name="strategy" default="layout_es" doc="nearest | nbv | nbv_exp | layout | layout_es"/>
   <arg name="alpha" default="0.5" doc="criteria weight of Eq. 4.1"/>
   <arg name="distance_metric" default="path" doc="d of Eq. 4.1: path | euclidean (thesis §4.2.4)"/>
+  <arg name="goal_clearance" default="0.3" doc="m: candidates closer to a wall move to the nearest cell this far from one; 0 = Algorithm 3's middle cell"/>
   <arg name="seed" default="0" doc="simulator noise seed"/>
   <arg name="sync" default="true" doc="pause simulated time while a goal / layout is computed"/>
   <arg name="rviz" default="false"/>
@@ -40,6 +41,7 @@
     <arg name="alpha" value="$(arg alpha)"/>
     <arg name="layout_timeout" value="$(arg layout_timeout)"/>
     <arg name="distance_metric" value="$(arg distance_metric)"/>
+    <arg name="goal_clearance" value="$(arg goal_clearance)"/>
   </include>
 
   <include file="$(find partial_map)/launch/navigator.launch">

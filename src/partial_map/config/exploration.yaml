@@ -12,3 +12,4 @@ nbv_exp_lambda: 0.2        # 1/m, nbv_exp's A*exp(-lambda*L)
 blacklist_radius: 0.5      # m around a failed goal
 layout_service: /map_analyzer/predict_layout
 layout_timeout: 10.0       # s wall; then the nbv gain is used (fallback)
+goal_search_radius: 1.0    # m a candidate may move to reach goal_clearance (set by the launch arg)

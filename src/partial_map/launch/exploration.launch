@@ -4,11 +4,13 @@
   <arg name="alpha" default="0.5" doc="criteria weight of Eq. 4.1"/>
   <arg name="layout_timeout" default="10.0" doc="seconds to wait for map_analyzer before the nbv fallback"/>
   <arg name="distance_metric" default="path" doc="d of Eq. 4.1: path | euclidean (thesis §4.2.4)"/>
+  <arg name="goal_clearance" default="0.3" doc="m: candidates closer to a wall move to the nearest cell this far from one; 0 = Algorithm 3's middle cell"/>
   <node pkg="partial_map" type="exploration" name="exploration" output="screen">
     <rosparam command="load" file="$(find partial_map)/config/exploration.yaml"/>
     <param name="strategy" value="$(arg strategy)"/>
     <param name="alpha" value="$(arg alpha)"/>
     <param name="layout_timeout" value="$(arg layout_timeout)"/>
     <param name="distance_metric" value="$(arg distance_metric)"/>
+    <param name="goal_clearance" value="$(arg goal_clearance)"/>
   </node>
 </launch>

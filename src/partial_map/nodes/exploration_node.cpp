@@ -30,6 +30,14 @@ class ExplorationNode {
     pnh.param("robot_radius", goal_params_.costmap.robot_radius, 0.2);
     pnh.param("inflation_radius", goal_params_.costmap.inflation_radius, 0.4);
     pnh.param("blacklist_radius", blacklist_radius_, 0.5);
+    pnh.param("goal_clearance", goal_params_.goal_clearance.clearance, 0.3);
+    pnh.param("goal_search_radius", goal_params_.goal_clearance.search_radius, 1.0);
+    if (goal_params_.goal_clearance.clearance > goal_params_.costmap.inflation_radius) {
+      // clearanceAt is capped just above the inflation radius.
+      ROS_WARN("exploration: ~goal_clearance %.2f m exceeds ~inflation_radius %.2f m, using the latter",
+               goal_params_.goal_clearance.clearance, goal_params_.costmap.inflation_radius);
+      goal_params_.goal_clearance.clearance = goal_params_.costmap.inflation_radius;
+    }
     std::string distance_metric;
     pnh.param<std::string>("distance_metric", distance_metric, "path");
     if (distance_metric == "euclidean") {
@@ -122,7 +130,8 @@ class ExplorationNode {
     // scripts/benchmark_stack.py sums these lines ("N ms", "layout M ms") to split the paused wall time.
     char layout_ms[32] = "";
     if (res.layout_latency_s >= 0.0) std::snprintf(layout_ms, sizeof layout_ms, " (layout %.0f ms)", 1000.0 * res.layout_latency_s);
-    ROS_INFO("exploration [%s]: %zu frontiers, status %s%s, %.0f ms%s", name.c_str(), result.frontiers.size(),
+    ROS_INFO("exploration [%s]: %zu frontiers (%d candidates moved off walls), status %s%s, %.0f ms%s", name.c_str(),
+             result.frontiers.size(), result.candidates_moved,
              result.status == GoalStatus::kGoal ? "GOAL" : (result.status == GoalStatus::kEarlyStop ? "EARLY_STOP" : "NO_FRONTIERS"),
              result.message.empty() ? "" : (" (" + result.message + ")").c_str(), 1000.0 * res.compute_time_s, layout_ms);
     publishMarkers(grid, req, res);

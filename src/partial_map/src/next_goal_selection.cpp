@@ -28,6 +28,7 @@ NextGoalResult selectNextGoal(const GridMap& grid, const Cell& robot, Exploratio
     return out;
   }
   const PathDistanceField distances(grid, start, params.costmap);
+  out.candidates_moved = moveCandidatesToClearance(grid, distances, params.goal_clearance, &out.frontiers);
   const StrategyContext ctx{grid, start, out.frontiers, distances, params.distance_metric};
   out.strategy = strategy.evaluate(ctx);
   if (out.strategy.early_stop) {

@@ -48,8 +48,9 @@ std::vector<double> obstacleDistance(const GridMap& grid, double cap) {
 
 PathDistanceField::PathDistanceField(const GridMap& grid, const Cell& start, const CostmapParams& p)
     : width_(grid.width()), height_(grid.height()), dist_(grid.size(), kUnreachable) {
+  obstacle_ = obstacleDistance(grid, p.inflation_radius + grid.resolution());
   if (!grid.isFree(start)) return;
-  const std::vector<double> obstacle = obstacleDistance(grid, p.inflation_radius + grid.resolution());
+  const std::vector<double>& obstacle = obstacle_;
   const double band = std::max(1e-9, p.inflation_radius - p.robot_radius);
   // Costmap-like multiplier of the cell entered: lethal inside the robot radius, decaying linearly.
   auto factor = [&](std::size_t i) {
@@ -87,6 +88,11 @@ PathDistanceField::PathDistanceField(const GridMap& grid, const Cell& start, con
 double PathDistanceField::distanceTo(const Cell& c) const {
   if (c.x < 0 || c.y < 0 || c.x >= width_ || c.y >= height_) return kUnreachable;
   return dist_[static_cast<std::size_t>(c.y) * width_ + c.x];
+}
+
+double PathDistanceField::clearanceAt(const Cell& c) const {
+  if (c.x < 0 || c.y < 0 || c.x >= width_ || c.y >= height_) return 0.0;
+  return obstacle_[static_cast<std::size_t>(c.y) * width_ + c.x];
 }
 
 }  // namespace partial_map

@@ -5,6 +5,7 @@
 
 #include "partial_map/frontier_detection.h"
 #include "partial_map/goal_blacklist.h"
+#include "partial_map/goal_clearance.h"
 #include "partial_map/path_distance.h"
 #include "partial_map/strategies/exploration_strategy.h"
 
@@ -17,6 +18,7 @@ struct NextGoalParams {
   CostmapParams costmap;
   int robot_search_radius_cells = 5;  // the robot's cell may read occupied through SLAM noise
   DistanceMetric distance_metric = DistanceMetric::kPath;  // d of Eq. 4.1 (thesis: Euclidean)
+  GoalClearanceParams goal_clearance;  // candidates moved off walls before they are scored
 };
 
 struct NextGoalResult {
@@ -25,6 +27,7 @@ struct NextGoalResult {
   StrategyResult strategy;
   int chosen_frontier_id = -1;
   Cell goal;
+  int candidates_moved = 0;  // candidates moved to a cell with clearance (goal_clearance.h)
   std::string message;  // why there is no goal, for the log
 };
 

@@ -27,11 +27,15 @@ class PathDistanceField {
   PathDistanceField(const GridMap& grid, const Cell& start, const CostmapParams& params);
   // Cost-weighted path length [m], or kUnreachable.
   double distanceTo(const Cell& c) const;
+  // Distance [m] from `c` to the nearest occupied cell, capped at inflation_radius + one cell
+  // (the obstacleDistance the costmap multiplier was built from); 0 outside the grid.
+  double clearanceAt(const Cell& c) const;
 
  private:
   int width_ = 0;
   int height_ = 0;
   std::vector<double> dist_;
+  std::vector<double> obstacle_;
 };
 
 }  // namespace partial_map
