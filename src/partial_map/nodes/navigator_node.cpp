@@ -109,6 +109,28 @@ class NavigatorNode {
   void onGroundTruthPose(const nav_msgs::Odometry::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(data_mutex_);
     distance_.update(msg->pose.pose.position.x, msg->pose.pose.position.y);
+    last_truth_ = msg;
+  }
+
+  // SLAM pose error at the newest ground-truth stamp (tf at that same stamp; skipped while the
+  // transform is not there yet).
+  void sampleLocalization() {
+    nav_msgs::Odometry::ConstPtr truth;
+    {
+      std::lock_guard<std::mutex> lock(data_mutex_);
+      truth = last_truth_;
+    }
+    if (!start_in_world_ || !truth || truth->header.stamp == last_truth_stamp_) return;
+    try {
+      const auto t = tf_buffer_.lookupTransform(map_frame_, robot_frame_, truth->header.stamp);
+      const auto& p = truth->pose.pose;
+      const Pose2 true_in_map =
+          worldToStartFrame(*start_in_world_, Pose2{p.position.x, p.position.y, yawOf(p.orientation)});
+      localization_.add(true_in_map,
+                        Pose2{t.transform.translation.x, t.transform.translation.y, yawOf(t.transform.rotation)});
+      last_truth_stamp_ = truth->header.stamp;
+    } catch (const tf2::TransformException&) {
+    }
   }
 
   bool robotPose(geometry_msgs::PoseStamped* pose) {
@@ -148,7 +170,8 @@ class NavigatorNode {
         std::string error;
         if (toGridMap(gt.response.reachable, &reachable, &error)) {
           const auto& p = gt.response.start_pose;
-          meter_.emplace(reachable, Pose2{p.position.x, p.position.y, yawOf(p.orientation)});
+          start_in_world_ = Pose2{p.position.x, p.position.y, yawOf(p.orientation)};
+          meter_.emplace(reachable, *start_in_world_);
           ROS_INFO("navigator: ground truth has %zu reachable cells (%.1f m^2)", meter_->reachableCells(),
                    gt.response.reachable_area_m2);
         } else {
@@ -205,6 +228,7 @@ class NavigatorNode {
       pct_map_ = map;
     }
     const double pct = last_pct_;
+    sampleLocalization();
     const double t = std::max(0.0, simElapsed());
     record_.addSample({t, d, pct, summary_.goals_selected, summary_.goals_failed});
     last_sample_ = t;
@@ -333,13 +357,15 @@ class NavigatorNode {
     const auto state = move_base_.getState();
     const bool timed_out = simElapsed() - goal_sent_sim_ > goal_timeout_;
     if (!state.isDone() && !timed_out) return;
-    std::string outcome = "succeeded";
+    std::string outcome = "succeeded", reason;
     if (timed_out && !state.isDone()) {
       move_base_.cancelGoal();
       outcome = "failed";
+      reason = "navigator: not reached within the goal timeout";
       ROS_WARN("navigator: goal not reached within %.0f s, counted as a failure", goal_timeout_);
     } else if (state != actionlib::SimpleClientGoalState::SUCCEEDED) {
       outcome = "failed";  // ABORTED (no path / no progress), REJECTED or LOST (SPEC §4 item 6)
+      reason = state.toString() + ": " + state.getText();
       ROS_WARN("navigator: goal (%.2f, %.2f) failed: %s %s", current_goal_->pose.position.x,
                current_goal_->pose.position.y, state.toString().c_str(), state.getText().c_str());
     }
@@ -347,7 +373,7 @@ class NavigatorNode {
       ++summary_.goals_failed;
       blacklist_.push_back(current_goal_->pose.position);
     }
-    record_.addGoal({simElapsed(), current_goal_->pose.position.x, current_goal_->pose.position.y, outcome});
+    record_.addGoal({simElapsed(), current_goal_->pose.position.x, current_goal_->pose.position.y, outcome, reason});
     const geometry_msgs::Point finished = current_goal_->pose.position;
     current_goal_.reset();
     if (pending_goal_) {
@@ -407,6 +433,7 @@ class NavigatorNode {
     summary_.distance_m = record_.samples().back().distance_m;
     summary_.explored_pct = last_pct_;
     summary_.wall_time_s = wallNow() - start_wall_;
+    summary_.localization = localization_.summary();
     ROS_INFO("navigator: finished (%s): %.1f s, %.1f m, %.1f %% explored, %u/%u goals failed, %u fallbacks", reason.c_str(),
              summary_.sim_time_s, summary_.distance_m, summary_.explored_pct, summary_.goals_failed,
              summary_.goals_selected, summary_.fallbacks);
@@ -446,6 +473,10 @@ class NavigatorNode {
   nav_msgs::OccupancyGrid::ConstPtr pct_map_;  // the map last_pct_ was measured on
   DistanceMeter distance_;
   std::optional<ExploredAreaMeter> meter_;
+  std::optional<Pose2> start_in_world_;
+  nav_msgs::Odometry::ConstPtr last_truth_;
+  ros::Time last_truth_stamp_;
+  LocalizationErrorStats localization_;
 
   bool started_ = false;
   std::atomic<bool> finished_{false};

@@ -89,6 +89,16 @@ std::string jsonNumber(double v) {
   return o.str();
 }
 std::string jsonOptional(const std::optional<double>& v) { return v ? jsonNumber(*v) : "null"; }
+// RFC 4180: planner texts contain commas ("goal (x, y) is ...").
+std::string csvQuoted(const std::string& text) {
+  if (text.empty()) return text;
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"') out += '"';
+    out += (c == '\n' || c == '\r') ? ' ' : c;
+  }
+  return out + "\"";
+}
 }  // namespace
 
 std::string summaryJson(const RunSummary& s, const ExplorationRecord& record) {
@@ -114,8 +124,18 @@ std::string summaryJson(const RunSummary& s, const ExplorationRecord& record) {
     << "  \"layout_latency_ms\": {\"p50\": " << jsonOptional(lat.p50_ms) << ", \"p95\": " << jsonOptional(lat.p95_ms)
     << ", \"max\": " << jsonOptional(lat.max_ms) << "},\n"
     << "  \"fallbacks\": " << s.fallbacks << ",\n"
-    << "  \"wall_time_s\": " << jsonNumber(s.wall_time_s) << "\n"
-    << "}\n";
+    << "  \"wall_time_s\": " << jsonNumber(s.wall_time_s) << ",\n"
+    << "  \"localization\": ";
+  if (s.localization) {
+    const LocalizationErrorSummary& l = *s.localization;
+    o << "{\"samples\": " << l.samples << ", \"mean_error_m\": " << jsonNumber(l.mean_m)
+      << ", \"rms_error_m\": " << jsonNumber(l.rms_m) << ", \"max_error_m\": " << jsonNumber(l.max_m)
+      << ", \"final_error_m\": " << jsonNumber(l.final_m) << ", \"max_yaw_error_rad\": " << jsonNumber(l.max_yaw_rad)
+      << "}";
+  } else {
+    o << "null";
+  }
+  o << "\n}\n";
   return o.str();
 }
 
@@ -129,8 +149,9 @@ bool writeSummaryJson(const std::string& path, const RunSummary& s, const Explor
 bool writeGoalsCsv(const std::string& path, const ExplorationRecord& record) {
   std::ofstream f(path);
   if (!f) return false;
-  f << "sim_time_s,x,y,outcome\n" << std::fixed << std::setprecision(3);
-  for (const GoalRecord& g : record.goals()) f << g.sim_time_s << ',' << g.x << ',' << g.y << ',' << g.outcome << '\n';
+  f << "sim_time_s,x,y,outcome,reason\n" << std::fixed << std::setprecision(3);
+  for (const GoalRecord& g : record.goals())
+    f << g.sim_time_s << ',' << g.x << ',' << g.y << ',' << g.outcome << ',' << csvQuoted(g.reason) << '\n';
   return static_cast<bool>(f);
 }
 

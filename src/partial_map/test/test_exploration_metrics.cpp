@@ -82,3 +82,31 @@ TEST(ExplorationRecord, FilesHaveTheSpecKeysAndColumns) {
   EXPECT_EQ(row, "12.500,3.250,99.5000,4,1");
   EXPECT_FALSE(r.writeTimeseriesCsv("/nonexistent-dir/x.csv"));
 }
+
+TEST(ExplorationRecord, LocalizationIsNullWithoutGroundTruthAndAnObjectWithIt) {
+  ExplorationRecord r;
+  RunSummary s;
+  EXPECT_NE(summaryJson(s, r).find("\"localization\": null\n}"), std::string::npos);
+  LocalizationErrorStats stats;
+  stats.add({0, 0, 0}, {0.3, 0.4, 0});
+  s.localization = stats.summary();
+  const std::string json = summaryJson(s, r);
+  EXPECT_NE(json.find("\"localization\": {\"samples\": 1, \"mean_error_m\": 0.5"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"max_error_m\": 0.5"), std::string::npos) << json;
+}
+
+TEST(ExplorationRecord, GoalsCsvQuotesTheFailureReason) {
+  ExplorationRecord r;
+  r.addGoal({1.5, 2, 3, "succeeded"});
+  r.addGoal({4, -1, 0.5, "failed", "goal (-1.00, 0.50) is \"inside\" a known obstacle"});
+  const std::string path = ::testing::TempDir() + "goals.csv";
+  ASSERT_TRUE(writeGoalsCsv(path, r));
+  std::ifstream f(path);
+  std::string header, a, b;
+  std::getline(f, header);
+  std::getline(f, a);
+  std::getline(f, b);
+  EXPECT_EQ(header, "sim_time_s,x,y,outcome,reason");
+  EXPECT_EQ(a, "1.500,2.000,3.000,succeeded,");
+  EXPECT_EQ(b, "4.000,-1.000,0.500,failed,\"goal (-1.00, 0.50) is \"\"inside\"\" a known obstacle\"");
+}

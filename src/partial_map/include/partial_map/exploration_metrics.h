@@ -6,12 +6,9 @@
 #include <vector>
 
 #include "partial_map/grid_map.h"
+#include "partial_map/localization_error.h"
 
 namespace partial_map {
-
-struct Pose2 {
-  double x = 0.0, y = 0.0, yaw = 0.0;
-};
 
 // Explored area %: the free cells of the ground truth reachable from the start that are known
 // (not -1) in the SLAM map. The ground truth is in the world frame; the map frame starts at the
@@ -47,6 +44,7 @@ struct GoalRecord {
   double sim_time_s;
   double x, y;
   std::string outcome;  // succeeded | failed | preempted
+  std::string reason = "";  // why a goal failed: the planner's status text, or the navigator's timeout
 };
 
 struct LatencyStats {
@@ -81,9 +79,12 @@ struct RunSummary {
   long seed = 0;
   double sim_time_s = 0, distance_m = 0, explored_pct = 0, wall_time_s = 0;
   unsigned goals_selected = 0, goals_failed = 0, layout_calls = 0, fallbacks = 0;
+  // SLAM pose error against ground truth (an extension key of summary.json; null without ground truth).
+  std::optional<LocalizationErrorSummary> localization;
 };
 
-// summary.json with exactly the SPEC §7 keys; goals.csv beside it lists every goal and outcome.
+// summary.json with the SPEC §7 keys plus "localization"; goals.csv beside it lists every goal,
+// its outcome and, for failures, the reason.
 std::string summaryJson(const RunSummary& s, const ExplorationRecord& record);
 bool writeSummaryJson(const std::string& path, const RunSummary& s, const ExplorationRecord& record);
 bool writeGoalsCsv(const std::string& path, const ExplorationRecord& record);

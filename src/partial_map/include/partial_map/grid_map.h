@@ -18,6 +18,10 @@ struct Point2 {
   double y = 0.0;
 };
 
+struct Pose2 {
+  double x = 0.0, y = 0.0, yaw = 0.0;
+};
+
 class GridMap {
  public:
   GridMap() = default;
