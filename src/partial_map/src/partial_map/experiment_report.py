@@ -3,6 +3,7 @@ oracle ratio) for whatever episodes DIR holds, readable on its own."""
 import math
 import os
 
+from partial_map import goal_failures
 from partial_map import layout_snapshots
 from partial_map import report_figures as figures
 from partial_map import strategy_comparison as comparison
@@ -57,6 +58,8 @@ def write_report(out_dir, rows, oracles=None, header_lines=None):
     if len(alphas) > 1:
         out += _alpha_sweep(fig_dir, cells, worlds, strategies, alphas)
     out += _snapshots(out_dir, rows)
+    out += _goal_failure_reasons(out_dir, rows, strategies)
+    out += _localization(rows, worlds, strategies)
     out += _failures(rows)
     path = os.path.join(out_dir, "report.md")
     with open(path, "w") as handle:
@@ -273,6 +276,44 @@ def _snapshots(out_dir, rows):
                 notes.append("%d %%: %s" % (pct, error))
         out += [" ".join(cells), "", "Levels: " + "; ".join(notes) + ".", ""]
     return out
+
+
+def _goal_failure_reasons(out_dir, rows, strategies):
+    counts = goal_failures.count_by_strategy(out_dir, rows)
+    if not counts:
+        return []
+    categories = sorted({c for counter in counts.values() for c in counter},
+                        key=lambda c: -sum(counter[c] for counter in counts.values()))
+    out = ["## Why goals failed", "",
+           "Failed goals of all episodes by the planner's abort reason (goals.csv `reason`). *goal became a "
+           "wall*: the goal cell turned occupied as the robot approached (the thesis's frontier that becomes "
+           "a wall); *goal next to a wall*: it came within the robot radius of a newly seen wall.", "",
+           "| reason | " + " | ".join(comparison.label(s) for s in strategies if s in counts) + " |",
+           "|---|" + "---|" * sum(1 for s in strategies if s in counts)]
+    for category in categories:
+        out.append("| %s | %s |" % (category.replace("|", "/"), " | ".join(
+            str(counts[s][category]) for s in strategies if s in counts)))
+    return out + [""]
+
+
+def _localization(rows, worlds, strategies):
+    with_error = [r for r in rows if r.get("slam_mean_error_m") is not None]
+    if not with_error:
+        return []
+    out = ["## SLAM pose error", "",
+           "grid_slam's map -> base_link against the simulator's ground truth, sampled once per simulated "
+           "second over each whole episode (summary.json `localization`): mean and worst error per world "
+           "and strategy, averaged over runs (worst: the largest of the runs).", "",
+           "| world | strategy | runs | mean error [m] | max error [m] |", "|---|---|---|---|---|"]
+    for world in worlds:
+        for strategy in strategies:
+            cell = [r for r in with_error if r["world"] == world and r["strategy"] == strategy]
+            if cell:
+                out.append("| %s | %s | %d | %.3f | %.3f |" % (
+                    world, comparison.label(strategy), len(cell),
+                    sum(float(r["slam_mean_error_m"]) for r in cell) / len(cell),
+                    max(float(r["slam_max_error_m"]) for r in cell)))
+    return out + [""]
 
 
 def _failures(rows):

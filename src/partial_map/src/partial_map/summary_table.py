@@ -8,7 +8,8 @@ from partial_map import episode_results as results
 COLUMNS = ("world", "strategy", "alpha", "seed", "termination", "sim_time_s", "distance_m", "explored_pct",
            "goals_selected", "goals_failed", "goal_failure_ratio", "time_to_90_s", "time_to_95_s",
            "time_to_99_s", "layout_calls", "layout_latency_p50_ms", "layout_latency_p95_ms",
-           "layout_latency_max_ms", "fallbacks", "wall_time_s", "crash_reason", "episode_dir")
+           "layout_latency_max_ms", "fallbacks", "wall_time_s", "crash_reason", "episode_dir",
+           "slam_mean_error_m", "slam_max_error_m")
 
 
 def episode_dirs(out_dir):
@@ -25,6 +26,9 @@ def flatten(summary, episode_dir, out_dir):
     for stat in ("p50", "p95", "max"):
         row["layout_latency_%s_ms" % stat] = latency.get(stat)
     row["episode_dir"] = os.path.relpath(episode_dir, out_dir)
+    localization = summary.get("localization") or {}
+    row["slam_mean_error_m"] = localization.get("mean_error_m")
+    row["slam_max_error_m"] = localization.get("max_error_m")
     return row
 
 

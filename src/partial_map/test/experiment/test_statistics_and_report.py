@@ -1,5 +1,6 @@
 """Aggregation into summary.csv, mean ± std, gains with significance tests, and the Markdown + PNG report."""
 import csv
+import json
 import os
 
 import numpy as np
@@ -104,3 +105,44 @@ def test_report_has_tables_figures_oracle_ratio_and_alpha_sweep(tmp_path):
         figure = os.path.join(out, "figures", name)
         assert open(figure, "rb").read(8) == b"\x89PNG\r\n\x1a\n" and os.path.getsize(figure) > 5000
         assert "figures/" + name in text
+
+
+def test_report_groups_goal_failures_by_reason_and_shows_the_slam_error(tmp_path):
+    out = str(tmp_path)
+    nbv = write_episode(out, "alpha_world", "nbv", 0.5, 0, 1000, 100)
+    layout = write_episode(out, "alpha_world", "layout", 0.5, 0, 900, 90)
+    with open(os.path.join(nbv, "goals.csv"), "w") as handle:
+        handle.write("sim_time_s,x,y,outcome,reason\n"
+                     '1.0,0,0,failed,"ABORTED: goal (1.00, 2.00) is inside a known obstacle and no free cell lies '
+                     'within 0.20 m of it"\n'
+                     '2.0,0,0,failed,"ABORTED: goal (1.00, 2.00) is closer to an obstacle than the robot radius '
+                     'and no free cell lies within 0.20 m of it"\n'
+                     '3.0,0,0,failed,"ABORTED: goal (3.00, 2.00) is inside a known obstacle and no free cell '
+                     'lies within 0.20 m of it"\n'
+                     "4.0,0,0,succeeded,\n")
+    with open(os.path.join(layout, "goals.csv"), "w") as handle:   # before the reason column existed
+        handle.write("sim_time_s,x,y,outcome\n5.0,0,0,failed\n")
+    for folder, mean, worst in ((nbv, 0.04, 0.2), (layout, 0.06, 0.3)):
+        path = os.path.join(folder, "summary.json")
+        summary = json.load(open(path))
+        summary["localization"] = {"samples": 10, "mean_error_m": mean, "rms_error_m": mean, "max_error_m": worst,
+                                   "final_error_m": 0.0, "max_yaw_error_rad": 0.01}
+        json.dump(summary, open(path, "w"))
+    rows = summary_table.collect(out)
+    assert {r["strategy"]: r["slam_max_error_m"] for r in rows} == {"nbv": 0.2, "layout": 0.3}
+    text = open(write_report(out, rows)).read()
+    assert "## Why goals failed" in text
+    assert "| goal became a wall | 2 | 0 |" in text
+    assert "| goal next to a wall | 1 | 0 |" in text
+    assert "| not recorded | 0 | 1 |" in text
+    assert "## SLAM pose error" in text
+    assert "| alpha_world | without L | 1 | 0.040 | 0.200 |" in text
+
+
+def test_failure_reasons_are_categorized_and_unknown_texts_kept():
+    from partial_map.goal_failures import categorize
+    assert categorize("ABORTED: no progress: the robot moved less than 0.10 m in 30.0 s") == "no progress"
+    assert categorize("ABORTED: no path from (0.00, 0.00) to (1.00, 1.00): ...") == "no path"
+    assert categorize("navigator: not reached within the goal timeout") == "navigator timeout"
+    assert categorize("") == "not recorded"
+    assert categorize("LOST: something new") == "other: something new"
