@@ -133,6 +133,20 @@ class NavigatorNode {
     }
   }
 
+  void measureMapAlignment() {
+    nav_msgs::OccupancyGrid::ConstPtr map;
+    {
+      std::lock_guard<std::mutex> lock(data_mutex_);
+      map = map_;
+    }
+    GridMap grid;
+    std::string error;
+    if (!alignment_ || !map || !toGridMap(*map, &grid, &error)) return;
+    summary_.map_alignment = alignment_->measure(grid);
+    ROS_INFO("navigator: %zu occupied map cells, %.1f %% within one cell of a true wall", summary_.map_alignment->occupied_cells,
+             100.0 * summary_.map_alignment->within_1_cell);
+  }
+
   bool robotPose(geometry_msgs::PoseStamped* pose) {
     try {
       const auto t = tf_buffer_.lookupTransform(map_frame_, robot_frame_, ros::Time(0));
@@ -172,6 +186,7 @@ class NavigatorNode {
           const auto& p = gt.response.start_pose;
           start_in_world_ = Pose2{p.position.x, p.position.y, yawOf(p.orientation)};
           meter_.emplace(reachable, *start_in_world_);
+          alignment_.emplace(reachable, *start_in_world_);
           ROS_INFO("navigator: ground truth has %zu reachable cells (%.1f m^2)", meter_->reachableCells(),
                    gt.response.reachable_area_m2);
         } else {
@@ -434,6 +449,7 @@ class NavigatorNode {
     summary_.explored_pct = last_pct_;
     summary_.wall_time_s = wallNow() - start_wall_;
     summary_.localization = localization_.summary();
+    measureMapAlignment();
     ROS_INFO("navigator: finished (%s): %.1f s, %.1f m, %.1f %% explored, %u/%u goals failed, %u fallbacks", reason.c_str(),
              summary_.sim_time_s, summary_.distance_m, summary_.explored_pct, summary_.goals_failed,
              summary_.goals_selected, summary_.fallbacks);
@@ -473,6 +489,7 @@ class NavigatorNode {
   nav_msgs::OccupancyGrid::ConstPtr pct_map_;  // the map last_pct_ was measured on
   DistanceMeter distance_;
   std::optional<ExploredAreaMeter> meter_;
+  std::optional<MapAlignmentMeter> alignment_;
   std::optional<Pose2> start_in_world_;
   nav_msgs::Odometry::ConstPtr last_truth_;
   ros::Time last_truth_stamp_;

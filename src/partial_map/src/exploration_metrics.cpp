@@ -135,6 +135,14 @@ std::string summaryJson(const RunSummary& s, const ExplorationRecord& record) {
   } else {
     o << "null";
   }
+  o << ",\n  \"map_alignment\": ";
+  if (s.map_alignment) {
+    const MapAlignment& a = *s.map_alignment;
+    o << "{\"occupied_cells\": " << a.occupied_cells << ", \"within_1_cell\": " << jsonNumber(a.within_1_cell)
+      << ", \"within_2_cells\": " << jsonNumber(a.within_2_cells) << "}";
+  } else {
+    o << "null";
+  }
   o << "\n}\n";
   return o.str();
 }

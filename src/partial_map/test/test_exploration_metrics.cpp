@@ -86,13 +86,17 @@ TEST(ExplorationRecord, FilesHaveTheSpecKeysAndColumns) {
 TEST(ExplorationRecord, LocalizationIsNullWithoutGroundTruthAndAnObjectWithIt) {
   ExplorationRecord r;
   RunSummary s;
-  EXPECT_NE(summaryJson(s, r).find("\"localization\": null\n}"), std::string::npos);
+  EXPECT_NE(summaryJson(s, r).find("\"localization\": null,\n  \"map_alignment\": null\n}"), std::string::npos);
   LocalizationErrorStats stats;
   stats.add({0, 0, 0}, {0.3, 0.4, 0});
   s.localization = stats.summary();
   const std::string json = summaryJson(s, r);
   EXPECT_NE(json.find("\"localization\": {\"samples\": 1, \"mean_error_m\": 0.5"), std::string::npos) << json;
   EXPECT_NE(json.find("\"max_error_m\": 0.5"), std::string::npos) << json;
+  s.map_alignment = MapAlignment{200, 0.95, 0.99};
+  EXPECT_NE(summaryJson(s, r).find("\"map_alignment\": {\"occupied_cells\": 200, \"within_1_cell\": 0.95, "
+                                   "\"within_2_cells\": 0.99}\n}"),
+            std::string::npos);
 }
 
 TEST(ExplorationRecord, GoalsCsvQuotesTheFailureReason) {

@@ -7,6 +7,7 @@
 
 #include "partial_map/grid_map.h"
 #include "partial_map/localization_error.h"
+#include "partial_map/map_alignment.h"
 
 namespace partial_map {
 
@@ -81,9 +82,11 @@ struct RunSummary {
   unsigned goals_selected = 0, goals_failed = 0, layout_calls = 0, fallbacks = 0;
   // SLAM pose error against ground truth (an extension key of summary.json; null without ground truth).
   std::optional<LocalizationErrorSummary> localization;
+  // The final map's walls against the true walls (extension key "map_alignment").
+  std::optional<MapAlignment> map_alignment;
 };
 
-// summary.json with the SPEC §7 keys plus "localization"; goals.csv beside it lists every goal,
+// summary.json with the SPEC §7 keys plus "localization" and "map_alignment"; goals.csv beside it lists every goal,
 // its outcome and, for failures, the reason.
 std::string summaryJson(const RunSummary& s, const ExplorationRecord& record);
 bool writeSummaryJson(const std::string& path, const RunSummary& s, const ExplorationRecord& record);

@@ -297,22 +297,33 @@ def _goal_failure_reasons(out_dir, rows, strategies):
 
 
 def _localization(rows, worlds, strategies):
-    with_error = [r for r in rows if r.get("slam_mean_error_m") is not None]
-    if not with_error:
+    measured = [r for r in rows if r.get("slam_mean_error_m") is not None or
+                r.get("map_aligned_within_1_cell") is not None]
+    if not measured:
         return []
-    out = ["## SLAM pose error", "",
+    out = ["## SLAM pose error and map alignment", "",
            "grid_slam's map -> base_link against the simulator's ground truth, sampled once per simulated "
-           "second over each whole episode (summary.json `localization`): mean and worst error per world "
-           "and strategy, averaged over runs (worst: the largest of the runs).", "",
-           "| world | strategy | runs | mean error [m] | max error [m] |", "|---|---|---|---|---|"]
+           "second over each whole episode (summary.json `localization`), and the share of the final map's "
+           "occupied cells within one map cell of a true wall (`map_alignment`), per world and strategy: "
+           "means over runs, worst = the largest error of the runs.", "",
+           "| world | strategy | runs | mean error [m] | max error [m] | walls within 1 cell |",
+           "|---|---|---|---|---|---|"]
+
+    def mean_of(cell, key, fmt):
+        values = [float(r[key]) for r in cell if r.get(key) is not None]
+        return fmt % (sum(values) / len(values)) if values else "—"
+
     for world in worlds:
         for strategy in strategies:
-            cell = [r for r in with_error if r["world"] == world and r["strategy"] == strategy]
+            cell = [r for r in measured if r["world"] == world and r["strategy"] == strategy]
             if cell:
-                out.append("| %s | %s | %d | %.3f | %.3f |" % (
-                    world, comparison.label(strategy), len(cell),
-                    sum(float(r["slam_mean_error_m"]) for r in cell) / len(cell),
-                    max(float(r["slam_max_error_m"]) for r in cell)))
+                worst = [float(r["slam_max_error_m"]) for r in cell if r.get("slam_max_error_m") is not None]
+                aligned = [100 * float(r["map_aligned_within_1_cell"]) for r in cell
+                           if r.get("map_aligned_within_1_cell") is not None]
+                out.append("| %s | %s | %d | %s | %s | %s |" % (
+                    world, comparison.label(strategy), len(cell), mean_of(cell, "slam_mean_error_m", "%.3f"),
+                    "%.3f" % max(worst) if worst else "—",
+                    "%.1f %%" % (sum(aligned) / len(aligned)) if aligned else "—"))
     return out + [""]
 
 

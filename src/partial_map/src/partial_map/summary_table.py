@@ -9,7 +9,7 @@ COLUMNS = ("world", "strategy", "alpha", "seed", "termination", "sim_time_s", "d
            "goals_selected", "goals_failed", "goal_failure_ratio", "time_to_90_s", "time_to_95_s",
            "time_to_99_s", "layout_calls", "layout_latency_p50_ms", "layout_latency_p95_ms",
            "layout_latency_max_ms", "fallbacks", "wall_time_s", "crash_reason", "episode_dir",
-           "slam_mean_error_m", "slam_max_error_m")
+           "slam_mean_error_m", "slam_max_error_m", "map_aligned_within_1_cell")
 
 
 def episode_dirs(out_dir):
@@ -29,6 +29,7 @@ def flatten(summary, episode_dir, out_dir):
     localization = summary.get("localization") or {}
     row["slam_mean_error_m"] = localization.get("mean_error_m")
     row["slam_max_error_m"] = localization.get("max_error_m")
+    row["map_aligned_within_1_cell"] = (summary.get("map_alignment") or {}).get("within_1_cell")
     return row
 
 

@@ -127,6 +127,8 @@ def test_report_groups_goal_failures_by_reason_and_shows_the_slam_error(tmp_path
         summary = json.load(open(path))
         summary["localization"] = {"samples": 10, "mean_error_m": mean, "rms_error_m": mean, "max_error_m": worst,
                                    "final_error_m": 0.0, "max_yaw_error_rad": 0.01}
+        if folder == nbv:
+            summary["map_alignment"] = {"occupied_cells": 100, "within_1_cell": 0.943, "within_2_cells": 0.99}
         json.dump(summary, open(path, "w"))
     rows = summary_table.collect(out)
     assert {r["strategy"]: r["slam_max_error_m"] for r in rows} == {"nbv": 0.2, "layout": 0.3}
@@ -135,8 +137,9 @@ def test_report_groups_goal_failures_by_reason_and_shows_the_slam_error(tmp_path
     assert "| goal became a wall | 2 | 0 |" in text
     assert "| goal next to a wall | 1 | 0 |" in text
     assert "| not recorded | 0 | 1 |" in text
-    assert "## SLAM pose error" in text
-    assert "| alpha_world | without L | 1 | 0.040 | 0.200 |" in text
+    assert "## SLAM pose error and map alignment" in text
+    assert "| alpha_world | without L | 1 | 0.040 | 0.200 | 94.3 % |" in text
+    assert "| alpha_world | with L | 1 | 0.060 | 0.300 | — |" in text
 
 
 def test_failure_reasons_are_categorized_and_unknown_texts_kept():
