@@ -13,3 +13,4 @@ blacklist_radius: 0.5      # m around a failed goal
 layout_service: /map_analyzer/predict_layout
 layout_timeout: 10.0       # s wall; then the nbv gain is used (fallback)
 goal_search_radius: 1.0    # m a candidate may move to reach goal_clearance (set by the launch arg)
+goal_unknown_clearance: 0.3 # m the goal is preferably kept back from unknown cells (0 = off)

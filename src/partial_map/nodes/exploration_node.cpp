@@ -32,6 +32,7 @@ class ExplorationNode {
     pnh.param("blacklist_radius", blacklist_radius_, 0.5);
     pnh.param("goal_clearance", goal_params_.goal_clearance.clearance, 0.3);
     pnh.param("goal_search_radius", goal_params_.goal_clearance.search_radius, 1.0);
+    pnh.param("goal_unknown_clearance", goal_params_.goal_clearance.unknown_clearance, 0.3);
     if (goal_params_.goal_clearance.clearance > goal_params_.costmap.inflation_radius) {
       // clearanceAt is capped just above the inflation radius.
       ROS_WARN("exploration: ~goal_clearance %.2f m exceeds ~inflation_radius %.2f m, using the latter",

@@ -5,12 +5,30 @@
 
 namespace partial_map {
 
-bool cellWithClearance(const GridMap& grid, const PathDistanceField& distances, const Cell& candidate,
-                       const GoalClearanceParams& p, Cell* out) {
+namespace {
+
+// No unknown cell closer than `radius` [m] (Euclidean, cell centres): a local scan, as only the
+// few hundred cells around each candidate are asked.
+bool awayFromUnknown(const GridMap& grid, const Cell& c, double radius) {
+  const double r_cells = radius / grid.resolution();
+  const int k = static_cast<int>(std::ceil(r_cells - 1e-9));
+  const double r2 = r_cells * r_cells - 1e-9;
+  for (int dy = -k; dy <= k; ++dy)
+    for (int dx = -k; dx <= k; ++dx) {
+      if (dx * dx + dy * dy >= r2) continue;
+      const int x = c.x + dx, y = c.y + dy;
+      if (grid.inBounds(x, y) && grid.isUnknown(x, y)) return false;
+    }
+  return true;
+}
+
+bool nearestQualifying(const GridMap& grid, const PathDistanceField& distances, const Cell& candidate,
+                       const GoalClearanceParams& p, double unknown_clearance, Cell* out) {
   auto qualifies = [&](const Cell& c) {
     // A small tolerance: chamfer distances of exactly `clearance` must pass.
     return grid.isFree(c) && distances.clearanceAt(c) + 1e-9 >= p.clearance &&
-           distances.distanceTo(c) < PathDistanceField::kUnreachable;
+           distances.distanceTo(c) < PathDistanceField::kUnreachable &&
+           (unknown_clearance <= 0.0 || awayFromUnknown(grid, c, unknown_clearance));
   };
   if (qualifies(candidate)) {
     *out = candidate;
@@ -32,6 +50,14 @@ bool cellWithClearance(const GridMap& grid, const PathDistanceField& distances, 
       found = true;
     }
   return found;
+}
+
+}  // namespace
+
+bool cellWithClearance(const GridMap& grid, const PathDistanceField& distances, const Cell& candidate,
+                       const GoalClearanceParams& p, Cell* out) {
+  return (p.unknown_clearance > 0.0 && nearestQualifying(grid, distances, candidate, p, p.unknown_clearance, out)) ||
+         nearestQualifying(grid, distances, candidate, p, 0.0, out);
 }
 
 int moveCandidatesToClearance(const GridMap& grid, const PathDistanceField& distances,

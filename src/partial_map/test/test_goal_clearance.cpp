@@ -102,3 +102,30 @@ TEST(GoalClearance, NextGoalOfAFrontierAlongAWallHasClearance) {
   EXPECT_GE(f.clearanceAt(with.goal) + 1e-9, 0.3);
   EXPECT_EQ(with.candidates_moved, 1);
 }
+
+TEST(GoalClearance, GoalsArePulledBackFromTheUnknownWhenThereIsRoom) {
+  // Known free below row 6, unknown above: a frontier cell on row 5 moves 2 cells back (0.3 m
+  // from the nearest unknown cell), straight down.
+  GridMap g = GridMap::filled(15, 12, 0.1, 0);
+  for (int y = 6; y < 12; ++y)
+    for (int x = 0; x < 15; ++x) g.set(x, y, -1);
+  const PathDistanceField f(g, {7, 0}, costmap());
+  Cell out;
+  ASSERT_TRUE(cellWithClearance(g, f, {7, 5}, GoalClearanceParams{0.3, 1.0, 0.3}, &out));
+  EXPECT_EQ(out, (Cell{7, 3}));  // row 3: 0.3 m from row 6, the first row no unknown cell is closer to
+  ASSERT_TRUE(cellWithClearance(g, f, {7, 5}, GoalClearanceParams{0.3, 1.0, 0.0}, &out));
+  EXPECT_EQ(out, (Cell{7, 5}));  // off: the frontier cell itself
+}
+
+TEST(GoalClearance, WithoutRoomTheUnknownClearanceIsDropped) {
+  // Only two free rows between a wall and the unknown: no cell is 0.3 m from both, so the
+  // occupied clearance alone decides (here nothing qualifies: the candidate stays).
+  GridMap g = GridMap::filled(15, 12, 0.1, 0);
+  for (int x = 0; x < 15; ++x) g.set(x, 0, 100);
+  for (int y = 5; y < 12; ++y)
+    for (int x = 0; x < 15; ++x) g.set(x, y, -1);
+  const PathDistanceField f(g, {7, 3}, costmap());
+  Cell out;
+  ASSERT_TRUE(cellWithClearance(g, f, {7, 4}, GoalClearanceParams{0.3, 1.0, 0.3}, &out));
+  EXPECT_EQ(out, (Cell{7, 4}));  // row 4: 0.4 m from the wall; no row is also 0.3 m from the unknown
+}

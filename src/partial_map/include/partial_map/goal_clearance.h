@@ -2,7 +2,9 @@
 // where the scanned wall ends, and doorway frontiers span the whole opening), where move_base
 // rejects it as lethal: most of our goal failures were such rejections. This moves a candidate to
 // the nearest reachable free cell with the robot's clearance; an extension of thesis §4.2.2 that
-// is disabled by clearance = 0.
+// is disabled by clearance = 0. A goal right on the frontier also fails when the wall behind the
+// frontier appears next to it as the robot approaches, so the goal is preferably also kept
+// `unknown_clearance` back from unknown cells (within laser range the robot still sees past it).
 #pragma once
 #include <vector>
 
@@ -12,13 +14,15 @@
 namespace partial_map {
 
 struct GoalClearanceParams {
-  double clearance = 0.3;      // [m] minimum distance from the goal to the nearest occupied cell; 0 = off
-  double search_radius = 1.0;  // [m] how far from the middle cell the goal may move
+  double clearance = 0.3;          // [m] minimum distance from the goal to the nearest occupied cell; 0 = off
+  double search_radius = 1.0;      // [m] how far from the middle cell the goal may move
+  double unknown_clearance = 0.3;  // [m] preferred distance to the nearest unknown cell; 0 = off
 };
 
 // The free cell nearest (Euclidean) to `candidate` within `search_radius` whose clearance is at
-// least `clearance` and which `distances` reaches; `candidate` itself when it qualifies. False
-// (and `out` untouched) when no cell qualifies.
+// least `clearance` and which `distances` reaches; `candidate` itself when it qualifies. Cells
+// also `unknown_clearance` away from unknown cells are preferred; when none is in range the
+// unknown clearance is dropped. False (and `out` untouched) when no cell qualifies.
 bool cellWithClearance(const GridMap& grid, const PathDistanceField& distances, const Cell& candidate,
                        const GoalClearanceParams& params, Cell* out);
 
