@@ -13,6 +13,7 @@ add_library(${PROJECT_NAME}_exploration
   src/map_alignment.cpp
   src/next_goal_selection.cpp
   src/path_distance.cpp
+  src/repeated_goal_detector.cpp
   src/strategies/exploration_strategy.cpp
   src/strategies/layout_strategy.cpp
   src/strategies/nbv_exp_strategy.cpp
@@ -40,7 +41,7 @@ install(TARGETS exploration_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTIN
 if(CATKIN_ENABLE_TESTING)
   foreach(t test_frontier_detection test_candidate_location test_utility test_visible_area_gain
             test_goal_blacklist test_goal_clearance test_path_distance test_strategies test_exploration_metrics
-            test_localization_error test_map_alignment)
+            test_localization_error test_map_alignment test_repeated_goal_detector)
     catkin_add_gtest(${t} test/${t}.cpp)
     target_link_libraries(${t} ${PROJECT_NAME}_exploration gtest_main)
   endforeach()

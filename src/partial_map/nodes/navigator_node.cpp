@@ -23,6 +23,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include "partial_map/exploration_metrics.h"
+#include "partial_map/repeated_goal_detector.h"
 #include "ros_conversions.h"
 
 namespace partial_map {
@@ -66,6 +67,9 @@ class NavigatorNode {
     pnh.param("replan_period", replan_period_, 5.0);
     pnh.param("goal_timeout", goal_timeout_, 180.0);
     pnh.param("same_goal_radius", same_goal_radius_, 0.5);
+    int max_goal_repeats = 2;
+    pnh.param("max_goal_repeats", max_goal_repeats, 2);
+    repeated_goals_ = RepeatedGoalDetector(same_goal_radius_, max_goal_repeats);
     pnh.param("preempt_explored_goals", preempt_explored_goals_, true);
     pnh.param("max_request_failures", max_request_failures_, 20);
     pnh.param("move_base_lost_timeout", move_base_lost_timeout_, 10.0);
@@ -387,6 +391,12 @@ class NavigatorNode {
     if (outcome == "failed") {
       ++summary_.goals_failed;
       blacklist_.push_back(current_goal_->pose.position);
+    } else if (repeated_goals_.reached({current_goal_->pose.position.x, current_goal_->pose.position.y})) {
+      // Reached again and its frontier is still there: it cannot be explored from here.
+      blacklist_.push_back(current_goal_->pose.position);
+      ++summary_.goals_repeated;
+      ROS_WARN("navigator: goal (%.2f, %.2f) reached again without its frontier going away; not chosen again",
+               current_goal_->pose.position.x, current_goal_->pose.position.y);
     }
     record_.addGoal({simElapsed(), current_goal_->pose.position.x, current_goal_->pose.position.y, outcome, reason});
     const geometry_msgs::Point finished = current_goal_->pose.position;
@@ -494,6 +504,7 @@ class NavigatorNode {
   nav_msgs::Odometry::ConstPtr last_truth_;
   ros::Time last_truth_stamp_;
   LocalizationErrorStats localization_;
+  RepeatedGoalDetector repeated_goals_;
 
   bool started_ = false;
   std::atomic<bool> finished_{false};

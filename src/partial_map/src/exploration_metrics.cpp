@@ -125,6 +125,7 @@ std::string summaryJson(const RunSummary& s, const ExplorationRecord& record) {
     << ", \"max\": " << jsonOptional(lat.max_ms) << "},\n"
     << "  \"fallbacks\": " << s.fallbacks << ",\n"
     << "  \"wall_time_s\": " << jsonNumber(s.wall_time_s) << ",\n"
+    << "  \"goals_repeated\": " << s.goals_repeated << ",\n"
     << "  \"localization\": ";
   if (s.localization) {
     const LocalizationErrorSummary& l = *s.localization;

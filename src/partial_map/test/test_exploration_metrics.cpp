@@ -69,7 +69,8 @@ TEST(ExplorationRecord, FilesHaveTheSpecKeysAndColumns) {
   for (const char* key : {"\"world\"", "\"strategy\"", "\"alpha\"", "\"seed\"", "\"termination\"", "\"sim_time_s\"",
                           "\"distance_m\"", "\"explored_pct\"", "\"goals_selected\"", "\"goals_failed\"",
                           "\"goal_failure_ratio\": 0.25", "\"time_to_pct\"", "\"90\": 12.5", "\"layout_calls\"",
-                          "\"layout_latency_ms\"", "\"p50\": 250", "\"fallbacks\"", "\"wall_time_s\""})
+                          "\"layout_latency_ms\"", "\"p50\": 250", "\"fallbacks\"", "\"wall_time_s\"",
+                          "\"goals_repeated\": 0"})
     EXPECT_NE(json.find(key), std::string::npos) << key;
   const std::string path = ::testing::TempDir() + "timeseries.csv";
   ASSERT_TRUE(r.writeTimeseriesCsv(path));

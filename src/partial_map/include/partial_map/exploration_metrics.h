@@ -80,6 +80,7 @@ struct RunSummary {
   long seed = 0;
   double sim_time_s = 0, distance_m = 0, explored_pct = 0, wall_time_s = 0;
   unsigned goals_selected = 0, goals_failed = 0, layout_calls = 0, fallbacks = 0;
+  unsigned goals_repeated = 0;  // reached goals blacklisted as reached again (extension key)
   // SLAM pose error against ground truth (an extension key of summary.json; null without ground truth).
   std::optional<LocalizationErrorSummary> localization;
   // The final map's walls against the true walls (extension key "map_alignment").

@@ -9,7 +9,7 @@ COLUMNS = ("world", "strategy", "alpha", "seed", "termination", "sim_time_s", "d
            "goals_selected", "goals_failed", "goal_failure_ratio", "time_to_90_s", "time_to_95_s",
            "time_to_99_s", "layout_calls", "layout_latency_p50_ms", "layout_latency_p95_ms",
            "layout_latency_max_ms", "fallbacks", "wall_time_s", "crash_reason", "episode_dir",
-           "slam_mean_error_m", "slam_max_error_m", "map_aligned_within_1_cell")
+           "slam_mean_error_m", "slam_max_error_m", "map_aligned_within_1_cell", "goals_repeated")
 
 
 def episode_dirs(out_dir):
