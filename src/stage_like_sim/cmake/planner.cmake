@@ -9,7 +9,8 @@ add_library(${PROJECT_NAME}_planning
   src/planning/goal_validation.cpp
   src/planning/navigation_executive.cpp
   src/planning/path_follower.cpp
-  src/planning/progress_monitor.cpp)
+  src/planning/progress_monitor.cpp
+  src/planning/rotate_recovery.cpp)
 target_link_libraries(${PROJECT_NAME}_planning ${PROJECT_NAME}_geometry)
 
 add_executable(planner nodes/planner_node.cpp)

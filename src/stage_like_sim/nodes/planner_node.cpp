@@ -45,6 +45,7 @@ class PlannerNode {
     pnh_.param("goal_tolerance", p.goal_tolerance, p.goal_tolerance);
     pnh_.param("planner_frequency", p.planner_frequency, p.planner_frequency);
     pnh_.param("planner_patience", p.planner_patience, p.planner_patience);
+    pnh_.param("recovery_rotations", p.recovery_rotations, p.recovery_rotations);
     pnh_.param("cost_factor", p.astar.cost_factor, p.astar.cost_factor);
     pnh_.param("neutral_cost", p.astar.neutral_cost, p.astar.neutral_cost);
     pnh_.param("unknown_cost", p.astar.unknown_cost, p.astar.unknown_cost);

@@ -20,7 +20,11 @@ std::string fmt(const char* f, double a, double b, double c = 0, double d = 0, d
 }  // namespace
 
 NavigationExecutive::NavigationExecutive(ExecutiveParams params)
-    : params_(params), astar_(params.astar), follower_(params.follower), progress_(params.progress) {}
+    : params_(params),
+      astar_(params.astar),
+      follower_(params.follower),
+      progress_(params.progress),
+      recovery_(0.5 * params.follower.max_vel_theta) {}
 
 void NavigationExecutive::setCostmap(std::shared_ptr<const Costmap> costmap) {
   costmap_ = std::move(costmap);
@@ -41,11 +45,14 @@ void NavigationExecutive::setGoal(const Pose2D& goal, bool use_yaw, double now) 
   plan_failing_since_ = -1.0;
   follower_.setPath({});
   progress_started_ = false;
+  recovery_ = RotateRecovery(0.5 * params_.follower.max_vel_theta);
+  recoveries_used_ = 0;
 }
 
 void NavigationExecutive::cancel() {
   state_ = GoalState::kIdle;
   have_plan_ = false;
+  recovery_ = RotateRecovery(0.5 * params_.follower.max_vel_theta);
   follower_.setPath({});
 }
 
@@ -146,6 +153,19 @@ ExecutiveOutput NavigationExecutive::step(const Pose2D& robot, double now) {
     return out;
   }
 
+  if (recovery_.active()) {
+    out.cmd = recovery_.step(robot);
+    if (recovery_.active()) {
+      // A robot that cannot even turn (stalled) gives up after the usual timeout.
+      if (now - recovery_.startedAt() >= std::max(params_.progress.timeout, 4.0 * M_PI / params_.follower.max_vel_theta))
+        return abort(fmt("no progress: the robot moved less than %.2f m in %.1f s and could not turn on the spot",
+                         params_.progress.distance, params_.progress.timeout));
+      return out;
+    }
+    progress_.reset(robot, now);  // the turn is done: follow a fresh plan on the updated map
+    replan_requested_ = true;
+  }
+
   // The thesis's "frontier that becomes a wall": re-check the goal whenever the map changes.
   if (map_changed_ || !have_plan_) {
     const std::shared_ptr<const Costmap> cm = planningCostmap({robot.x, robot.y}, {goal_.x, goal_.y});
@@ -203,9 +223,18 @@ ExecutiveOutput NavigationExecutive::step(const Pose2D& robot, double now) {
   const FollowerOutput f = follower_.compute(robot, *costmap_);
   out.cmd = f.cmd;
   if (f.blocked) replan_requested_ = true;
-  if (!progress_.update(robot, now))
+  if (!progress_.update(robot, now)) {
+    if (recoveries_used_ < params_.recovery_rotations) {
+      ++recoveries_used_;
+      recovery_.start(robot, now);
+      out.cmd = recovery_.step(robot);
+      out.reason = "no progress: rotate recovery";
+      return out;
+    }
     return abort(fmt("no progress: the robot moved less than %.2f m in %.1f s", params_.progress.distance,
-                     params_.progress.timeout));
+                     params_.progress.timeout) +
+                 (recoveries_used_ > 0 ? " (after a rotate recovery)" : ""));
+  }
   return out;
 }
 

@@ -143,7 +143,9 @@ TEST(NavigationExecutive, UnreachableGoalIsAbortedAfterPlannerPatience) {
 }
 
 TEST(NavigationExecutive, NoProgressIsAborted) {
-  NavigationExecutive ex;
+  ExecutiveParams params;
+  params.recovery_rotations = 0;
+  NavigationExecutive ex(params);
   ex.setCostmap(costmapOf(twoRooms()));
   fixtures::UnicycleRobot robot;
   robot.pose = {1.0, 1.5, 0.0};
@@ -152,6 +154,43 @@ TEST(NavigationExecutive, NoProgressIsAborted) {
   EXPECT_EQ(run.state, GoalState::kAborted);
   EXPECT_NE(run.reason.find("no progress"), std::string::npos) << run.reason;
   EXPECT_NEAR(run.time, ex.params().progress.timeout, 0.15);
+}
+
+TEST(NavigationExecutive, AStalledRobotGivesUpAfterTheRotateRecoveryToo) {
+  NavigationExecutive ex;  // one rotate recovery by default
+  ex.setCostmap(costmapOf(twoRooms()));
+  fixtures::UnicycleRobot robot;
+  robot.pose = {1.0, 1.5, 0.0};
+  ex.setGoal({3.0, 1.5, 0.0}, false, 0.0);
+  const DriveResult run = drive(ex, robot, *ex.costmap(), 120.0, nullptr, /*robot_moves=*/false);
+  EXPECT_EQ(run.state, GoalState::kAborted);
+  EXPECT_NE(run.reason.find("could not turn on the spot"), std::string::npos) << run.reason;
+  EXPECT_NEAR(run.time, 2 * ex.params().progress.timeout, 0.25);
+}
+
+TEST(NavigationExecutive, TheRotateRecoveryTurnsOnceAndThenTheGoalIsReached) {
+  NavigationExecutive ex;
+  ex.setCostmap(costmapOf(twoRooms()));
+  fixtures::UnicycleRobot robot;
+  robot.pose = {1.0, 1.5, 0.0};
+  ex.setGoal({3.0, 1.5, 0.0}, false, 0.0);
+  // Wheels blocked for translation for the first 25 s (turning works), free afterwards.
+  double t = 0.0, turned = 0.0;
+  std::string reasons;
+  GoalState state = GoalState::kActive;
+  for (; t < 120.0 && state == GoalState::kActive; t += 0.1) {
+    const ExecutiveOutput out = ex.step(robot.pose, t);
+    state = out.state;
+    if (!out.reason.empty()) reasons += out.reason + "; ";
+    VelocityCommand cmd = out.cmd;
+    if (t < 25.0) cmd.v = 0.0;
+    const double yaw = robot.pose.yaw;
+    robot.apply(cmd, 0.1, *ex.costmap());
+    turned += std::abs(normalizeAngle(robot.pose.yaw - yaw));
+  }
+  EXPECT_EQ(state, GoalState::kSucceeded) << reasons;
+  EXPECT_NE(reasons.find("rotate recovery"), std::string::npos) << reasons;
+  EXPECT_GE(turned, 2 * M_PI - 0.2);  // the full turn (plus the small turns of path following)
 }
 
 TEST(NavigationExecutive, ReplansWhenTheMapBlocksThePath) {

@@ -11,6 +11,7 @@
 #include "stage_like_sim/planning/costmap.h"
 #include "stage_like_sim/planning/path_follower.h"
 #include "stage_like_sim/planning/progress_monitor.h"
+#include "stage_like_sim/planning/rotate_recovery.h"
 
 namespace stage_like_sim {
 namespace planning {
@@ -21,6 +22,7 @@ struct ExecutiveParams {
   double goal_tolerance = 0.2;       // m, navfn's default_tolerance: how far the plan may end from a blocked goal
   double planner_frequency = 1.0;    // Hz, max rate of replanning as the map grows (0 = only when blocked)
   double planner_patience = 3.0;     // s of failed planning before ABORTED "no path"
+  int recovery_rotations = 1;        // full turns on the spot tried per goal before ABORTED "no progress" (0 = none)
   AStarParams astar;
   FollowerParams follower;
   ProgressParams progress;
@@ -71,6 +73,8 @@ class NavigationExecutive {
   AStarPlanner astar_;
   PathFollower follower_;
   ProgressMonitor progress_;
+  RotateRecovery recovery_;
+  int recoveries_used_ = 0;
   std::shared_ptr<const Costmap> costmap_;
   std::shared_ptr<const Costmap> grown_;  // cache of planningCostmap for the current costmap
   bool map_changed_ = false;          // since the last step: re-check the goal and the path
