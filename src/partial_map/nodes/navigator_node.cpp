@@ -146,7 +146,9 @@ class NavigatorNode {
     GridMap grid;
     std::string error;
     if (!alignment_ || !map || !toGridMap(*map, &grid, &error)) return;
-    summary_.map_alignment = alignment_->measure(grid);
+    const MapAlignment a = alignment_->measure(grid);
+    if (a.occupied_cells == 0) return;  // no wall mapped: nothing to align (stays null)
+    summary_.map_alignment = a;
     ROS_INFO("navigator: %zu occupied map cells, %.1f %% within one cell of a true wall", summary_.map_alignment->occupied_cells,
              100.0 * summary_.map_alignment->within_1_cell);
   }

@@ -26,6 +26,8 @@ FREE_GOAL = (1.5, 1.5)
 SPEC_KEYS = {"world", "strategy", "alpha", "seed", "termination", "sim_time_s", "distance_m", "explored_pct",
              "goals_selected", "goals_failed", "goal_failure_ratio", "time_to_pct", "layout_calls",
              "layout_latency_ms", "fallbacks", "wall_time_s"}
+# Documented extensions (package README); the SPEC keys keep their names and meaning.
+EXTENSION_KEYS = {"goals_repeated", "localization", "map_alignment"}
 
 
 def grid(w, h, value):
@@ -137,7 +139,11 @@ class NavigatorTest(unittest.TestCase):
         time.sleep(0.5)
         with open(os.path.join(RESULTS, "summary.json")) as f:
             summary = json.load(f)
-        self.assertEqual(set(summary), SPEC_KEYS)
+        self.assertEqual(set(summary), SPEC_KEYS | EXTENSION_KEYS)
+        # No ground-truth pose topic and no wall in the fake map: nothing to measure.
+        self.assertIsNone(summary["localization"])
+        self.assertIsNone(summary["map_alignment"])
+        self.assertEqual(summary["goals_repeated"], 0)
         self.assertEqual(summary["termination"], "no_frontiers")
         self.assertEqual(summary["world"], "fake")
         self.assertEqual(summary["seed"], 7)
@@ -151,8 +157,10 @@ class NavigatorTest(unittest.TestCase):
         self.assertGreaterEqual(len(rows), 2)
         self.assertEqual(rows[-1][3:], ["2", "1"])
         with open(os.path.join(RESULTS, "goals.csv")) as f:
-            outcomes = [r["outcome"] for r in csv.DictReader(f)]
-        self.assertEqual(outcomes, ["failed", "succeeded"])
+            goals = list(csv.DictReader(f))
+        self.assertEqual([g["outcome"] for g in goals], ["failed", "succeeded"])
+        self.assertTrue(goals[0]["reason"].startswith("ABORTED"), goals[0]["reason"])
+        self.assertEqual(goals[1]["reason"], "")
 
 
 if __name__ == "__main__":
