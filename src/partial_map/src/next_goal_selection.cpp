@@ -1,5 +1,7 @@
 #include "partial_map/next_goal_selection.h"
 
+#include <algorithm>
+
 namespace partial_map {
 
 // Thesis §4.2.5, Algorithm 4.
@@ -29,6 +31,18 @@ NextGoalResult selectNextGoal(const GridMap& grid, const Cell& robot, Exploratio
   }
   const PathDistanceField distances(grid, start, params.costmap);
   out.candidates_moved = moveCandidatesToClearance(grid, distances, params.goal_clearance, &out.frontiers);
+  // A moved candidate can lie farther than the blacklist radius from every cell of its frontier,
+  // so the blacklist applies to the candidates too: a goal that failed, or was reached without its
+  // frontier going away, is not handed out again.
+  if (blacklist.size() > 0) {
+    out.frontiers.erase(std::remove_if(out.frontiers.begin(), out.frontiers.end(),
+                                       [&](const Frontier& f) { return blacklist.contains(grid.cellCenter(f.candidate)); }),
+                        out.frontiers.end());
+    if (out.frontiers.empty()) {
+      out.message = "no reachable frontier (the remaining candidates are blacklisted)";
+      return out;
+    }
+  }
   const StrategyContext ctx{grid, start, out.frontiers, distances, params.distance_metric};
   out.strategy = strategy.evaluate(ctx);
   if (out.strategy.early_stop) {

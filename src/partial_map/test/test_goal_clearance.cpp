@@ -129,3 +129,22 @@ TEST(GoalClearance, WithoutRoomTheUnknownClearanceIsDropped) {
   ASSERT_TRUE(cellWithClearance(g, f, {7, 4}, GoalClearanceParams{0.3, 1.0, 0.3}, &out));
   EXPECT_EQ(out, (Cell{7, 4}));  // row 4: 0.4 m from the wall; no row is also 0.3 m from the unknown
 }
+
+TEST(GoalClearance, ABlacklistedMovedCandidateIsNotHandedOutAgain) {
+  // An open room whose top rows are unknown: the goal is kept 0.8 m back from the unknown, so it
+  // lies farther than the blacklist radius (0.5 m) from every frontier cell and blacklisting the
+  // goal excludes none of them; the candidate itself must be excluded.
+  GridMap g = GridMap::filled(20, 20, 0.1, 0);
+  for (int y = 15; y < 20; ++y)
+    for (int x = 0; x < 20; ++x) g.set(x, y, -1);
+  NearestFrontierStrategy nearest;
+  NextGoalParams params;
+  params.goal_clearance = GoalClearanceParams{0.3, 1.0, 0.8};
+  const NextGoalResult first = selectNextGoal(g, {10, 1}, nearest, GoalBlacklist(0.5), params);
+  ASSERT_EQ(first.status, GoalStatus::kGoal);
+  EXPECT_LE(first.goal.y, 7);  // 0.8 m below the unknown rows
+  GoalBlacklist blacklist(0.5);
+  blacklist.add(g.cellCenter(first.goal));
+  const NextGoalResult again = selectNextGoal(g, {10, 1}, nearest, blacklist, params);
+  EXPECT_EQ(again.status, GoalStatus::kNoFrontiers) << again.message;
+}
