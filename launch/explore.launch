@@ -9,6 +9,7 @@
   <arg name="alpha" default="0.5" doc="criteria weight of Eq. 4.1"/>
   <arg name="distance_metric" default="path" doc="d of Eq. 4.1: path | euclidean (thesis §4.2.4)"/>
   <arg name="goal_clearance" default="0.3" doc="m: candidates closer to a wall move to the nearest cell this far from one; 0 = Algorithm 3's middle cell"/>
+  <arg name="es_open_frontier_length" default="0" doc="m: layout_es does not stop while a frontier this long is tied to no partial room; 0 = SPEC §4 item 5 as written"/>
   <arg name="seed" default="0" doc="simulator noise seed"/>
   <arg name="sync" default="true" doc="pause simulated time while a goal / layout is computed"/>
   <arg name="rviz" default="false"/>
@@ -42,6 +43,7 @@
     <arg name="layout_timeout" value="$(arg layout_timeout)"/>
     <arg name="distance_metric" value="$(arg distance_metric)"/>
     <arg name="goal_clearance" value="$(arg goal_clearance)"/>
+    <arg name="es_open_frontier_length" value="$(arg es_open_frontier_length)"/>
   </include>
 
   <include file="$(find partial_map)/launch/navigator.launch">

@@ -5,6 +5,7 @@
   <arg name="layout_timeout" default="10.0" doc="seconds to wait for map_analyzer before the nbv fallback"/>
   <arg name="distance_metric" default="path" doc="d of Eq. 4.1: path | euclidean (thesis §4.2.4)"/>
   <arg name="goal_clearance" default="0.3" doc="m: candidates closer to a wall move to the nearest cell this far from one; 0 = Algorithm 3's middle cell"/>
+  <arg name="es_open_frontier_length" default="0" doc="m: layout_es does not stop while a frontier this long is tied to no partial room; 0 = SPEC §4 item 5 as written"/>
   <node pkg="partial_map" type="exploration" name="exploration" output="screen">
     <rosparam command="load" file="$(find partial_map)/config/exploration.yaml"/>
     <param name="strategy" value="$(arg strategy)"/>
@@ -12,5 +13,6 @@
     <param name="layout_timeout" value="$(arg layout_timeout)"/>
     <param name="distance_metric" value="$(arg distance_metric)"/>
     <param name="goal_clearance" value="$(arg goal_clearance)"/>
+    <param name="es_open_frontier_length" value="$(arg es_open_frontier_length)"/>
   </node>
 </launch>

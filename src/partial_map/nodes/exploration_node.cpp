@@ -27,6 +27,7 @@ class ExplorationNode {
     pnh.param("nbv_rays", strategy_params_.view.num_rays, 0);
     pnh.param("nbv_threads", strategy_params_.view.num_threads, 2);
     pnh.param("frontier_min_size", goal_params_.frontier.min_size, 3);
+    pnh.param("es_open_frontier_length", strategy_params_.es_open_frontier_length, 0.0);
     pnh.param("robot_radius", goal_params_.costmap.robot_radius, 0.2);
     pnh.param("inflation_radius", goal_params_.costmap.inflation_radius, 0.4);
     pnh.param("blacklist_radius", blacklist_radius_, 0.5);

@@ -129,6 +129,26 @@ TEST_F(StrategiesTest, EarlyStopOnlyWithLayoutEs) {
   EXPECT_EQ(run("layout").status, GoalStatus::kGoal);
 }
 
+TEST_F(StrategiesTest, OpenFrontierGuardVetoesAVacuousEarlyStop) {
+  const auto probe = run("nearest");
+  const int right = frontierAtX(probe, true);
+  const double right_length = probe.frontiers[right].cells.size() * grid.resolution();  // 4 cells, 0.4 m
+  oracle->answer.ok = true;
+  oracle->answer.early_stop = true;
+  oracle->answer.gains = {{frontierAtX(probe, false), 0.5}};  // the wide opening is tied to no room
+  sp.es_open_frontier_length = right_length - 0.05;
+  const auto vetoed = run("layout_es");
+  EXPECT_EQ(vetoed.status, GoalStatus::kGoal);
+  EXPECT_FALSE(vetoed.strategy.early_stop);
+  sp.es_open_frontier_length = right_length + 0.05;  // shorter than the guard: a small gap, stop
+  EXPECT_EQ(run("layout_es").status, GoalStatus::kEarlyStop);
+  sp.es_open_frontier_length = 0.0;  // SPEC §4 item 5 as written
+  EXPECT_EQ(run("layout_es").status, GoalStatus::kEarlyStop);
+  oracle->answer.gains[right] = 2.0;  // tied to a partial room: the analyzer's verdict stands
+  sp.es_open_frontier_length = right_length - 0.05;
+  EXPECT_EQ(run("layout_es").status, GoalStatus::kEarlyStop);
+}
+
 TEST_F(StrategiesTest, NoFrontiersWhenEverythingIsKnown) {
   grid = GridMap::filled(10, 10, 0.1, 0);
   EXPECT_EQ(run("nbv").status, GoalStatus::kNoFrontiers);

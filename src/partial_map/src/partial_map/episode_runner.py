@@ -40,6 +40,7 @@ class RunnerConfig:
     snapshots: bool = False           # also run map_snapshots in the episode's graph (Figs 6.38/6.39 maps)
     port_retries: int = 3
     extra_env: dict = field(default_factory=dict)
+    launch_args: tuple = ()           # extra NAME:=VALUE arguments for explore.launch (--launch-arg)
 
     def effective_wall_timeout(self):
         if self.wall_timeout_s is not None:
@@ -61,7 +62,7 @@ def launch_arguments(episode, episode_dir, config):
             "sync:=" + ("true" if config.sync else "false")]
     if config.start:
         args.append("start:=" + config.start)
-    return args
+    return args + list(config.launch_args)
 
 
 def episode_command(episode, episode_dir, config, port):

@@ -48,6 +48,18 @@ def _start(text):
     return values
 
 
+RESERVED_LAUNCH_ARGS = ("world", "strategy", "alpha", "seed", "results_dir", "time_limit", "sync", "start")
+
+
+def _launch_arg(text):
+    name, sep, value = text.partition(":=")
+    if not sep or not name or not value or any(c.isspace() for c in name):
+        raise argparse.ArgumentTypeError("--launch-arg needs NAME:=VALUE, got %r" % text)
+    if name in RESERVED_LAUNCH_ARGS:
+        raise argparse.ArgumentTypeError("%s is set by the runner itself (use its own option)" % name)
+    return text
+
+
 def _positive_int(text):
     value = int(text)
     if value < 1:
@@ -71,6 +83,9 @@ def parser():
                    help="simulated seconds per episode before termination time_limit; default 7200")
     p.add_argument("--start", type=_start, default=None, help="robot start pose X,Y,YAW in the world frame "
                    "(default: the world file's robot pose)")
+    p.add_argument("--launch-arg", type=_launch_arg, action="append", default=[], metavar="NAME:=VALUE",
+                   help="extra argument for launch/explore.launch in every episode, e.g. goal_clearance:=0 "
+                        "(repeatable); results are keyed without it, so use a separate --out per setting")
     p.add_argument("--out", required=True, help="results folder (re-running with the same DIR resumes)")
     return p
 
@@ -141,7 +156,7 @@ def main(argv=None):
 def _sweep(args, command_line, worlds, strategies, episodes, launch_file, out_dir):
     start = ",".join("%g" % v for v in args.start) if args.start else None
     config = RunnerConfig(out_dir=out_dir, launch_file=launch_file, time_limit_s=args.time_limit, start=start,
-                          snapshots=True)
+                          snapshots=True, launch_args=tuple(args.launch_arg))
     done, pending = split_finished(episodes, out_dir)
     areas, grids = _free_areas(worlds)
     finished = [results.read_summary(os.path.join(out_dir, row["episode_dir"]))

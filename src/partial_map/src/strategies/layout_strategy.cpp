@@ -4,6 +4,14 @@
 
 namespace partial_map {
 
+bool LayoutStrategy::openFrontierOutsideLayout(const StrategyContext& ctx, const LayoutPrediction& pred) const {
+  if (open_frontier_length_ <= 0.0) return false;
+  const double res = ctx.grid.resolution();
+  for (const Frontier& f : ctx.frontiers)
+    if (!pred.gains.count(f.id) && static_cast<double>(f.cells.size()) * res >= open_frontier_length_) return true;
+  return false;
+}
+
 StrategyResult LayoutStrategy::evaluate(const StrategyContext& ctx) {
   StrategyResult r;
   r.evaluations = initialEvaluations(ctx);
@@ -16,7 +24,7 @@ StrategyResult LayoutStrategy::evaluate(const StrategyContext& ctx) {
     nbv_.scoreWithVisibleArea(ctx, &r.evaluations);
     return r;
   }
-  if (early_stop_ && pred.early_stop) r.early_stop = true;  // §4.4; the goal is still filled in
+  if (early_stop_ && pred.early_stop) r.early_stop = !openFrontierOutsideLayout(ctx, pred);  // §4.4; goal still filled in
   // F': reachable frontiers the layout service tied to a partial room (§4.2.3).
   std::vector<FrontierEvaluation> tied = r.evaluations;
   bool any_tied = false;

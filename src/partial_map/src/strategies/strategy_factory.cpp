@@ -18,7 +18,11 @@ std::unique_ptr<ExplorationStrategy> makeStrategy(const std::string& name, const
   if (name == "nbv") return std::make_unique<NbvStrategy>(p.alpha, p.view);
   if (name == "nbv_exp") return std::make_unique<NbvExpStrategy>(p.nbv_exp_lambda, p.view);
   if (name == "layout") return std::make_unique<LayoutStrategy>(p.alpha, false, std::move(oracle), p.view);
-  if (name == "layout_es") return std::make_unique<LayoutStrategy>(p.alpha, true, std::move(oracle), p.view);
+  if (name == "layout_es") {
+    auto es = std::make_unique<LayoutStrategy>(p.alpha, true, std::move(oracle), p.view);
+    es->setOpenFrontierGuard(p.es_open_frontier_length);
+    return es;
+  }
   return nullptr;
 }
 

@@ -73,3 +73,18 @@ def test_a_second_sweep_in_the_same_folder_is_refused(tmp_path, capsys):
     with ResultsLock(str(out)):
         assert main(["--worlds", world, "--runs", "1", "--out", str(out)]) == 2
     assert "another experiment (pid %d)" % os.getpid() in capsys.readouterr().err
+
+
+def test_launch_args_reach_every_episode_command_and_bad_ones_are_refused():
+    from partial_map.episode_matrix import Episode
+    from partial_map.episode_runner import RunnerConfig, launch_arguments
+    args = parser().parse_args(["--worlds", "a", "--out", "D", "--launch-arg", "goal_clearance:=0",
+                                "--launch-arg", "es_open_frontier_length:=1.0"])
+    assert args.launch_arg == ["goal_clearance:=0", "es_open_frontier_length:=1.0"]
+    for bad in ("goal_clearance=0", ":=1", "x:=", "seed:=3", "a b:=1"):
+        with pytest.raises(SystemExit):
+            parser().parse_args(["--worlds", "a", "--out", "D", "--launch-arg", bad])
+    config = RunnerConfig(out_dir="D", launch_file="L", time_limit_s=60, launch_args=tuple(args.launch_arg))
+    command = launch_arguments(Episode("w", "/w.world", "nbv", 0.5, 1), "E", config)
+    assert command[-2:] == ["goal_clearance:=0", "es_open_frontier_length:=1.0"]
+    assert "seed:=1" in command

@@ -14,6 +14,9 @@ struct StrategyParams {
   double alpha = 0.5;          // criteria weight of Eq. 4.1
   double nbv_exp_lambda = 0.2; // lambda of A*exp(-lambda*L) [1/m]
   VisibleAreaParams view;
+  // layout_es: no early stop while a reachable frontier at least this long [m] is tied to no
+  // partial room (an opening the layout does not describe); 0 = SPEC §4 item 5 as written.
+  double es_open_frontier_length = 0.0;
 };
 
 const std::vector<std::string>& strategyNames();
