@@ -175,6 +175,10 @@ class EpisodeRun:
         while True:
             if stop_event.is_set():
                 stop_episode(popen, token)
+                # The navigator writes a `crashed` summary when it is stopped; a resume would take it
+                # for this episode's result.
+                if os.path.exists(results.summary_path(self.directory)):
+                    os.remove(results.summary_path(self.directory))
                 raise EpisodeInterrupted(self.episode.key)
             summary = results.read_summary(self.directory)
             if summary is not None:

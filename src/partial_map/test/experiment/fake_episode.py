@@ -6,6 +6,7 @@ then behaves according to the strategy name:
   broken  -> roslaunch-like error line, exit 1 (a launch file that does not load)
   crash   -> a few timeseries rows, a roslaunch-like "process has died" line, exit 1
   hang    -> a timeseries row, a child in its own session (like a roslaunch node), then sleeps
+  stopped -> sleeps, and on SIGINT writes a `crashed` summary.json, as the navigator does when stopped
   linger  -> writes its results, then waits for SIGINT like roslaunch with a non-required node
   other   -> writes timeseries.csv and summary.json (values depend on strategy and seed), exits 0
 """
@@ -46,6 +47,14 @@ def main():
     if strategy == "crash":
         print("[navigator-5] process has died [pid 42, exit code 1, cmd navigator]", flush=True)
         sys.exit(1)
+    if strategy == "stopped":
+        def write_crashed(*_):
+            with open(os.path.join(out, "summary.json"), "w") as handle:
+                json.dump({"world": args["world"], "strategy": strategy, "seed": seed, "termination": "crashed",
+                           "sim_time_s": 5.0}, handle)
+            sys.exit(0)
+        signal.signal(signal.SIGINT, write_crashed)
+        time.sleep(1000)
     if strategy == "hang":
         child = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(1000)"], start_new_session=True)
         with open(os.path.join(out, "child.pid"), "w") as handle:

@@ -122,7 +122,8 @@ def test_ctrl_c_stops_running_episodes_and_leaves_them_for_resume(tmp_path, fake
     import threading
 
     import pytest
-    episodes = [_episode("hang", seed) for seed in range(3)]
+    # "stopped" writes a crashed summary when stopped, as the navigator does: it must not count as a result.
+    episodes = [_episode("hang", 0), _episode("stopped", 1), _episode("hang", 2)]
     timer = threading.Timer(3.0, _thread.interrupt_main)
     timer.start()
     start = time.monotonic()
