@@ -1,6 +1,7 @@
 """Episode runner: isolation (own port, log dir, ROS home), completion, crash, hang/timeout, resume."""
 import json
 import os
+import signal
 import time
 
 from partial_map import episode_results as results
@@ -124,12 +125,16 @@ def test_ctrl_c_stops_running_episodes_and_leaves_them_for_resume(tmp_path, fake
     import pytest
     # "stopped" writes a crashed summary when stopped, as the navigator does: it must not count as a result.
     episodes = [_episode("hang", 0), _episode("stopped", 1), _episode("hang", 2)]
+    # interrupt_main does nothing when SIGINT is ignored, as it is for a background job of a
+    # non-interactive shell: install Python's handler for this test.
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     timer = threading.Timer(3.0, _thread.interrupt_main)
     timer.start()
     start = time.monotonic()
     with pytest.raises(KeyboardInterrupt):
         run_all(episodes, _config(tmp_path), jobs=2, show_progress=False)
     timer.cancel()
+    signal.signal(signal.SIGINT, previous)
     assert time.monotonic() - start < 30
     done, pending = split_finished(episodes, str(tmp_path))
     assert done == [] and pending == episodes
