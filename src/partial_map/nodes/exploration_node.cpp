@@ -79,6 +79,7 @@ class ExplorationNode {
                 req.robot_pose.header.frame_id.c_str(), req.map.header.frame_id.c_str());
       return false;
     }
+    if (req.frontiers_only) return onFrontiersOnly(req, grid, t0, res);
     const std::string name = req.strategy.empty() ? default_strategy_ : req.strategy;
     layout_->setMap(&req.map);
     std::unique_ptr<ExplorationStrategy> strategy = makeStrategy(name, strategy_params_, layout_);
@@ -87,13 +88,8 @@ class ExplorationNode {
       return false;
     }
     Cell robot;
-    if (!grid.worldToCell(req.robot_pose.pose.position.x, req.robot_pose.pose.position.y, &robot)) {
-      ROS_ERROR("exploration: the robot (%.2f, %.2f) is outside the map", req.robot_pose.pose.position.x,
-                req.robot_pose.pose.position.y);
-      return false;
-    }
-    GoalBlacklist blacklist(blacklist_radius_);
-    for (const auto& p : req.blacklist) blacklist.add({p.x, p.y});
+    if (!robotCell(req, grid, &robot)) return false;
+    const GoalBlacklist blacklist = blacklistOf(req);
 
     const NextGoalResult result = selectNextGoal(grid, robot, *strategy, blacklist, goal_params_);
     layout_->setMap(nullptr);
@@ -137,6 +133,43 @@ class ExplorationNode {
              result.status == GoalStatus::kGoal ? "GOAL" : (result.status == GoalStatus::kEarlyStop ? "EARLY_STOP" : "NO_FRONTIERS"),
              result.message.empty() ? "" : (" (" + result.message + ")").c_str(), 1000.0 * res.compute_time_s, layout_ms);
     publishMarkers(grid, req, res);
+    return true;
+  }
+
+  bool robotCell(const explore_msgs::GetNextGoal::Request& req, const GridMap& grid, Cell* robot) const {
+    if (grid.worldToCell(req.robot_pose.pose.position.x, req.robot_pose.pose.position.y, robot)) return true;
+    ROS_ERROR("exploration: the robot (%.2f, %.2f) is outside the map", req.robot_pose.pose.position.x,
+              req.robot_pose.pose.position.y);
+    return false;
+  }
+
+  GoalBlacklist blacklistOf(const explore_msgs::GetNextGoal::Request& req) const {
+    GoalBlacklist blacklist(blacklist_radius_);
+    for (const auto& p : req.blacklist) blacklist.add({p.x, p.y});
+    return blacklist;
+  }
+
+  // The navigator's cheap check while driving: frontiers only, no strategy and no layout call, so
+  // the markers of the last goal decision stay as they are.
+  bool onFrontiersOnly(const explore_msgs::GetNextGoal::Request& req, const GridMap& grid,
+                       std::chrono::steady_clock::time_point t0, explore_msgs::GetNextGoal::Response& res) {
+    Cell robot, start;
+    if (!robotCell(req, grid, &robot)) return false;
+    std::string message;
+    const std::vector<Frontier> frontiers =
+        detectReachableFrontiers(grid, robot, blacklistOf(req), goal_params_, &start, &message);
+    res.status = frontiers.empty() ? explore_msgs::GetNextGoal::Response::NO_FRONTIERS
+                                   : explore_msgs::GetNextGoal::Response::GOAL;
+    res.chosen_frontier_id = -1;
+    for (const Frontier& f : frontiers) res.frontiers.push_back(toFrontierMsg(grid, f));
+    res.goal.header.frame_id = req.map.header.frame_id.empty() ? "map" : req.map.header.frame_id;
+    res.goal.header.stamp = req.map.header.stamp;
+    res.goal.pose.orientation.w = 1.0;
+    res.layout_latency_s = -1.0;
+    res.compute_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // Same form as the goal requests' line: scripts/benchmark_stack.py sums them.
+    ROS_INFO("exploration [frontiers_only]: %zu frontiers%s, %.0f ms", frontiers.size(),
+             message.empty() ? "" : (" (" + message + ")").c_str(), 1000.0 * res.compute_time_s);
     return true;
   }
 

@@ -14,21 +14,26 @@ int selectBestLocation(const std::vector<FrontierEvaluation>& evaluations) {
   return best;
 }
 
+std::vector<Frontier> detectReachableFrontiers(const GridMap& grid, const Cell& robot, const GoalBlacklist& blacklist,
+                                               const NextGoalParams& params, Cell* start, std::string* message) {
+  *start = robot;
+  if (!grid.isFree(robot) && !grid.nearestFreeCell(robot, params.robot_search_radius_cells, start)) {
+    *message = "the robot's cell and its surroundings are not free in the map";
+    return {};
+  }
+  auto excluded = [&](const Cell& c) { return blacklist.size() > 0 && blacklist.contains(grid.cellCenter(c)); };
+  std::vector<Frontier> frontiers = detectFrontiers(grid, *start, params.frontier, excluded);
+  if (frontiers.empty()) *message = "no reachable frontier";
+  return frontiers;
+}
+
 // Thesis §4.2, Algorithm 1.
 NextGoalResult selectNextGoal(const GridMap& grid, const Cell& robot, ExplorationStrategy& strategy,
                               const GoalBlacklist& blacklist, const NextGoalParams& params) {
   NextGoalResult out;
-  Cell start = robot;
-  if (!grid.isFree(robot) && !grid.nearestFreeCell(robot, params.robot_search_radius_cells, &start)) {
-    out.message = "the robot's cell and its surroundings are not free in the map";
-    return out;
-  }
-  auto excluded = [&](const Cell& c) { return blacklist.size() > 0 && blacklist.contains(grid.cellCenter(c)); };
-  out.frontiers = detectFrontiers(grid, start, params.frontier, excluded);
-  if (out.frontiers.empty()) {
-    out.message = "no reachable frontier";
-    return out;
-  }
+  Cell start;
+  out.frontiers = detectReachableFrontiers(grid, robot, blacklist, params, &start, &out.message);
+  if (out.frontiers.empty()) return out;
   const PathDistanceField distances(grid, start, params.costmap);
   out.candidates_moved = moveCandidatesToClearance(grid, distances, params.goal_clearance, &out.frontiers);
   // A moved candidate can lie farther than the blacklist radius from every cell of its frontier,

@@ -155,6 +155,27 @@ TEST_F(StrategiesTest, NoFrontiersWhenEverythingIsKnown) {
   EXPECT_EQ(oracle->calls, 0);
 }
 
+TEST_F(StrategiesTest, ReachableFrontiersAreSelectNextGoalsFirstStep) {
+  Cell start;
+  std::string message;
+  const auto frontiers = detectReachableFrontiers(grid, robot, blacklist, params, &start, &message);
+  const auto full = run("layout");
+  ASSERT_EQ(frontiers.size(), full.frontiers.size());
+  for (std::size_t k = 0; k < frontiers.size(); ++k) EXPECT_EQ(frontiers[k].cells.size(), full.frontiers[k].cells.size());
+  EXPECT_TRUE(message.empty());
+  EXPECT_EQ(start.x, robot.x);
+  // A blacklisted frontier is left out, and a robot on a wall cell starts from the nearest free cell.
+  GoalBlacklist near_right{0.5};
+  near_right.add(grid.cellCenter(full.frontiers[frontierAtX(full, true)].candidate));
+  const Cell on_wall = at(kWorld, 2, 0);
+  const auto rest = detectReachableFrontiers(grid, on_wall, near_right, params, &start, &message);
+  EXPECT_EQ(rest.size(), frontiers.size() - 1);
+  EXPECT_TRUE(grid.isFree(start));
+  GridMap known = GridMap::filled(10, 10, 0.1, 0);
+  EXPECT_TRUE(detectReachableFrontiers(known, {5, 5}, blacklist, params, &start, &message).empty());
+  EXPECT_EQ(message, "no reachable frontier");
+}
+
 TEST(SelectBestLocation, ArgmaxOverEvaluatedOnly) {
   std::vector<FrontierEvaluation> e(3);
   e[0].utility = 0.2;

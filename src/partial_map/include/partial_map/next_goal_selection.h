@@ -1,6 +1,7 @@
 // Algorithm 1 of thesis §4.2 (SELECTNEXTTARGETLOCATION): frontiers, candidates, evaluation by a
 // strategy, and the argmax of Algorithm 4.
 #pragma once
+#include <string>
 #include <vector>
 
 #include "partial_map/frontier_detection.h"
@@ -30,6 +31,12 @@ struct NextGoalResult {
   int candidates_moved = 0;  // candidates moved to a cell with clearance (goal_clearance.h)
   std::string message;  // why there is no goal, for the log
 };
+
+// The first step of Algorithm 1: the robot's cell (or the nearest free cell around it, SLAM noise),
+// then the reachable frontiers without the blacklisted cells. *start receives the cell the search
+// started from; an empty result has its reason in *message.
+std::vector<Frontier> detectReachableFrontiers(const GridMap& grid, const Cell& robot, const GoalBlacklist& blacklist,
+                                               const NextGoalParams& params, Cell* start, std::string* message);
 
 // Index of the evaluated entry with the largest utility (Algorithm 4), -1 when none is evaluated.
 int selectBestLocation(const std::vector<FrontierEvaluation>& evaluations);

@@ -123,6 +123,22 @@ class ExplorationNodeTest(unittest.TestCase):
         self.assertEqual(self.request("layout_es").status, GetNextGoalResponse.EARLY_STOP)
         self.assertEqual(self.request("layout").status, GetNextGoalResponse.GOAL)
 
+    def test_frontiers_only_skips_the_strategy_and_the_layout(self):
+        ExplorationNodeTest.mode = "early_stop"  # a layout call would end in EARLY_STOP
+        calls = len(self.layout_requests)
+        req = GetNextGoalRequest(map=corridor_map(), robot_pose=robot_at(2.0, 0.5), strategy="layout_es",
+                                 frontiers_only=True)
+        res = self.next_goal(req)
+        self.assertEqual(res.status, GetNextGoalResponse.GOAL)
+        self.assertEqual(len(res.frontiers), 2)
+        self.assertEqual(len(res.gains), 0)
+        self.assertEqual(res.chosen_frontier_id, -1)
+        self.assertLess(res.layout_latency_s, 0.0)
+        self.assertEqual(len(self.layout_requests), calls)
+        # The blacklist applies as for a goal request; with both frontiers excluded nothing is left.
+        req.blacklist = [Point(x=f.candidate.x, y=f.candidate.y) for f in res.frontiers]
+        self.assertEqual(self.next_goal(req).status, GetNextGoalResponse.NO_FRONTIERS)
+
     def test_blacklisted_goal_is_not_chosen_again(self):
         first = self.request("nbv")
         failed = Point(x=first.goal.pose.position.x, y=first.goal.pose.position.y)
