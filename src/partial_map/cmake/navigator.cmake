@@ -8,9 +8,11 @@ target_link_libraries(navigator_node ${PROJECT_NAME}_exploration ${catkin_LIBRAR
 install(TARGETS navigator_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_install_python(PROGRAMS test/rostest/navigator_node_check.py
+  catkin_install_python(PROGRAMS test/rostest/navigator_node_check.py test/rostest/navigator_frontier_check.py
     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/rostest/navigator_node.test DEPENDENCIES navigator_node)
+  add_rostest(test/rostest/navigator_frontier_check.test DEPENDENCIES navigator_node)
+  add_rostest(test/rostest/navigator_frontier_check.test ARGS precompute:=true DEPENDENCIES navigator_node)
 endif()
 
 # End-to-end rostests of the whole stack on the bundled `small` world (need stage_like_sim and map_analyzer).

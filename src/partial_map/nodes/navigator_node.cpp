@@ -65,6 +65,10 @@ class NavigatorNode {
     pnh.param<std::string>("results_dir", results_dir_, "");
     pnh.param("sample_period", sample_period_, 1.0);
     pnh.param("replan_period", replan_period_, 5.0);
+    // In sync mode the clock stands still while a goal is computed, so a goal computed ahead of
+    // time gains no simulated time over one computed on arrival (from a fresher map); the
+    // periodic request then only checks that the goal's frontier is still there.
+    pnh.param("precompute_next_goal", precompute_next_goal_, !sync_);
     pnh.param("goal_timeout", goal_timeout_, 180.0);
     pnh.param("same_goal_radius", same_goal_radius_, 0.5);
     int max_goal_repeats = 2;
@@ -277,8 +281,9 @@ class NavigatorNode {
     if (c.exists() && !c.call(e)) ROS_WARN("navigator: %s failed", c.getService().c_str());
   }
 
-  void startRequest() {
+  void startRequest(bool frontiers_only) {
     GoalRequestResult job;
+    job.srv.request.frontiers_only = frontiers_only;
     {
       std::lock_guard<std::mutex> lock(data_mutex_);
       job.srv.request.map = *map_;
@@ -321,6 +326,10 @@ class NavigatorNode {
   }
 
   void handleResponse(GoalRequestResult job) {
+    if (job.ok && job.srv.request.frontiers_only) {
+      handleFrontierCheck(job.srv.response);
+      return;
+    }
     if (sync_) callSim(resume_);
     if (!job.ok) {
       ++request_failures_;
@@ -359,11 +368,7 @@ class NavigatorNode {
       return;
     }
     if (dist(goal.pose.position, current_goal_->pose.position) < same_goal_radius_) return;  // same target
-    bool current_still_frontier = false;
-    for (const auto& f : res.frontiers)
-      for (const auto& c : f.cells)
-        if (dist(c, current_goal_->pose.position) < same_goal_radius_) current_still_frontier = true;
-    if (preempt_explored_goals_ && !current_still_frontier) {
+    if (preempt_explored_goals_ && !currentGoalStillFrontier(res.frontiers)) {
       ROS_INFO("navigator: the current goal's frontier is explored; switching goal");
       move_base_.cancelGoal();
       record_.addGoal({simElapsed(), current_goal_->pose.position.x, current_goal_->pose.position.y, "preempted"});
@@ -371,6 +376,31 @@ class NavigatorNode {
       return;
     }
     pending_goal_ = goal;  // thesis §5.3: stored until the current goal is finished
+  }
+
+  bool currentGoalStillFrontier(const std::vector<explore_msgs::Frontier>& frontiers) const {
+    for (const auto& f : frontiers)
+      for (const auto& c : f.cells)
+        if (dist(c, current_goal_->pose.position) < same_goal_radius_) return true;
+    return false;
+  }
+
+  // The answer to a frontiers-only request: when the current goal's frontier is gone (seen while
+  // driving) the goal is preempted and the next one is asked for at once, the clock still paused.
+  void handleFrontierCheck(const explore_msgs::GetNextGoal::Response& res) {
+    request_failures_ = 0;
+    last_response_sim_ = simElapsed();
+    const bool none = res.status == explore_msgs::GetNextGoal::Response::NO_FRONTIERS;
+    if (current_goal_ && (none || (preempt_explored_goals_ && !currentGoalStillFrontier(res.frontiers)))) {
+      ROS_INFO("navigator: the current goal's frontier is explored; choosing the next goal");
+      move_base_.cancelGoal();
+      record_.addGoal({simElapsed(), current_goal_->pose.position.x, current_goal_->pose.position.y, "preempted"});
+      current_goal_.reset();
+      pending_goal_.reset();
+      startRequest(false);
+      if (request_.valid()) return;  // still paused; resumed when the goal arrives
+    }
+    if (sync_) callSim(resume_);
   }
 
   void checkCurrentGoal() {
@@ -432,13 +462,15 @@ class NavigatorNode {
     if (request_.valid()) {
       if (request_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
       handleResponse(request_.get());
-      if (finished_) return;
+      if (finished_ || request_.valid()) return;  // a frontier check may have started the next request
     }
     if (wallNow() < retry_after_wall_) return;
     const bool idle = !current_goal_ && !pending_goal_;
-    // While driving, keep one fresh goal in reserve (asynchronous request, thesis §5.3).
+    // While driving, keep one fresh goal in reserve (asynchronous request, thesis §5.3), or, with
+    // ~precompute_next_goal off, only check that the current goal's frontier is still there.
     const bool refresh = current_goal_ && simElapsed() - std::max(last_response_sim_, goal_sent_sim_) >= replan_period_;
-    if (idle || refresh) startRequest();
+    if (idle) startRequest(false);
+    else if (refresh) startRequest(!precompute_next_goal_);
   }
 
   void finish(const std::string& reason) {
@@ -491,6 +523,7 @@ class NavigatorNode {
 
   std::string map_frame_, robot_frame_, next_goal_service_, ground_truth_service_, results_dir_;
   bool sync_ = false, preempt_explored_goals_ = true, shutdown_when_done_ = true;
+  bool precompute_next_goal_ = false;
   double time_limit_ = 0, sample_period_ = 1, replan_period_ = 5, goal_timeout_ = 180, same_goal_radius_ = 0.5;
   double ground_truth_wait_ = 20, layout_service_wait_ = 60;
   std::string layout_service_;
