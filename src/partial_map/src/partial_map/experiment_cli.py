@@ -114,8 +114,11 @@ def build_outputs(out_dir, worlds, grids, start, command_line, timing_line):
     rows = summary_table.collect(out_dir)
     summary_table.write_csv(rows, os.path.join(out_dir, "summary.csv"))
     oracles = {}
+    # An interrupted sweep has no episode of its later worlds: their oracle (minutes each on the large
+    # worlds) would only delay the report.
+    with_episodes = {row["episode_dir"].split(os.sep)[1] for row in rows if row.get("episode_dir")}
     for key, path in worlds:
-        if key in grids:
+        if key in grids and key in with_episodes:
             try:
                 oracles[key] = cached_oracle(path, grids[key], os.path.join(out_dir, "oracle"), start)
             except (ValueError, RuntimeError) as error:
