@@ -11,6 +11,7 @@ The fake move_base holds every goal until it is preempted. The fake exploration 
 """
 import csv
 import os
+import sys
 import threading
 import time
 import unittest
@@ -18,27 +19,18 @@ import unittest
 import actionlib
 import rospy
 import rostest
-import tf2_ros
 from explore_msgs.msg import ExplorationStatus, Frontier
-from explore_msgs.srv import GetGroundTruth, GetGroundTruthResponse, GetNextGoal, GetNextGoalResponse
-from geometry_msgs.msg import Point, TransformStamped
+from explore_msgs.srv import GetGroundTruth, GetNextGoal, GetNextGoalResponse
+from geometry_msgs.msg import Point
 from move_base_msgs.msg import MoveBaseAction
-from nav_msgs.msg import OccupancyGrid
 from std_srvs.srv import Empty, EmptyResponse
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import navigator_fakes  # noqa: E402
 
 GOAL_A = (1.5, 1.5)
 GOAL_B = (0.5, 1.8)
 CHECKS_WITH_A = 2  # frontier checks that still see A's frontier before it disappears
-
-
-def grid(w, h, value):
-    g = OccupancyGrid()
-    g.header.frame_id = "map"
-    g.info.resolution = 0.1
-    g.info.width, g.info.height = w, h
-    g.info.origin.orientation.w = 1.0
-    g.data = [value] * (w * h)
-    return g
 
 
 def frontier_at(fid, xy):
@@ -107,13 +99,6 @@ class NavigatorFrontierCheckTest(unittest.TestCase):
         self.paused = False
         return EmptyResponse()
 
-    def on_ground_truth(self, _):
-        res = GetGroundTruthResponse()
-        res.reachable = grid(20, 20, 0)
-        res.start_pose.orientation.w = 1.0
-        res.reachable_area_m2 = 4.0
-        return res
-
     def test_requests_while_driving(self):
         rospy.init_node("navigator_frontier_check")
         self.precompute = rospy.get_param("~precompute")
@@ -122,19 +107,9 @@ class NavigatorFrontierCheckTest(unittest.TestCase):
         rospy.Service("/exploration/next_goal", GetNextGoal, self.on_next_goal)
         rospy.Service("/simulator/pause", Empty, self.on_pause)
         rospy.Service("/simulator/resume", Empty, self.on_resume)
-        rospy.Service("/simulator/ground_truth", GetGroundTruth, self.on_ground_truth)
+        rospy.Service("/simulator/ground_truth", GetGroundTruth, navigator_fakes.ground_truth)
         rospy.Subscriber("/exploration/status", ExplorationStatus, self.statuses.append)
-        tf = tf2_ros.StaticTransformBroadcaster()
-        t = TransformStamped()
-        t.header.stamp = rospy.Time.now()
-        t.header.frame_id, t.child_frame_id = "map", "base_link"
-        t.transform.translation.x = t.transform.translation.y = 1.0
-        t.transform.rotation.w = 1.0
-        tf.sendTransform(t)
-        half = grid(20, 20, 0)
-        half.data = [0] * 200 + [-1] * 200
-        pub = rospy.Publisher("/map", OccupancyGrid, queue_size=1, latch=True)
-        pub.publish(half)
+        self.fakes = navigator_fakes.publish_robot_and_half_known_map()
 
         deadline = time.monotonic() + 40
         while time.monotonic() < deadline and not (self.statuses and self.statuses[-1].termination):

@@ -5,6 +5,7 @@ import csv
 import json
 import os
 import shutil
+import sys
 import threading
 import time
 import unittest
@@ -12,13 +13,13 @@ import unittest
 import actionlib
 import rospy
 import rostest
-import tf2_ros
 from explore_msgs.msg import ExplorationStatus
-from geometry_msgs.msg import TransformStamped
-from explore_msgs.srv import GetGroundTruth, GetGroundTruthResponse, GetNextGoal, GetNextGoalResponse
+from explore_msgs.srv import GetGroundTruth, GetNextGoal, GetNextGoalResponse
 from move_base_msgs.msg import MoveBaseAction
-from nav_msgs.msg import OccupancyGrid
 from std_srvs.srv import Empty, EmptyResponse
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import navigator_fakes  # noqa: E402
 
 RESULTS = "/tmp/partial_map_navigator_test/results"
 WALL_GOAL = (3.0, 0.05)
@@ -28,16 +29,6 @@ SPEC_KEYS = {"world", "strategy", "alpha", "seed", "termination", "sim_time_s", 
              "layout_latency_ms", "fallbacks", "wall_time_s"}
 # Documented extensions (package README); the SPEC keys keep their names and meaning.
 EXTENSION_KEYS = {"goals_repeated", "localization", "map_alignment"}
-
-
-def grid(w, h, value):
-    g = OccupancyGrid()
-    g.header.frame_id = "map"
-    g.info.resolution = 0.1
-    g.info.width, g.info.height = w, h
-    g.info.origin.orientation.w = 1.0
-    g.data = [value] * (w * h)
-    return g
 
 
 class NavigatorTest(unittest.TestCase):
@@ -82,13 +73,6 @@ class NavigatorTest(unittest.TestCase):
         self.resumes += 1
         return EmptyResponse()
 
-    def on_ground_truth(self, _):
-        res = GetGroundTruthResponse()
-        res.reachable = grid(20, 20, 0)  # world frame; the robot starts at the origin
-        res.start_pose.orientation.w = 1.0
-        res.reachable_area_m2 = 4.0
-        return res
-
     def test_goal_loop(self):
         shutil.rmtree(os.path.dirname(RESULTS), ignore_errors=True)
         rospy.init_node("navigator_node_check")
@@ -97,19 +81,9 @@ class NavigatorTest(unittest.TestCase):
         rospy.Service("/exploration/next_goal", GetNextGoal, self.on_next_goal)
         rospy.Service("/simulator/pause", Empty, self.on_pause)
         rospy.Service("/simulator/resume", Empty, self.on_resume)
-        rospy.Service("/simulator/ground_truth", GetGroundTruth, self.on_ground_truth)
+        rospy.Service("/simulator/ground_truth", GetGroundTruth, navigator_fakes.ground_truth)
         rospy.Subscriber("/exploration/status", ExplorationStatus, self.statuses.append)
-        self.tf = tf2_ros.StaticTransformBroadcaster()
-        t = TransformStamped()
-        t.header.stamp = rospy.Time.now()
-        t.header.frame_id, t.child_frame_id = "map", "base_link"
-        t.transform.translation.x = t.transform.translation.y = 1.0
-        t.transform.rotation.w = 1.0
-        self.tf.sendTransform(t)
-        half = grid(20, 20, 0)  # map frame = world frame here; the upper half is still unknown
-        half.data = [0] * 200 + [-1] * 200
-        pub = rospy.Publisher("/map", OccupancyGrid, queue_size=1, latch=True)
-        pub.publish(half)
+        self.fakes = navigator_fakes.publish_robot_and_half_known_map()
 
         deadline = time.monotonic() + 40
         while time.monotonic() < deadline and not (self.statuses and self.statuses[-1].termination):
