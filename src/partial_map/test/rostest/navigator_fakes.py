@@ -1,11 +1,17 @@
 """The world the navigator rostests fake around it: a 2 m x 2 m map whose upper half is still unknown
 (published latched on /map), the robot at (1, 1) (static tf map -> base_link), and the simulator's
 ground truth (all 400 cells reachable, start at the origin)."""
+import time
+
+import actionlib
 import rospy
 import tf2_ros
-from explore_msgs.srv import GetGroundTruthResponse
+from explore_msgs.msg import ExplorationStatus
+from explore_msgs.srv import GetGroundTruth, GetGroundTruthResponse, GetNextGoal
 from geometry_msgs.msg import TransformStamped
+from move_base_msgs.msg import MoveBaseAction
 from nav_msgs.msg import OccupancyGrid
+from std_srvs.srv import Empty
 
 
 def grid(w, h, value):
@@ -40,3 +46,26 @@ def publish_robot_and_half_known_map():
     publisher = rospy.Publisher("/map", OccupancyGrid, queue_size=1, latch=True)
     publisher.publish(half)
     return broadcaster, publisher
+
+
+def serve_fakes(test):
+    """move_base (test.on_move_base, as test.move_base), exploration/next_goal (test.on_next_goal), the
+    simulator's pause / resume (test.on_pause / test.on_resume) and ground truth, /exploration/status
+    into test.statuses, the map and the robot."""
+    test.move_base = actionlib.SimpleActionServer("move_base", MoveBaseAction, test.on_move_base, auto_start=False)
+    test.move_base.start()
+    test.fake_services = [
+        rospy.Service("/exploration/next_goal", GetNextGoal, test.on_next_goal),
+        rospy.Service("/simulator/pause", Empty, test.on_pause),
+        rospy.Service("/simulator/resume", Empty, test.on_resume),
+        rospy.Service("/simulator/ground_truth", GetGroundTruth, ground_truth)]
+    test.status_sub = rospy.Subscriber("/exploration/status", ExplorationStatus, test.statuses.append)
+    test.fakes = publish_robot_and_half_known_map()
+
+
+def wait_until_finished(statuses, timeout=40.0):
+    """The last status once it names a termination (None after `timeout` wall seconds)."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline and not (statuses and statuses[-1].termination):
+        time.sleep(0.1)
+    return statuses[-1] if statuses and statuses[-1].termination else None

@@ -16,14 +16,12 @@ import threading
 import time
 import unittest
 
-import actionlib
 import rospy
 import rostest
-from explore_msgs.msg import ExplorationStatus, Frontier
-from explore_msgs.srv import GetGroundTruth, GetNextGoal, GetNextGoalResponse
+from explore_msgs.msg import Frontier
+from explore_msgs.srv import GetNextGoalResponse
 from geometry_msgs.msg import Point
-from move_base_msgs.msg import MoveBaseAction
-from std_srvs.srv import Empty, EmptyResponse
+from std_srvs.srv import EmptyResponse
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import navigator_fakes  # noqa: E402
@@ -102,20 +100,9 @@ class NavigatorFrontierCheckTest(unittest.TestCase):
     def test_requests_while_driving(self):
         rospy.init_node("navigator_frontier_check")
         self.precompute = rospy.get_param("~precompute")
-        self.move_base = actionlib.SimpleActionServer("move_base", MoveBaseAction, self.on_move_base, auto_start=False)
-        self.move_base.start()
-        rospy.Service("/exploration/next_goal", GetNextGoal, self.on_next_goal)
-        rospy.Service("/simulator/pause", Empty, self.on_pause)
-        rospy.Service("/simulator/resume", Empty, self.on_resume)
-        rospy.Service("/simulator/ground_truth", GetGroundTruth, navigator_fakes.ground_truth)
-        rospy.Subscriber("/exploration/status", ExplorationStatus, self.statuses.append)
-        self.fakes = navigator_fakes.publish_robot_and_half_known_map()
-
-        deadline = time.monotonic() + 40
-        while time.monotonic() < deadline and not (self.statuses and self.statuses[-1].termination):
-            time.sleep(0.1)
-        self.assertTrue(self.statuses and self.statuses[-1].termination, "the navigator did not finish")
-        final = self.statuses[-1]
+        navigator_fakes.serve_fakes(self)
+        final = navigator_fakes.wait_until_finished(self.statuses)
+        self.assertIsNotNone(final, "the navigator did not finish")
         self.assertEqual(final.termination, "no_frontiers")
         self.assertEqual(final.goals_selected, 2)
         self.assertEqual(self.sent, [GOAL_A, GOAL_B])

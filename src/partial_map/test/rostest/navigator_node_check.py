@@ -10,13 +10,10 @@ import threading
 import time
 import unittest
 
-import actionlib
 import rospy
 import rostest
-from explore_msgs.msg import ExplorationStatus
-from explore_msgs.srv import GetGroundTruth, GetNextGoal, GetNextGoalResponse
-from move_base_msgs.msg import MoveBaseAction
-from std_srvs.srv import Empty, EmptyResponse
+from explore_msgs.srv import GetNextGoalResponse
+from std_srvs.srv import EmptyResponse
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import navigator_fakes  # noqa: E402
@@ -76,20 +73,9 @@ class NavigatorTest(unittest.TestCase):
     def test_goal_loop(self):
         shutil.rmtree(os.path.dirname(RESULTS), ignore_errors=True)
         rospy.init_node("navigator_node_check")
-        self.move_base = actionlib.SimpleActionServer("move_base", MoveBaseAction, self.on_move_base, auto_start=False)
-        self.move_base.start()
-        rospy.Service("/exploration/next_goal", GetNextGoal, self.on_next_goal)
-        rospy.Service("/simulator/pause", Empty, self.on_pause)
-        rospy.Service("/simulator/resume", Empty, self.on_resume)
-        rospy.Service("/simulator/ground_truth", GetGroundTruth, navigator_fakes.ground_truth)
-        rospy.Subscriber("/exploration/status", ExplorationStatus, self.statuses.append)
-        self.fakes = navigator_fakes.publish_robot_and_half_known_map()
-
-        deadline = time.monotonic() + 40
-        while time.monotonic() < deadline and not (self.statuses and self.statuses[-1].termination):
-            time.sleep(0.1)
-        self.assertTrue(self.statuses and self.statuses[-1].termination, "the navigator did not finish")
-        final = self.statuses[-1]
+        navigator_fakes.serve_fakes(self)
+        final = navigator_fakes.wait_until_finished(self.statuses)
+        self.assertIsNotNone(final, "the navigator did not finish")
         self.assertEqual(final.termination, "no_frontiers")
         self.assertEqual(final.state, "finished")
         self.assertEqual(final.goals_selected, 2)
