@@ -225,6 +225,34 @@ ScanMatch CorrelativeScanMatcher::match(const LogOddsGrid& grid, const WallSurfe
     }
   }
 
+  result.best_grid_score = best;
+
+  // Ambiguity: the blocks that could hold a distant pose scoring >= ratio * best are searched
+  // exactly (the same bound as above, with a lower threshold), stopping at the first one found.
+  if (params_.ambiguity_radius > 0.0) {
+    const double threshold = params_.ambiguity_ratio * best;
+    const double r_cells2 = (params_.ambiguity_radius / res) * (params_.ambiguity_radius / res);
+    double second = -1e9;
+    for (const Candidate& cand : candidates) {
+      if (cand.bound < threshold || second >= threshold) break;
+      const CellIndex* c = &cells[cand.angle * n];
+      const double da = (cand.angle - n_angles) * dtheta;
+      const bool near_angle = std::abs(cand.angle - best_a) * dtheta <= params_.ambiguity_angle;
+      for (int dx = cand.dx; dx <= std::min(cand.dx + k - 1, w); ++dx) {
+        for (int dy = cand.dy; dy <= std::min(cand.dy + k - 1, w); ++dy) {
+          const double d2 = (dx - best_dx) * (dx - best_dx) + (dy - best_dy) * (dy - best_dy);
+          if (near_angle && d2 <= r_cells2) continue;  // the best pose's own peak
+          double sum = 0.0;
+          for (std::size_t j = 0; j < n; ++j) sum += field_.at(c[j].x + dx, c[j].y + dy);
+          ++result.evaluated;
+          second = std::max(second, sum / n - penalty(dx * res, dy * res, da));
+        }
+      }
+    }
+    result.second_score = std::max(0.0, second);
+    result.ambiguous = second >= threshold;
+  }
+
   Pose2D pose{prediction.x + best_dx * res, prediction.y + best_dy * res,
               normalizeAngle(prediction.yaw + (best_a - n_angles) * dtheta)};
 
@@ -237,7 +265,7 @@ ScanMatch CorrelativeScanMatcher::match(const LogOddsGrid& grid, const WallSurfe
   }
 
   result.score = meanLikelihood(pts, pose);
-  result.accepted = result.score >= params_.min_score;
+  result.accepted = result.score >= params_.min_score && !result.ambiguous;
   if (result.accepted) result.pose = pose;
   return result;
 }

@@ -41,12 +41,23 @@ struct ScanMatcherParams {
                                   // any thinning measurably biased the heading, see doc/grid_slam.md)
   bool refine = true;             // sub-cell point-to-line refinement after the grid search
   int refine_iterations = 10;     // Gauss-Newton iterations at most
+  // Ambiguity check (for loop closure, off when ambiguity_radius <= 0): after the search, every
+  // pose farther than ambiguity_radius [m] or ambiguity_angle [rad] from the best one that could
+  // score at least ambiguity_ratio * best is evaluated exactly; ScanMatch::second_score is the best
+  // of them. A long corridor or a row of identical rooms matches at several offsets: such a match
+  // is marked ambiguous and not accepted.
+  double ambiguity_radius = 0.0;
+  double ambiguity_angle = 0.1;
+  double ambiguity_ratio = 0.9;
 };
 
 struct ScanMatch {
   Pose2D pose;              // matched robot pose (the prediction when rejected)
   double score = 0.0;       // mean likelihood of the endpoints at `pose`, in [0, 1]
   bool accepted = false;
+  bool ambiguous = false;   // another distant pose scored >= ambiguity_ratio * best (see ScanMatcherParams)
+  double best_grid_score = 0.0;  // best score of the grid search (before refinement, with the prior penalty)
+  double second_score = 0.0;     // best grid score away from the best pose, exact when >= ratio * best
   int points = 0;           // endpoints used
   long long evaluated = 0;  // exact pose evaluations (the cost of the search)
   long long candidates = 0; // poses the full fine search would have evaluated
