@@ -9,11 +9,16 @@ add_library(${PROJECT_NAME}_slam
   src/slam/laser_scan.cpp
   src/slam/likelihood_field.cpp
   src/slam/log_odds_grid.cpp
+  src/slam/loop_closure.cpp
+  src/slam/loop_detector.cpp
+  src/slam/map_renderer.cpp
   src/slam/motion_gate.cpp
   src/slam/occupancy_export.cpp
+  src/slam/pose_graph.cpp
   src/slam/wall_surfels.cpp)
 
-target_link_libraries(${PROJECT_NAME}_slam ${PROJECT_NAME}_geometry)
+find_package(Threads REQUIRED)
+target_link_libraries(${PROJECT_NAME}_slam ${PROJECT_NAME}_geometry Threads::Threads)
 
 add_executable(grid_slam nodes/grid_slam_node.cpp)
 add_dependencies(grid_slam ${catkin_EXPORTED_TARGETS})
@@ -34,7 +39,9 @@ if(CATKIN_ENABLE_TESTING)
     test/slam/test_beam_update.cpp
     test/slam/test_grid_slam.cpp
     test/slam/test_log_odds_grid.cpp
+    test/slam/test_loop_closure.cpp
     test/slam/test_main.cpp
+    test/slam/test_pose_graph.cpp
     test/slam/test_scan_matcher.cpp
     test/slam/test_wall_surfels.cpp)
   if(TARGET test_slam_library)

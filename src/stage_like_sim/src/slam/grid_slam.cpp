@@ -1,10 +1,22 @@
 #include "stage_like_sim/slam/grid_slam.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cmath>
+
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
 namespace stage_like_sim {
 namespace slam {
+
+namespace {
+double secondsSince(const std::chrono::steady_clock::time_point& t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
 
 GridSlam::GridSlam(const GridSlamParams& params)
     : params_(params),
@@ -14,9 +26,24 @@ GridSlam::GridSlam(const GridSlamParams& params)
       matcher_(params.matcher),
       gate_(params.linear_update, params.angular_update, params.temporal_update) {}
 
+GridSlam::~GridSlam() {
+  cancel_ = true;  // a re-render in progress stops at its next scan
+  if (job_.valid()) job_.wait();
+}
+
+MapParams GridSlam::mapParams() const {
+  MapParams m;
+  m.resolution = params_.resolution;
+  m.clamp_min = params_.clamp_min;
+  m.clamp_max = params_.clamp_max;
+  m.beam = params_.beam;
+  return m;
+}
+
 SlamUpdate GridSlam::addScan(const LaserScan2D& scan, const Pose2D& odom, double stamp) {
   SlamUpdate update;
   ++received_;
+  if (job_.valid()) pollLoopJob(false);  // a finished closure is swapped in before this scan is used
   update.prediction = robotPose(odom);
   update.pose = update.prediction;
   if (!gate_.shouldProcess(odom, stamp)) return update;
@@ -47,11 +74,167 @@ SlamUpdate GridSlam::addScan(const LaserScan2D& scan, const Pose2D& odom, double
   gate_.markProcessed(stamp);
   update.processed = true;
   ++processed_;
+  if (params_.loop.enabled) {
+    storeKeyframe(scan, update.pose, stamp);
+    maybeStartLoopJob();
+  }
 
   update.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   total_seconds_ += update.seconds;
   max_seconds_ = std::max(max_seconds_, update.seconds);
   return update;
+}
+
+void GridSlam::storeKeyframe(const LaserScan2D& scan, const Pose2D& pose, double stamp) {
+  auto kf = std::make_shared<Keyframe>();
+  kf->scan = std::make_shared<const LaserScan2D>(scan);
+  kf->laser = laser_pose_;
+  kf->max_usable_range = params_.max_usable_range;
+  const int n = graph_.nodeCount();
+  if (n > 0) {
+    // Chain edge: the front end's relative motion (scan matching, or odometry when rejected).
+    const Pose2D& prev = graph_.poses()[n - 1];
+    PoseGraphEdge e;
+    e.from = n - 1;
+    e.to = n;
+    e.measurement = between(prev, pose);
+    e.information = motionInformation(e.measurement, params_.loop.chain_noise);
+    graph_.addEdge(e);
+    path_ += std::hypot(pose.x - prev.x, pose.y - prev.y);
+  }
+  kf->path = path_;
+  kf->stamp = stamp;
+  graph_.addNode(pose);
+  keyframes_.push_back(kf);
+}
+
+void GridSlam::maybeStartLoopJob() {
+  const LoopClosureParams& lp = params_.loop;
+  if (job_.valid() || path_ - last_attempt_path_ < lp.search_interval) return;
+  if (lp.async && std::chrono::steady_clock::now() < next_job_allowed_) return;
+  last_attempt_path_ = path_;
+  const int q = graph_.nodeCount() - 1;
+  // Cheap pre-check on this thread (one pass over the poses): is any old keyframe near?
+  const Pose2D& qp = graph_.poses()[q];
+  const double r2 = lp.detector.search_radius * lp.detector.search_radius;
+  bool near = false;
+  for (int i = 0; i < q && !near; ++i) {
+    if (path_ - keyframes_[i]->path < lp.detector.min_path_gap) break;  // paths only grow
+    const Pose2D& p = graph_.poses()[i];
+    near = (p.x - qp.x) * (p.x - qp.x) + (p.y - qp.y) * (p.y - qp.y) <= r2;
+  }
+  if (!near) return;
+
+  ++loop_stats_.attempts;
+  auto input = std::make_shared<LoopJobInput>();
+  input->keyframes = keyframes_;
+  input->poses = graph_.poses();
+  input->edges = graph_.edges();
+  input->query = q;
+  const MapParams map = mapParams();
+  if (!lp.async) {
+    LoopJobResult r = runLoopJob(*input, lp, map, &cancel_);
+    applyLoopResult(&r);
+    return;
+  }
+  job_start_ = std::chrono::steady_clock::now();
+  const LoopClosureParams params = lp;
+  const std::atomic<bool>* cancel = &cancel_;
+  job_ = std::async(std::launch::async, [input, params, map, cancel]() {
+    // Below the front end's priority (Linux: nice is per thread), so tracking keeps up.
+    const int tid = static_cast<int>(syscall(SYS_gettid));
+    errno = 0;
+    const int nice_now = getpriority(PRIO_PROCESS, tid);
+    if (errno == 0) setpriority(PRIO_PROCESS, tid, std::min(19, nice_now + 5));
+    return runLoopJob(*input, params, map, cancel);
+  });
+}
+
+void GridSlam::pollLoopJob(bool wait) {
+  if (!job_.valid()) return;
+  if (!wait && job_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+  LoopJobResult r = job_.get();
+  const double busy = secondsSince(job_start_);
+  const double duty = std::min(1.0, std::max(0.01, params_.loop.max_duty));
+  next_job_allowed_ = std::chrono::steady_clock::now() +
+                      std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                          std::chrono::duration<double>(busy * (1.0 / duty - 1.0)));
+  applyLoopResult(&r);
+}
+
+void GridSlam::waitForLoopClosure() { pollLoopJob(true); }
+
+void GridSlam::applyLoopResult(LoopJobResult* r) {
+  LoopClosureStats& st = loop_stats_;
+  LoopEvent ev;
+  ev.query = r->detection.query;
+  ev.anchor = r->detection.anchor;
+  ev.accepted = r->detection.accepted;
+  ev.ambiguous = r->detection.match.ambiguous;
+  ev.score = r->detection.match.score;
+  ev.second_score = r->detection.match.second_score;
+  ev.points = r->detection.match.points;
+  ev.rejected_by_graph = r->rejected_by_graph;
+  ev.constraint_only = r->edge_only;
+  ev.seconds = r->detect_seconds + r->optimise_seconds + r->render_seconds;
+  if (r->detection.accepted && r->detection.query < graph_.nodeCount())
+    ev.correction = between(graph_.poses()[r->detection.query], r->detection.pose);
+  ev.optimise_seconds = r->optimise_seconds;
+  ev.render_seconds = r->render_seconds;
+  if (events_.size() < 1000) events_.push_back(ev);
+  st.detect_seconds += r->detect_seconds;
+  st.optimise_seconds += r->optimise_seconds;
+  st.optimise_max = std::max(st.optimise_max, r->optimise_seconds);
+  st.render_seconds += r->render_seconds;
+  st.render_max = std::max(st.render_max, r->render_seconds);
+  if (!r->detection.accepted) return;
+  ++st.accepted;
+  if (r->rejected_by_graph) {
+    ++st.rejected_by_graph;
+    return;
+  }
+  if (r->edge_only) {
+    ++st.constraints_only;
+    graph_.addEdge(r->edge);
+    return;
+  }
+  if (!r->optimised || !r->map) return;  // cancelled
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const int q = r->detection.query;
+  std::vector<Pose2D>& poses = graph_.poses();
+  // The rigid correction of the loop's last keyframe carries the keyframes added since (they
+  // hang off it by chain edges only) and the robot.
+  const Pose2D delta = compose(r->poses[q], inverse(poses[q]));
+  const Pose2D newest = poses.back();
+  for (int i = 0; i <= q; ++i) poses[i] = r->poses[i];
+  BeamUpdater updater(params_.beam);
+  for (int i = q + 1; i < graph_.nodeCount(); ++i) {
+    poses[i] = compose(delta, poses[i]);
+    integrateKeyframe(*keyframes_[i], poses[i], &updater, &r->map->grid, &r->map->surfels);
+  }
+  for (std::size_t i = 0; i < r->enabled.size(); ++i) {
+    PoseGraphEdge& e = graph_.edges()[i];
+    if (e.enabled && !r->enabled[i]) ++st.disabled_edges;
+    e.enabled = r->enabled[i] != 0;
+  }
+  graph_.addEdge(r->edge);
+  const std::uint64_t old_version = mapVersion();
+  grid_ = std::move(r->map->grid);
+  surfels_ = std::move(r->map->surfels);
+  version_base_ = old_version + 1 - grid_.version();  // modular: mapVersion() moves on
+  map_to_odom_ = compose(delta, map_to_odom_);
+  st.last_correction = std::hypot(poses.back().x - newest.x, poses.back().y - newest.y);
+  ++st.applied;
+  st.apply_max = std::max(st.apply_max, secondsSince(t0));
+  events_.back().applied = true;
+  events_.back().moved = st.last_correction;
+}
+
+std::vector<LoopEvent> GridSlam::takeLoopEvents() {
+  std::vector<LoopEvent> out;
+  out.swap(events_);
+  return out;
 }
 
 }  // namespace slam

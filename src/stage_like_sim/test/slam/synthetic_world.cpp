@@ -59,6 +59,28 @@ double SyntheticWorld::distanceToWall(double x, double y) const {
   return best;
 }
 
+std::vector<Pose2D> trajectory(const std::vector<std::pair<double, double>>& waypoints, double v, double w) {
+  const double dt = 0.1;
+  std::vector<Pose2D> out{Pose2D{waypoints[0].first, waypoints[0].second, 0.0}};
+  for (std::size_t i = 1; i < waypoints.size(); ++i) {
+    Pose2D p = out.back();
+    const double tx = waypoints[i].first, ty = waypoints[i].second;
+    const double heading = std::atan2(ty - p.y, tx - p.x);
+    while (std::abs(normalizeAngle(heading - p.yaw)) > 1e-9) {
+      const double d = normalizeAngle(heading - p.yaw);
+      p.yaw = normalizeAngle(p.yaw + std::max(-w * dt, std::min(w * dt, d)));
+      out.push_back(p);
+    }
+    while (std::hypot(tx - p.x, ty - p.y) > 1e-9) {
+      const double step = std::min(v * dt, std::hypot(tx - p.x, ty - p.y));
+      p.x += step * std::cos(p.yaw);
+      p.y += step * std::sin(p.yaw);
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
 SyntheticWorld makeOfficeWorld() {
   // Walls 0.15 m thick (so door jambs have faces, as in a floor-plan bitmap).
   // Outer walls 16 x 10 m; corridor y in [-1, 1]; rooms above and below, doors 1 m wide.

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "stage_like_sim/slam/laser_scan.h"
@@ -44,6 +45,10 @@ class SyntheticWorld {
 
 // A 16 m x 10 m building with 0.15 m thick walls: a corridor along y = 0 and four rooms with doors.
 SyntheticWorld makeOfficeWorld();
+
+// Ground-truth poses at 10 Hz of a robot turning on the spot (w [rad/s]) then driving straight
+// (v [m/s]) between waypoints, starting at the first waypoint facing +x.
+std::vector<Pose2D> trajectory(const std::vector<std::pair<double, double>>& waypoints, double v, double w);
 
 }  // namespace testing
 }  // namespace slam

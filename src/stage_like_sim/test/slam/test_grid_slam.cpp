@@ -14,31 +14,9 @@ using namespace stage_like_sim::slam;
 using stage_like_sim::slam::testing::LaserConfig;
 using stage_like_sim::slam::testing::makeOfficeWorld;
 using stage_like_sim::slam::testing::SyntheticWorld;
+using stage_like_sim::slam::testing::trajectory;
 
 namespace {
-// Ground-truth poses at 10 Hz of a robot turning on the spot then driving straight between waypoints.
-std::vector<Pose2D> trajectory(const std::vector<std::pair<double, double>>& waypoints, double v, double w) {
-  const double dt = 0.1;
-  std::vector<Pose2D> out{Pose2D{waypoints[0].first, waypoints[0].second, 0.0}};
-  for (std::size_t i = 1; i < waypoints.size(); ++i) {
-    Pose2D p = out.back();
-    const double tx = waypoints[i].first, ty = waypoints[i].second;
-    const double heading = std::atan2(ty - p.y, tx - p.x);
-    while (std::abs(normalizeAngle(heading - p.yaw)) > 1e-9) {
-      const double d = normalizeAngle(heading - p.yaw);
-      p.yaw = normalizeAngle(p.yaw + std::max(-w * dt, std::min(w * dt, d)));
-      out.push_back(p);
-    }
-    while (std::hypot(tx - p.x, ty - p.y) > 1e-9) {
-      const double step = std::min(v * dt, std::hypot(tx - p.x, ty - p.y));
-      p.x += step * std::cos(p.yaw);
-      p.y += step * std::sin(p.yaw);
-      out.push_back(p);
-    }
-  }
-  return out;
-}
-
 struct SlamRun {
   std::vector<double> slam_errors;
   double final_odom_error = 0.0;

@@ -3,16 +3,32 @@
 // motion gate, predict the robot pose from odometry and the last correction,
 // correct it by scan-to-map matching, integrate the scan at the corrected pose,
 // and update the map -> odom transform that carries the correction.
+// With loop closure on, every integrated scan is also kept as a keyframe, a node of an SE(2) pose
+// graph chained to the previous one; every search_interval metres, if the estimate is near a place
+// mapped long before, a worker thread matches the recent scans against a submap of that old
+// place with a wide window, optimises the graph with the loop constraint and re-renders the grid
+// from the keyframes at the optimised poses (loop_closure.h). The front end goes on meanwhile on
+// the old grid; the next scan after the worker finishes swaps the grid in, moves the keyframes
+// added meanwhile (and map -> odom) by the correction of the loop's last keyframe, and integrates
+// them into the new grid.
 // ROS-free: the node feeds it scans and odometry poses.
 #pragma once
 
+#include <atomic>
+#include <chrono>
 #include <cstdint>
+#include <future>
+#include <memory>
+#include <vector>
 
 #include "stage_like_sim/slam/beam_update.h"
 #include "stage_like_sim/slam/correlative_scan_matcher.h"
 #include "stage_like_sim/slam/laser_scan.h"
+#include "stage_like_sim/slam/keyframe.h"
 #include "stage_like_sim/slam/log_odds_grid.h"
+#include "stage_like_sim/slam/loop_closure.h"
 #include "stage_like_sim/slam/motion_gate.h"
+#include "stage_like_sim/slam/pose_graph.h"
 #include "stage_like_sim/geometry/pose2d.h"
 #include "stage_like_sim/slam/wall_surfels.h"
 
@@ -29,6 +45,34 @@ struct GridSlamParams {
   float clamp_max = 3.5f;
   BeamModel beam;
   ScanMatcherParams matcher;
+  LoopClosureParams loop;
+};
+
+struct LoopClosureStats {
+  long long attempts = 0;          // loop searches run (an old place was near)
+  long long accepted = 0;          // ... whose match passed the tests
+  long long applied = 0;           // ... that moved the graph: optimised, re-rendered, swapped in
+  long long constraints_only = 0;  // ... that agreed with the map already (constraint added only)
+  long long rejected_by_graph = 0; // ... switched off as outliers by the optimisation
+  long long disabled_edges = 0;    // earlier loop constraints switched off by later optimisations
+  double detect_seconds = 0.0;     // worker wall time, totals and maxima
+  double optimise_seconds = 0.0;
+  double optimise_max = 0.0;
+  double render_seconds = 0.0;
+  double render_max = 0.0;
+  double apply_max = 0.0;          // front-end stall to swap a result in (catching up included)
+  double last_correction = 0.0;    // translation of the current pose by the last applied closure [m]
+};
+
+// One finished loop closure attempt, for the node's log.
+struct LoopEvent {
+  int query = -1, anchor = -1;
+  bool accepted = false, ambiguous = false, rejected_by_graph = false, constraint_only = false, applied = false;
+  double score = 0.0, second_score = 0.0;
+  int points = 0;
+  Pose2D correction;           // matched pose of the query in its estimated pose's frame
+  double moved = 0.0;          // how far the applied closure moved the newest keyframe [m]
+  double seconds = 0.0, optimise_seconds = 0.0, render_seconds = 0.0;
 };
 
 struct SlamUpdate {
@@ -44,6 +88,9 @@ struct SlamUpdate {
 class GridSlam {
  public:
   explicit GridSlam(const GridSlamParams& params = GridSlamParams());
+  ~GridSlam();
+  GridSlam(const GridSlam&) = delete;
+  GridSlam& operator=(const GridSlam&) = delete;
 
   // Pose of the laser in the robot (base_link) frame.
   void setLaserPose(const Pose2D& base_to_laser) { laser_pose_ = base_to_laser; }
@@ -59,6 +106,8 @@ class GridSlam {
   Pose2D robotPose(const Pose2D& odom) const { return compose(map_to_odom_, odom); }
 
   const LogOddsGrid& grid() const { return grid_; }
+  // Changes whenever the map does, also when a loop closure swaps in a re-rendered grid.
+  std::uint64_t mapVersion() const { return version_base_ + grid_.version(); }
   const WallSurfels& surfels() const { return surfels_; }
   const GridSlamParams& params() const { return params_; }
 
@@ -69,7 +118,23 @@ class GridSlam {
   double totalSeconds() const { return total_seconds_; }
   double maxSeconds() const { return max_seconds_; }
 
+  // Loop closure state (empty when params.loop.enabled is false).
+  const std::vector<KeyframePtr>& keyframes() const { return keyframes_; }
+  const PoseGraph& graph() const { return graph_; }
+  const LoopClosureStats& loopStats() const { return loop_stats_; }
+  bool loopJobRunning() const { return job_.valid(); }
+  // Blocks until a running loop closure attempt has finished and applies it (tests, shutdown).
+  void waitForLoopClosure();
+  // The attempts finished since the last call (at most 1000 are kept).
+  std::vector<LoopEvent> takeLoopEvents();
+
  private:
+  void storeKeyframe(const LaserScan2D& scan, const Pose2D& pose, double stamp);
+  void maybeStartLoopJob();
+  void pollLoopJob(bool wait);
+  void applyLoopResult(LoopJobResult* result);
+  MapParams mapParams() const;
+
   GridSlamParams params_;
   LogOddsGrid grid_;
   WallSurfels surfels_;
@@ -83,6 +148,17 @@ class GridSlam {
   long long received_ = 0;
   double total_seconds_ = 0.0;
   double max_seconds_ = 0.0;
+  std::uint64_t version_base_ = 0;
+
+  std::vector<KeyframePtr> keyframes_;
+  PoseGraph graph_;
+  double path_ = 0.0;                // travel along the keyframes [m]
+  double last_attempt_path_ = -1e9;
+  std::future<LoopJobResult> job_;
+  std::chrono::steady_clock::time_point job_start_, next_job_allowed_;
+  std::atomic<bool> cancel_{false};
+  LoopClosureStats loop_stats_;
+  std::vector<LoopEvent> events_;
 };
 
 }  // namespace slam

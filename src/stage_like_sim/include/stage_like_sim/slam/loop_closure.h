@@ -1,0 +1,62 @@
+// One loop closure attempt, from a snapshot of the keyframes, their poses and the pose graph's
+// edges, so it can run on a worker thread while the front end goes on: detect a loop
+// (LoopDetector); if the correction it implies is significant, optimise the pose graph with the
+// new loop constraint (PoseGraph, robust) and re-render the whole grid and its wall surfels from
+// the keyframes at the optimised poses (renderKeyframes). GridSlam applies the result.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <vector>
+
+#include "stage_like_sim/geometry/pose2d.h"
+#include "stage_like_sim/slam/keyframe.h"
+#include "stage_like_sim/slam/loop_detector.h"
+#include "stage_like_sim/slam/map_renderer.h"
+#include "stage_like_sim/slam/pose_graph.h"
+
+namespace stage_like_sim {
+namespace slam {
+
+struct LoopClosureParams {
+  bool enabled = false;            // GridSlam keeps keyframes and closes loops (the node's default is on)
+  bool async = true;               // run attempts on a worker thread (false: inline, deterministic, for tests)
+  double search_interval = 1.0;    // travel between two attempts [m]
+  double max_duty = 0.3;           // async: the worker is idle at least 1 - max_duty of the wall time
+  double min_correction = 0.05;    // an accepted loop moving the pose less than this [m] ...
+  double min_correction_yaw = 0.005;  // ... and this [rad] only adds its constraint (no re-render)
+  double loop_sigma_xy = 0.05;     // standard deviation of a loop constraint [m]
+  double loop_sigma_yaw = 0.01;    // [rad]
+  MotionNoise chain_noise;         // consecutive keyframes (scan matching / odometry)
+  LoopDetectorParams detector;
+  PoseGraphOptions graph;
+};
+
+struct LoopJobInput {
+  std::vector<KeyframePtr> keyframes;  // 0 .. query
+  std::vector<Pose2D> poses;
+  std::vector<PoseGraphEdge> edges;    // only between nodes 0 .. query
+  int query = -1;
+};
+
+struct LoopJobResult {
+  LoopDetection detection;
+  PoseGraphEdge edge;               // the loop constraint (valid when detection.accepted)
+  bool edge_only = false;           // accepted with a correction below min_correction: add the edge only
+  bool optimised = false;           // the graph was optimised with the edge and the map re-rendered
+  bool rejected_by_graph = false;   // the optimisation switched the new loop constraint off as an outlier
+  bool cancelled = false;
+  std::vector<Pose2D> poses;        // optimised poses of nodes 0 .. query
+  std::vector<char> enabled;        // enabled flags of the input edges after the optimisation
+  std::unique_ptr<RenderedMap> map; // the grid re-rendered at `poses`
+  PoseGraphResult graph;
+  double detect_seconds = 0.0;
+  double optimise_seconds = 0.0;
+  double render_seconds = 0.0;
+};
+
+LoopJobResult runLoopJob(const LoopJobInput& input, const LoopClosureParams& params, const MapParams& map,
+                         const std::atomic<bool>* cancel = nullptr);
+
+}  // namespace slam
+}  // namespace stage_like_sim
