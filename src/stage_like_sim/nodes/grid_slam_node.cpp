@@ -75,6 +75,31 @@ class GridSlamNode {
     p.matcher.point_spacing = pnh_.param("match_point_spacing", p.matcher.point_spacing);
     p.matcher.prior_weight = pnh_.param("match_prior_weight", p.matcher.prior_weight);
     p.matcher.refine = pnh_.param("match_refine", p.matcher.refine);
+    // Loop closure (doc/grid_slam.md, "Loop closure"); ~loop_closure false gives the plain front end.
+    slam::LoopClosureParams& lc = p.loop;
+    lc.enabled = pnh_.param("loop_closure", true);
+    lc.search_interval = positiveParam(pnh_, "loop_search_interval", lc.search_interval);
+    lc.max_duty = probabilityParam("loop_max_duty", lc.max_duty, 0.0, 1.0 + 1e-9);
+    lc.min_correction = pnh_.param("loop_min_correction", lc.min_correction);
+    lc.loop_sigma_xy = positiveParam(pnh_, "loop_sigma_xy", lc.loop_sigma_xy);
+    lc.loop_sigma_yaw = positiveParam(pnh_, "loop_sigma_yaw", lc.loop_sigma_yaw);
+    lc.detector.min_path_gap = positiveParam(pnh_, "loop_min_path_gap", lc.detector.min_path_gap);
+    lc.detector.search_radius = positiveParam(pnh_, "loop_search_radius", lc.detector.search_radius);
+    lc.detector.submap_radius = positiveParam(pnh_, "loop_submap_radius", lc.detector.submap_radius);
+    lc.detector.submap_path = positiveParam(pnh_, "loop_submap_path", lc.detector.submap_path);
+    lc.detector.query_path = pnh_.param("loop_query_path", lc.detector.query_path);
+    lc.detector.matcher.linear_window = positiveParam(pnh_, "loop_linear_window", lc.detector.matcher.linear_window);
+    lc.detector.matcher.angular_window =
+        positiveParam(pnh_, "loop_angular_window", lc.detector.matcher.angular_window);
+    lc.detector.matcher.min_score = probabilityParam("loop_min_score", lc.detector.matcher.min_score, 0.0, 1.0);
+    lc.detector.matcher.min_points = positiveParam(pnh_, "loop_min_points", lc.detector.matcher.min_points);
+    lc.detector.matcher.ambiguity_ratio =
+        probabilityParam("loop_ambiguity_ratio", lc.detector.matcher.ambiguity_ratio, 0.0, 1.0 + 1e-9);
+    lc.detector.matcher.ambiguity_radius =
+        pnh_.param("loop_ambiguity_radius", lc.detector.matcher.ambiguity_radius);
+    lc.detector.matcher.sigma = p.matcher.sigma;
+    lc.detector.matcher.coarse_block = p.matcher.coarse_block;
+    lc.detector.matcher.refine = p.matcher.refine;
     export_.occupied_threshold = probabilityParam("occupied_threshold", export_.occupied_threshold, 0.5, 1.0);
     export_.probabilities = pnh_.param("publish_probabilities", export_.probabilities);
     slam_.reset(new slam::GridSlam(p));
@@ -104,7 +129,34 @@ class GridSlamNode {
              "%lld matched; %.2f ms mean, %.2f ms max per processed scan",
              slam_->receivedScans(), dropped_scans_, n, slam_->matchedScans(),
              n > 0 ? 1e3 * slam_->totalSeconds() / n : 0.0, 1e3 * slam_->maxSeconds());
+    if (slam_->params().loop.enabled) {
+      const slam::LoopClosureStats& s = slam_->loopStats();
+      ROS_INFO("grid_slam: loop closure: %zu keyframes, %lld tried, %lld accepted (%lld applied, %lld constraint "
+               "only, %lld rejected by the graph, %lld earlier switched off); worker %.1f s detect, "
+               "%.1f s optimise (max %.2f), %.1f s re-render (max %.2f); swap-in max %.1f ms",
+               slam_->keyframes().size(), s.attempts, s.accepted, s.applied, s.constraints_only,
+               s.rejected_by_graph, s.disabled_edges, s.detect_seconds, s.optimise_seconds, s.optimise_max,
+               s.render_seconds, s.render_max, 1e3 * s.apply_max);
+    }
     std::fflush(stdout);
+  }
+
+  void logLoopEventsLocked() {
+    for (const slam::LoopEvent& e : slam_->takeLoopEvents()) {
+      if (e.applied)
+        ROS_INFO("grid_slam: loop closed: keyframe %d to %d, score %.2f (next %.2f), %d points, correction "
+                 "(%.2f, %.2f, %.3f), optimise %.2f s, re-render %.2f s", e.query, e.anchor, e.score,
+                 e.second_score, e.points, e.correction.x, e.correction.y, e.correction.yaw, e.optimise_seconds,
+                 e.render_seconds);
+      else if (e.rejected_by_graph)
+        ROS_WARN("grid_slam: loop keyframe %d to %d (score %.2f, correction %.2f, %.2f, %.3f) rejected by the "
+                 "pose graph as an outlier", e.query, e.anchor, e.score, e.correction.x, e.correction.y,
+                 e.correction.yaw);
+      else
+        ROS_DEBUG("grid_slam: loop attempt keyframe %d to %d: %s, score %.2f (next %.2f), %d points", e.query,
+                  e.anchor, e.constraint_only ? "agrees with the map" : e.ambiguous ? "ambiguous" : "rejected",
+                  e.score, e.second_score, e.points);
+    }
   }
 
   double probabilityParam(const std::string& name, double fallback, double lo, double hi) {
@@ -163,6 +215,7 @@ class GridSlamNode {
     std::lock_guard<std::mutex> lock(mutex_);
     slam_->setLaserPose(laser);
     const slam::SlamUpdate u = slam_->addScan(scan, poseFromTransform(odom_tf.transform), msg->header.stamp.toSec());
+    logLoopEventsLocked();
     if (!u.processed) return;
     if (slam_->processedScans() > 1 && !u.matched)
       ROS_DEBUG("grid_slam: scan match rejected (score %.2f, %d points); keeping odometry", u.match.score,
@@ -200,7 +253,7 @@ class GridSlamNode {
 
   void onMapTimer(const ros::TimerEvent&) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (slam_->grid().version() != published_version_) publishMapLocked();
+    if (slam_->mapVersion() != published_version_) publishMapLocked();
     const ros::Time now = ros::Time::now();
     if (now >= next_summary_) {  // once a simulated minute: what SLAM costs so far
       if (!next_summary_.isZero()) logSummaryLocked();
@@ -225,7 +278,7 @@ class GridSlamNode {
   void publishMapLocked() {
     nav_msgs::OccupancyGrid msg;
     fillMapLocked(&msg);
-    published_version_ = slam_->grid().version();
+    published_version_ = slam_->mapVersion();
     map_pub_.publish(msg);
     metadata_pub_.publish(msg.info);
   }
