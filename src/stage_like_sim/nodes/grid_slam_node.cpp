@@ -79,6 +79,12 @@ class GridSlamNode {
     slam::LoopClosureParams& lc = p.loop;
     lc.enabled = pnh_.param("loop_closure", true);
     lc.search_interval = positiveParam(pnh_, "loop_search_interval", lc.search_interval);
+    lc.verify = pnh_.param("loop_verify", lc.verify);
+    lc.verify_xy = positiveParam(pnh_, "loop_verify_xy", lc.verify_xy);
+    lc.verify_yaw = positiveParam(pnh_, "loop_verify_yaw", lc.verify_yaw);
+    lc.verify_path = positiveParam(pnh_, "loop_verify_path", lc.verify_path);
+    lc.detector.min_translation_constraint =
+        pnh_.param("loop_min_translation_constraint", lc.detector.min_translation_constraint);
     lc.max_duty = probabilityParam("loop_max_duty", lc.max_duty, 0.0, 1.0 + 1e-9);
     lc.min_correction = pnh_.param("loop_min_correction", lc.min_correction);
     lc.loop_sigma_xy = positiveParam(pnh_, "loop_sigma_xy", lc.loop_sigma_xy);
@@ -132,9 +138,9 @@ class GridSlamNode {
     if (slam_->params().loop.enabled) {
       const slam::LoopClosureStats& s = slam_->loopStats();
       ROS_INFO("grid_slam: loop closure: %zu keyframes, %lld tried, %lld accepted (%lld applied, %lld constraint "
-               "only, %lld rejected by the graph, %lld earlier switched off); worker %.1f s detect, "
-               "%.1f s optimise (max %.2f), %.1f s re-render (max %.2f); swap-in max %.1f ms",
-               slam_->keyframes().size(), s.attempts, s.accepted, s.applied, s.constraints_only,
+               "only, %lld awaiting verification, %lld rejected by the graph, %lld earlier switched off); worker "
+               "%.1f s detect, %.1f s optimise (max %.2f), %.1f s re-render (max %.2f); swap-in max %.1f ms",
+               slam_->keyframes().size(), s.attempts, s.accepted, s.applied, s.constraints_only, s.unverified,
                s.rejected_by_graph, s.disabled_edges, s.detect_seconds, s.optimise_seconds, s.optimise_max,
                s.render_seconds, s.render_max, 1e3 * s.apply_max);
     }
@@ -153,9 +159,12 @@ class GridSlamNode {
                  "pose graph as an outlier", e.query, e.anchor, e.score, e.correction.x, e.correction.y,
                  e.correction.yaw);
       else
-        ROS_DEBUG("grid_slam: loop attempt keyframe %d to %d: %s, score %.2f (next %.2f), %d points", e.query,
-                  e.anchor, e.constraint_only ? "agrees with the map" : e.ambiguous ? "ambiguous" : "rejected",
-                  e.score, e.second_score, e.points);
+        ROS_DEBUG("grid_slam: loop attempt keyframe %d to %d: %s, score %.2f (next %.2f), %d points, "
+                  "constraint %.2f, correction (%.2f, %.2f, %.3f)", e.query, e.anchor,
+                  e.constraint_only ? "agrees with the map" : e.unverified ? "awaiting verification"
+                                                            : e.ambiguous ? "ambiguous" : "rejected",
+                  e.score, e.second_score, e.points, e.translation_constraint, e.correction.x, e.correction.y,
+                  e.correction.yaw);
     }
   }
 

@@ -74,7 +74,8 @@ double CorrelativeScanMatcher::meanLikelihood(const std::vector<ScanPoint>& pts,
 }
 
 Pose2D CorrelativeScanMatcher::refine(const WallSurfels& surfels, const std::vector<ScanPoint>& pts,
-                                      const Pose2D& start, double res, long long* evaluated) const {
+                                      const Pose2D& start, double res, long long* evaluated,
+                                      double* translation_constraint, int* used_points) const {
   // Association gate and Huber threshold: the grid search leaves the pose within about a cell.
   const double gate2 = (1.5 * res) * (1.5 * res), huber = 0.5 * res;
   Pose2D pose = start;
@@ -121,6 +122,12 @@ Pose2D CorrelativeScanMatcher::refine(const WallSurfels& surfels, const std::vec
       }
     }
     *evaluated += 1;
+    *used_points = used;
+    if (used > 0) {
+      // How well the walls pin the translation (per point, so independent of the scan size).
+      const Eigen::Matrix2d Ht = H.topLeftCorner<2, 2>() / used;
+      *translation_constraint = std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(Ht).eigenvalues()(0));
+    }
     if (used < params_.min_points / 2) break;
     // A weak prior on the grid-search pose: where the walls give no constraint (along
     // a corridor) the pose stays there instead of sliding on noise.
@@ -258,7 +265,8 @@ ScanMatch CorrelativeScanMatcher::match(const LogOddsGrid& grid, const WallSurfe
 
   // 3. Sub-cell refinement; a refinement that wanders off the grid optimum is not trusted.
   if (params_.refine && surfels) {
-    const Pose2D refined = refine(*surfels, pts, pose, res, &result.evaluated);
+    const Pose2D refined = refine(*surfels, pts, pose, res, &result.evaluated, &result.translation_constraint,
+                                  &result.refine_points);
     if (std::hypot(refined.x - pose.x, refined.y - pose.y) <= 1.5 * res &&
         std::abs(normalizeAngle(refined.yaw - pose.yaw)) <= 2.0 * dtheta)
       pose = refined;

@@ -131,6 +131,9 @@ void GridSlam::maybeStartLoopJob() {
   input->poses = graph_.poses();
   input->edges = graph_.edges();
   input->query = q;
+  if (has_pending_ && path_ - pending_path_ > lp.verify_path) has_pending_ = false;  // too old to confirm
+  input->has_pending = has_pending_;
+  input->pending_correction = pending_correction_;
   const MapParams map = mapParams();
   if (!lp.async) {
     LoopJobResult r = runLoopJob(*input, lp, map, &cancel_);
@@ -176,6 +179,8 @@ void GridSlam::applyLoopResult(LoopJobResult* r) {
   ev.points = r->detection.match.points;
   ev.rejected_by_graph = r->rejected_by_graph;
   ev.constraint_only = r->edge_only;
+  ev.unverified = r->unverified;
+  ev.translation_constraint = r->detection.match.translation_constraint;
   ev.seconds = r->detect_seconds + r->optimise_seconds + r->render_seconds;
   if (r->detection.accepted && r->detection.query < graph_.nodeCount())
     ev.correction = between(graph_.poses()[r->detection.query], r->detection.pose);
@@ -193,6 +198,14 @@ void GridSlam::applyLoopResult(LoopJobResult* r) {
     ++st.rejected_by_graph;
     return;
   }
+  if (r->unverified) {
+    ++st.unverified;
+    has_pending_ = true;
+    pending_correction_ = r->correction;
+    pending_path_ = r->detection.query >= 0 ? keyframes_[r->detection.query]->path : path_;
+    return;
+  }
+  has_pending_ = false;
   if (r->edge_only) {
     ++st.constraints_only;
     graph_.addEdge(r->edge);

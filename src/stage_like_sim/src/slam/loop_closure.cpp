@@ -36,6 +36,19 @@ LoopJobResult runLoopJob(const LoopJobInput& input, const LoopClosureParams& par
     out.edge_only = true;  // the map already agrees: keep the constraint for later optimisations
     return out;
   }
+  out.correction = compose(out.detection.pose, inverse(input.poses[q]));
+  if (params.verify) {
+    bool agrees = false;
+    if (input.has_pending) {
+      const Pose2D predicted = compose(input.pending_correction, input.poses[q]);
+      agrees = std::hypot(predicted.x - out.detection.pose.x, predicted.y - out.detection.pose.y) <= params.verify_xy &&
+               std::abs(normalizeAngle(predicted.yaw - out.detection.pose.yaw)) <= params.verify_yaw;
+    }
+    if (!agrees) {
+      out.unverified = true;
+      return out;
+    }
+  }
 
   t0 = std::chrono::steady_clock::now();
   PoseGraph graph;

@@ -17,13 +17,26 @@ LoopDetection LoopDetector::detect(const std::vector<KeyframePtr>& keyframes, co
   const Pose2D& qp = poses[query];
   const double qpath = keyframes[query]->path;
 
-  // The nearest old keyframe (in the current estimate).
-  double best_d2 = params_.search_radius * params_.search_radius;
-  for (int i = 0; i < query; ++i) {
+  // The oldest visit within reach (in the current estimate): the drift relative to it is the
+  // largest, more recent visits are usually consistent with the current pose already, and
+  // successive attempts keep matching the same visit (which the verification relies on). The
+  // anchor is that visit's keyframe nearest to the current estimate.
+  const double r2 = params_.search_radius * params_.search_radius;
+  auto dist2 = [&](int i) {
+    return (poses[i].x - qp.x) * (poses[i].x - qp.x) + (poses[i].y - qp.y) * (poses[i].y - qp.y);
+  };
+  int oldest = -1;
+  for (int i = 0; i < query && oldest < 0; ++i) {
     if (!keyframes[i] || qpath - keyframes[i]->path < params_.min_path_gap) continue;
-    const double d2 = (poses[i].x - qp.x) * (poses[i].x - qp.x) + (poses[i].y - qp.y) * (poses[i].y - qp.y);
-    if (d2 <= best_d2) {
-      best_d2 = d2;
+    if (dist2(i) <= r2) oldest = i;
+  }
+  if (oldest < 0) return out;
+  double best_d2 = r2;
+  for (int i = oldest; i < query; ++i) {
+    if (!keyframes[i] || qpath - keyframes[i]->path < params_.min_path_gap) continue;
+    if (keyframes[i]->path - keyframes[oldest]->path > params_.submap_path) break;
+    if (dist2(i) <= best_d2) {
+      best_d2 = dist2(i);
       out.anchor = i;
     }
   }
@@ -67,7 +80,7 @@ LoopDetection LoopDetector::detect(const std::vector<KeyframePtr>& keyframes, co
   }
 
   out.match = matcher_.match(target.grid, &target.surfels, points, qp);
-  out.accepted = out.match.accepted;
+  out.accepted = out.match.accepted && out.match.translation_constraint >= params_.min_translation_constraint;
   if (out.accepted) {
     out.pose = out.match.pose;
     out.measurement = between(ap, out.pose);

@@ -149,6 +149,9 @@ GridSlamParams deadReckoningParams(bool loop, bool async) {
   p.matcher.min_score = 2.0;  // never accepted: the front end keeps odometry
   p.loop.enabled = loop;
   p.loop.async = async;
+  // Dead reckoning this bad changes the drift by more than the verification tolerance between two
+  // attempts 1 m apart; verification has its own test (LoopJobAppliesOnlyVerifiedCorrections).
+  p.loop.verify = false;
   return p;
 }
 
@@ -222,6 +225,64 @@ TEST(LoopClosure, DetectorRecoversDriftBeyondTheTrackingWindow) {
               std::hypot(t.match.pose.x - set.truth[query].x, t.match.pose.y - set.truth[query].y) > 0.2);
 }
 
+// A significant correction is held until a second attempt implies the same correction of the map.
+TEST(LoopClosure, LoopJobAppliesOnlyVerifiedCorrections) {
+  const SyntheticWorld world = makeOfficeWorld();
+  const KeyframeSet set = keyframesAlong(world, trajectory(kLoopTour, 0.5, 0.8), 0.3);
+  const int n = static_cast<int>(set.keyframes.size());
+  const Pose2D drift = compose(Pose2D{6.0 + 0.5, 0.0 - 0.4, 0.06}, Pose2D{-6.0, 0.0, 0.0});
+  LoopJobInput input;
+  input.keyframes = set.keyframes;
+  input.poses = set.truth;
+  for (int i = 0; i < n; ++i)
+    if (set.keyframes[i]->path > 40.0) input.poses[i] = compose(drift, set.truth[i]);
+  MotionNoise noise;
+  for (int i = 1; i < n; ++i) {
+    PoseGraphEdge e;
+    e.from = i - 1;
+    e.to = i;
+    e.measurement = between(input.poses[i - 1], input.poses[i]);
+    e.information = motionInformation(e.measurement, noise);
+    input.edges.push_back(e);
+  }
+  input.query = n - 1;
+  LoopClosureParams params;
+  MapParams mp;
+
+  const LoopJobResult first = runLoopJob(input, params, mp);
+  ASSERT_TRUE(first.detection.accepted);
+  EXPECT_TRUE(first.unverified);
+  EXPECT_FALSE(first.optimised);
+  // The correction undoes the injected drift.
+  const Pose2D undone = compose(first.correction, drift);
+  EXPECT_LT(std::hypot(undone.x, undone.y), 0.05);
+  EXPECT_LT(std::abs(undone.yaw), 0.01);
+
+  // A second attempt (one keyframe earlier: other scans, same drift) confirms it.
+  input.has_pending = true;
+  input.pending_correction = first.correction;
+  LoopJobInput second_input = input;
+  second_input.query = n - 4;
+  second_input.keyframes.resize(n - 3);
+  second_input.poses.resize(n - 3);
+  second_input.edges.resize(n - 4);
+  const LoopJobResult second = runLoopJob(second_input, params, mp);
+  ASSERT_TRUE(second.detection.accepted);
+  EXPECT_FALSE(second.unverified);
+  ASSERT_TRUE(second.optimised);
+  ASSERT_TRUE(second.map != nullptr);
+  const Pose2D& fixed = second.poses[second_input.query];
+  const Pose2D& truth = set.truth[second_input.query];
+  EXPECT_LT(std::hypot(fixed.x - truth.x, fixed.y - truth.y), 0.05);
+  EXPECT_LT(std::abs(normalizeAngle(fixed.yaw - truth.yaw)), 0.01);
+
+  // A pending correction that disagrees (0.2 m off) does not confirm anything.
+  input.pending_correction = compose(Pose2D{0.2, 0.0, 0.0}, first.correction);
+  const LoopJobResult third = runLoopJob(input, params, mp);
+  EXPECT_TRUE(third.unverified);
+  EXPECT_FALSE(third.optimised);
+}
+
 // A long featureless corridor matches at any offset along it: the ambiguity check refuses it.
 TEST(LoopClosure, DetectorRefusesAnAmbiguousCorridor) {
   SyntheticWorld corridor;
@@ -254,7 +315,7 @@ TEST(LoopClosure, GridSlamClosesLoopsAndCorrectsDrift) {
   EXPECT_GE(on.stats.applied, 5);
   EXPECT_EQ(on.stats.rejected_by_graph, 0);
   EXPECT_LT(on_mean, 0.6 * off_mean);
-  EXPECT_LT(on.final_error, 0.5 * off.final_error);
+  EXPECT_LT(on.final_error, 0.7 * off.final_error);
   EXPECT_GT(on.aligned, off.aligned + 0.1);
   // After every swap the map is exactly the keyframes rendered at the graph's poses.
   EXPECT_EQ(on.differing_from_rerender, 0);

@@ -59,6 +59,12 @@ struct ScanMatch {
   double best_grid_score = 0.0;  // best score of the grid search (before refinement, with the prior penalty)
   double second_score = 0.0;     // best grid score away from the best pose, exact when >= ratio * best
   int points = 0;           // endpoints used
+  // Geometry of the refinement (when it ran): the smallest eigenvalue of the translational part
+  // of the point-to-line normal matrix per associated endpoint, i.e. the mean squared wall-normal
+  // component in the direction the walls constrain least: ~0 along a corridor, up to 0.5 when the
+  // walls face every way. Loop closure refuses matches that are weak in one direction.
+  double translation_constraint = 0.0;
+  int refine_points = 0;    // endpoints associated with a surfel in the last refinement iteration
   long long evaluated = 0;  // exact pose evaluations (the cost of the search)
   long long candidates = 0; // poses the full fine search would have evaluated
 };
@@ -77,7 +83,7 @@ class CorrelativeScanMatcher {
  private:
   double penalty(double dx, double dy, double dtheta) const;
   Pose2D refine(const WallSurfels& surfels, const std::vector<ScanPoint>& pts, const Pose2D& start,
-                double resolution, long long* evaluated) const;
+                double resolution, long long* evaluated, double* translation_constraint, int* used_points) const;
   double meanLikelihood(const std::vector<ScanPoint>& pts, const Pose2D& pose) const;
 
   ScanMatcherParams params_;

@@ -53,6 +53,7 @@ struct LoopClosureStats {
   long long accepted = 0;          // ... whose match passed the tests
   long long applied = 0;           // ... that moved the graph: optimised, re-rendered, swapped in
   long long constraints_only = 0;  // ... that agreed with the map already (constraint added only)
+  long long unverified = 0;        // ... significant but not (yet) confirmed by the next attempt
   long long rejected_by_graph = 0; // ... switched off as outliers by the optimisation
   long long disabled_edges = 0;    // earlier loop constraints switched off by later optimisations
   double detect_seconds = 0.0;     // worker wall time, totals and maxima
@@ -68,6 +69,8 @@ struct LoopClosureStats {
 struct LoopEvent {
   int query = -1, anchor = -1;
   bool accepted = false, ambiguous = false, rejected_by_graph = false, constraint_only = false, applied = false;
+  bool unverified = false;
+  double translation_constraint = 0.0;
   double score = 0.0, second_score = 0.0;
   int points = 0;
   Pose2D correction;           // matched pose of the query in its estimated pose's frame
@@ -159,6 +162,9 @@ class GridSlam {
   std::atomic<bool> cancel_{false};
   LoopClosureStats loop_stats_;
   std::vector<LoopEvent> events_;
+  bool has_pending_ = false;         // a correction waiting for verification (LoopClosureParams::verify)
+  Pose2D pending_correction_;
+  double pending_path_ = 0.0;
 };
 
 }  // namespace slam

@@ -25,6 +25,14 @@ struct LoopClosureParams {
   double max_duty = 0.3;           // async: the worker is idle at least 1 - max_duty of the wall time
   double min_correction = 0.05;    // an accepted loop moving the pose less than this [m] ...
   double min_correction_yaw = 0.005;  // ... and this [rad] only adds its constraint (no re-render)
+  // Verification: a significant correction is applied only when the next accepted attempt (within
+  // verify_path of travel) implies the same correction of the map, within verify_xy / verify_yaw.
+  // A slide along a corridor or a wrong room lands where the noise puts it, so two attempts
+  // from different scans rarely agree; a real drift is the same for both.
+  bool verify = true;
+  double verify_xy = 0.05;         // [m]
+  double verify_yaw = 0.01;        // [rad]
+  double verify_path = 3.0;        // [m]
   double loop_sigma_xy = 0.05;     // standard deviation of a loop constraint [m]
   double loop_sigma_yaw = 0.01;    // [rad]
   MotionNoise chain_noise;         // consecutive keyframes (scan matching / odometry)
@@ -37,12 +45,16 @@ struct LoopJobInput {
   std::vector<Pose2D> poses;
   std::vector<PoseGraphEdge> edges;    // only between nodes 0 .. query
   int query = -1;
+  bool has_pending = false;            // an earlier attempt's correction waiting for verification
+  Pose2D pending_correction;           // ... as a map-frame transform (corrected = this (+) estimate)
 };
 
 struct LoopJobResult {
   LoopDetection detection;
   PoseGraphEdge edge;               // the loop constraint (valid when detection.accepted)
   bool edge_only = false;           // accepted with a correction below min_correction: add the edge only
+  bool unverified = false;          // significant, but no earlier attempt agrees yet: kept as pending
+  Pose2D correction;                // map-frame correction the match implies (matched (+) estimate^-1)
   bool optimised = false;           // the graph was optimised with the edge and the map re-rendered
   bool rejected_by_graph = false;   // the optimisation switched the new loop constraint off as an outlier
   bool cancelled = false;

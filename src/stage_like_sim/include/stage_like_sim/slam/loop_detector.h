@@ -1,5 +1,6 @@
 // Loop closure detection by scan-to-submap matching. When the current keyframe's estimated
-// pose is near keyframes recorded long before (more than min_path_gap metres of travel ago),
+// pose is near keyframes recorded long before (more than min_path_gap metres of travel ago; the
+// oldest such visit is chosen),
 // the last few metres of scans (the query, in the current keyframe's frame) are matched
 // against a submap rendered from the *old* keyframes of that place only (those within
 // submap_path of travel of the nearest old keyframe, so the submap is one locally consistent
@@ -27,19 +28,23 @@ struct LoopDetectorParams {
   double submap_path = 12.0;      // ... and within this much travel of it (one visit) [m]
   int submap_max_keyframes = 60;  // evenly subsampled beyond this
   double query_path = 2.0;        // the query: the current keyframe and those this much travel before [m]
+  // Refuse matches whose walls leave a direction loose (ScanMatch::translation_constraint below
+  // this): along a corridor the best offset is wherever the noise puts it, and a loop constraint
+  // there would drag the map along the corridor.
+  double min_translation_constraint = 0.1;
   ScanMatcherParams matcher = defaultMatcher();
 
   static ScanMatcherParams defaultMatcher() {
     ScanMatcherParams m;
     m.linear_window = 1.5;
-    m.angular_window = 0.15;
+    m.angular_window = 0.08;   // whole env03 explorations drift by 0.035 rad at most
     m.prior_weight = 0.0;      // the prediction is what is in doubt: no pull towards it
-    m.min_score = 0.5;
+    m.min_score = 0.55;
     m.min_points = 150;        // query endpoints after the voxel filter
     m.point_spacing = 0.05;    // the query has several overlapping scans: even out their weight
     m.ambiguity_radius = 0.4;
     m.ambiguity_angle = 0.05;
-    m.ambiguity_ratio = 0.95;
+    m.ambiguity_ratio = 0.9;
     return m;
   }
 };
