@@ -198,20 +198,28 @@ void GridSlam::applyLoopResult(LoopJobResult* r) {
     ++st.rejected_by_graph;
     return;
   }
+  // A pending correction is about one old visit: only an attempt on the same visit confirms or
+  // supersedes it (the map may still disagree with other visits by other amounts: that is what
+  // is being fixed).
+  const double anchor_path = keyframes_[r->detection.anchor]->path;
+  const bool same_visit =
+      has_pending_ && std::abs(anchor_path - pending_anchor_path_) <= params_.loop.detector.submap_path;
   if (r->unverified) {
     ++st.unverified;
     has_pending_ = true;
     pending_correction_ = r->correction;
-    pending_path_ = r->detection.query >= 0 ? keyframes_[r->detection.query]->path : path_;
+    pending_path_ = keyframes_[r->detection.query]->path;
+    pending_anchor_path_ = anchor_path;
     return;
   }
-  has_pending_ = false;
+  if (same_visit) has_pending_ = false;
   if (r->edge_only) {
     ++st.constraints_only;
     graph_.addEdge(r->edge);
     return;
   }
   if (!r->optimised || !r->map) return;  // cancelled
+  has_pending_ = false;  // the poses move: a held correction no longer applies
 
   const auto t0 = std::chrono::steady_clock::now();
   const int q = r->detection.query;

@@ -165,6 +165,7 @@ class GridSlam {
   bool has_pending_ = false;         // a correction waiting for verification (LoopClosureParams::verify)
   Pose2D pending_correction_;
   double pending_path_ = 0.0;
+  double pending_anchor_path_ = 0.0;
 };
 
 }  // namespace slam
