@@ -198,9 +198,9 @@ void GridSlam::applyLoopResult(LoopJobResult* r) {
     ++st.rejected_by_graph;
     return;
   }
-  // A pending correction is about one old visit: only an attempt on the same visit confirms or
-  // supersedes it (the map may still disagree with other visits by other amounts: that is what
-  // is being fixed).
+  // A held correction is about one old visit: a later significant match replaces it, but a match
+  // that agrees with the map only drops it when it is on the same visit (the map may disagree
+  // with other visits by other amounts: that is what is being fixed).
   const double anchor_path = keyframes_[r->detection.anchor]->path;
   const bool same_visit =
       has_pending_ && std::abs(anchor_path - pending_anchor_path_) <= params_.loop.detector.submap_path;
