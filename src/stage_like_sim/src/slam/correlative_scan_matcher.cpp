@@ -74,7 +74,8 @@ double CorrelativeScanMatcher::meanLikelihood(const std::vector<ScanPoint>& pts,
 }
 
 Pose2D CorrelativeScanMatcher::refine(const WallSurfels& surfels, const std::vector<ScanPoint>& pts,
-                                      const Pose2D& start, double res, long long* evaluated) const {
+                                      const Pose2D& start, double res, long long* evaluated,
+                                      double* translation_constraint, int* used_points) const {
   // Association gate and Huber threshold: the grid search leaves the pose within about a cell.
   const double gate2 = (1.5 * res) * (1.5 * res), huber = 0.5 * res;
   Pose2D pose = start;
@@ -121,6 +122,12 @@ Pose2D CorrelativeScanMatcher::refine(const WallSurfels& surfels, const std::vec
       }
     }
     *evaluated += 1;
+    *used_points = used;
+    if (used > 0) {
+      // How well the walls pin the translation (per point, so independent of the scan size).
+      const Eigen::Matrix2d Ht = H.topLeftCorner<2, 2>() / used;
+      *translation_constraint = std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(Ht).eigenvalues()(0));
+    }
     if (used < params_.min_points / 2) break;
     // A weak prior on the grid-search pose: where the walls give no constraint (along
     // a corridor) the pose stays there instead of sliding on noise.
@@ -225,19 +232,48 @@ ScanMatch CorrelativeScanMatcher::match(const LogOddsGrid& grid, const WallSurfe
     }
   }
 
+  result.best_grid_score = best;
+
+  // Ambiguity: the blocks that could hold a distant pose scoring >= ratio * best are searched
+  // exactly (the same bound as above, with a lower threshold), stopping at the first one found.
+  if (params_.ambiguity_radius > 0.0) {
+    const double threshold = params_.ambiguity_ratio * best;
+    const double r_cells2 = (params_.ambiguity_radius / res) * (params_.ambiguity_radius / res);
+    double second = -1e9;
+    for (const Candidate& cand : candidates) {
+      if (cand.bound < threshold || second >= threshold) break;
+      const CellIndex* c = &cells[cand.angle * n];
+      const double da = (cand.angle - n_angles) * dtheta;
+      const bool near_angle = std::abs(cand.angle - best_a) * dtheta <= params_.ambiguity_angle;
+      for (int dx = cand.dx; dx <= std::min(cand.dx + k - 1, w); ++dx) {
+        for (int dy = cand.dy; dy <= std::min(cand.dy + k - 1, w); ++dy) {
+          const double d2 = (dx - best_dx) * (dx - best_dx) + (dy - best_dy) * (dy - best_dy);
+          if (near_angle && d2 <= r_cells2) continue;  // the best pose's own peak
+          double sum = 0.0;
+          for (std::size_t j = 0; j < n; ++j) sum += field_.at(c[j].x + dx, c[j].y + dy);
+          ++result.evaluated;
+          second = std::max(second, sum / n - penalty(dx * res, dy * res, da));
+        }
+      }
+    }
+    result.second_score = std::max(0.0, second);
+    result.ambiguous = second >= threshold;
+  }
+
   Pose2D pose{prediction.x + best_dx * res, prediction.y + best_dy * res,
               normalizeAngle(prediction.yaw + (best_a - n_angles) * dtheta)};
 
   // 3. Sub-cell refinement; a refinement that wanders off the grid optimum is not trusted.
   if (params_.refine && surfels) {
-    const Pose2D refined = refine(*surfels, pts, pose, res, &result.evaluated);
+    const Pose2D refined = refine(*surfels, pts, pose, res, &result.evaluated, &result.translation_constraint,
+                                  &result.refine_points);
     if (std::hypot(refined.x - pose.x, refined.y - pose.y) <= 1.5 * res &&
         std::abs(normalizeAngle(refined.yaw - pose.yaw)) <= 2.0 * dtheta)
       pose = refined;
   }
 
   result.score = meanLikelihood(pts, pose);
-  result.accepted = result.score >= params_.min_score;
+  result.accepted = result.score >= params_.min_score && !result.ambiguous;
   if (result.accepted) result.pose = pose;
   return result;
 }

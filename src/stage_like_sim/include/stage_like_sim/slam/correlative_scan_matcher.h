@@ -41,13 +41,30 @@ struct ScanMatcherParams {
                                   // any thinning measurably biased the heading, see doc/grid_slam.md)
   bool refine = true;             // sub-cell point-to-line refinement after the grid search
   int refine_iterations = 10;     // Gauss-Newton iterations at most
+  // Ambiguity check (for loop closure, off when ambiguity_radius <= 0): after the search, every
+  // pose farther than ambiguity_radius [m] or ambiguity_angle [rad] from the best one that could
+  // score at least ambiguity_ratio * best is evaluated exactly; ScanMatch::second_score is the best
+  // of them. A long corridor or a row of identical rooms matches at several offsets: such a match
+  // is marked ambiguous and not accepted.
+  double ambiguity_radius = 0.0;
+  double ambiguity_angle = 0.1;
+  double ambiguity_ratio = 0.9;
 };
 
 struct ScanMatch {
   Pose2D pose;              // matched robot pose (the prediction when rejected)
   double score = 0.0;       // mean likelihood of the endpoints at `pose`, in [0, 1]
   bool accepted = false;
+  bool ambiguous = false;   // another distant pose scored >= ambiguity_ratio * best (see ScanMatcherParams)
+  double best_grid_score = 0.0;  // best score of the grid search (before refinement, with the prior penalty)
+  double second_score = 0.0;     // best grid score away from the best pose, exact when >= ratio * best
   int points = 0;           // endpoints used
+  // Geometry of the refinement (when it ran): the smallest eigenvalue of the translational part
+  // of the point-to-line normal matrix per associated endpoint, i.e. the mean squared wall-normal
+  // component in the direction the walls constrain least: ~0 along a corridor, up to 0.5 when the
+  // walls face every way. Loop closure refuses matches that are weak in one direction.
+  double translation_constraint = 0.0;
+  int refine_points = 0;    // endpoints associated with a surfel in the last refinement iteration
   long long evaluated = 0;  // exact pose evaluations (the cost of the search)
   long long candidates = 0; // poses the full fine search would have evaluated
 };
@@ -66,7 +83,7 @@ class CorrelativeScanMatcher {
  private:
   double penalty(double dx, double dy, double dtheta) const;
   Pose2D refine(const WallSurfels& surfels, const std::vector<ScanPoint>& pts, const Pose2D& start,
-                double resolution, long long* evaluated) const;
+                double resolution, long long* evaluated, double* translation_constraint, int* used_points) const;
   double meanLikelihood(const std::vector<ScanPoint>& pts, const Pose2D& pose) const;
 
   ScanMatcherParams params_;
