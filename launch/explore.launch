@@ -11,6 +11,7 @@
   <arg name="goal_clearance" default="0.3" doc="m: candidates closer to a wall move to the nearest cell this far from one; 0 = Algorithm 3's middle cell"/>
   <arg name="es_open_frontier_length" default="0" doc="m: layout_es does not stop while a frontier this long is tied to no partial room; 0 = SPEC §4 item 5 as written"/>
   <arg name="seed" default="0" doc="simulator noise seed"/>
+  <arg name="loop_closure" default="true" doc="grid_slam closes loops (pose graph + re-render); false = scan matching only"/>
   <arg name="sync" default="true" doc="pause simulated time while a goal / layout is computed"/>
   <arg name="rviz" default="false"/>
   <arg name="record" default="false" doc="rosbag of map, tf, scan, plans, markers, status into results_dir (not /clock: rosbag play --clock regenerates it)"/>
@@ -33,6 +34,7 @@
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="start_pose" value="$(arg start)"/>
+    <arg name="loop_closure" value="$(arg loop_closure)"/>
   </include>
 
   <include if="$(arg uses_layout)" file="$(find map_analyzer)/launch/layout_service.launch"/>

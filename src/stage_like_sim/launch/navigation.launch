@@ -12,6 +12,7 @@
   <arg name="map_update_interval" default="1.0" doc="grid_slam republishes /map every this many sim seconds"/>
   <arg name="inflation_radius" default="0.4" doc="planner costmap inflation radius [m] (thesis §6.2)"/>
   <arg name="slam" default="true" doc="false = start no grid_slam (bring your own /map and map->odom)"/>
+  <arg name="loop_closure" default="true" doc="grid_slam closes loops (pose graph + re-render); false = scan matching only"/>
   <arg name="rviz" default="false" doc="true = rviz with map, costmap, scan, plan and tf (2D Nav Goal sends goals)"/>
   <arg name="output" default="screen"/>
 
@@ -27,6 +28,7 @@
   <include if="$(arg slam)" file="$(find stage_like_sim)/launch/grid_slam.launch">
     <arg name="resolution" value="$(arg resolution)"/>
     <arg name="map_update_interval" value="$(arg map_update_interval)"/>
+    <arg name="loop_closure" value="$(arg loop_closure)"/>
     <arg name="output" value="$(arg output)"/>
   </include>
 
