@@ -12,12 +12,6 @@
 namespace stage_like_sim {
 namespace slam {
 
-namespace {
-double secondsSince(const std::chrono::steady_clock::time_point& t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-}  // namespace
-
 GridSlam::GridSlam(const GridSlamParams& params)
     : params_(params),
       grid_(params.resolution, params.clamp_min, params.clamp_max),

@@ -6,12 +6,6 @@
 namespace stage_like_sim {
 namespace slam {
 
-namespace {
-double secondsSince(const std::chrono::steady_clock::time_point& t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-}  // namespace
-
 LoopJobResult runLoopJob(const LoopJobInput& input, const LoopClosureParams& params, const MapParams& map,
                          const std::atomic<bool>* cancel) {
   LoopJobResult out;

@@ -108,6 +108,21 @@ SyntheticWorld makeOfficeWorld() {
   return w;
 }
 
+double alignedFraction(const LogOddsGrid& g, const SyntheticWorld& world, int* occupied_out) {
+  int occupied = 0, aligned = 0;
+  for (int y = g.knownMin().y; y <= g.knownMax().y; ++y)
+    for (int x = g.knownMin().x; x <= g.knownMax().x; ++x) {
+      const CellIndex c{x, y};
+      if (g.logOdds(c) < logOddsFromProbability(0.65)) continue;
+      double cx, cy;
+      g.cellCenter(c, &cx, &cy);
+      ++occupied;
+      if (world.distanceToWall(cx, cy) <= 1.5 * g.resolution()) ++aligned;
+    }
+  if (occupied_out) *occupied_out = occupied;
+  return occupied > 0 ? static_cast<double>(aligned) / occupied : 0.0;
+}
+
 }  // namespace testing
 }  // namespace slam
 }  // namespace stage_like_sim

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "stage_like_sim/slam/laser_scan.h"
+#include "stage_like_sim/slam/log_odds_grid.h"
 #include "stage_like_sim/geometry/pose2d.h"
 
 namespace stage_like_sim {
@@ -42,6 +43,10 @@ class SyntheticWorld {
  private:
   std::vector<Segment> segments_;
 };
+
+// Share of the grid's occupied cells (p >= 0.65) within 1.5 cells of a wall of `world` (the rostest's
+// "within one cell" with half a cell for the wall's own thickness); *occupied_out gets their number.
+double alignedFraction(const LogOddsGrid& g, const SyntheticWorld& world, int* occupied_out = nullptr);
 
 // A 16 m x 10 m building with 0.15 m thick walls: a corridor along y = 0 and four rooms with doors.
 SyntheticWorld makeOfficeWorld();

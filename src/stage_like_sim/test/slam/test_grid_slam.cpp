@@ -70,18 +70,10 @@ TEST(GridSlam, CorrectsOdometryDriftAndBuildsAConsistentMap) {
 
   // >= 95 % of the occupied cells lie within one cell of a true wall.
   const LogOddsGrid& g = run.slam.grid();
-  int occupied = 0, aligned = 0;
-  for (int y = g.knownMin().y; y <= g.knownMax().y; ++y)
-    for (int x = g.knownMin().x; x <= g.knownMax().x; ++x) {
-      const CellIndex c{x, y};
-      if (g.logOdds(c) < logOddsFromProbability(0.65)) continue;
-      double cx, cy;
-      g.cellCenter(c, &cx, &cy);
-      ++occupied;
-      if (world.distanceToWall(cx, cy) <= 1.5 * g.resolution()) ++aligned;
-    }
+  int occupied = 0;
+  const double aligned = alignedFraction(g, world, &occupied);
   ASSERT_GT(occupied, 500);
-  EXPECT_GE(static_cast<double>(aligned) / occupied, 0.95) << aligned << " of " << occupied;
+  EXPECT_GE(aligned, 0.95) << occupied << " occupied cells";
   // The map grew past its first allocation to the whole 16 x 10 m building.
   EXPECT_GE((g.knownMax().x - g.knownMin().x + 1) * g.resolution(), 15.5);
   EXPECT_GE((g.knownMax().y - g.knownMin().y + 1) * g.resolution(), 9.5);

@@ -56,21 +56,6 @@ KeyframeSet keyframesAlong(const SyntheticWorld& world, const std::vector<Pose2D
   return out;
 }
 
-double alignedFraction(const LogOddsGrid& g, const SyntheticWorld& world, int* occupied_out = nullptr) {
-  int occupied = 0, aligned = 0;
-  for (int y = g.knownMin().y; y <= g.knownMax().y; ++y)
-    for (int x = g.knownMin().x; x <= g.knownMax().x; ++x) {
-      const CellIndex c{x, y};
-      if (g.logOdds(c) < logOddsFromProbability(0.65)) continue;
-      double cx, cy;
-      g.cellCenter(c, &cx, &cy);
-      ++occupied;
-      if (world.distanceToWall(cx, cy) <= 1.5 * g.resolution()) ++aligned;
-    }
-  if (occupied_out) *occupied_out = occupied;
-  return occupied > 0 ? static_cast<double>(aligned) / occupied : 0.0;
-}
-
 // Cells and surfels of `slam`'s grid that differ from the keyframes re-rendered at the graph's poses.
 int differingFromRerender(const GridSlam& slam, const GridSlamParams& params, int* known_out = nullptr) {
   MapParams mp;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <memory>
 #include <vector>
 
@@ -17,6 +18,11 @@
 
 namespace stage_like_sim {
 namespace slam {
+
+// Wall seconds since t0 (the timings in the statistics).
+inline double secondsSince(const std::chrono::steady_clock::time_point& t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
 struct LoopClosureParams {
   bool enabled = false;            // GridSlam keeps keyframes and closes loops (the node's default is on)
