@@ -7,6 +7,7 @@ import argparse
 import json
 import os
 import shlex
+import signal
 import subprocess
 import sys
 import time
@@ -172,6 +173,9 @@ def _sweep(args, command_line, worlds, strategies, episodes, launch_file, out_di
     _log_invocation(out_dir, command_line, len(pending), guess.total_s)
     began = time.monotonic()
     interrupted = False
+    # SIGTERM (kill, timeout, a job scheduler) ends the sweep as Ctrl-C does: running episodes stopped and
+    # left for resume, report written. A background job of a shell ignores SIGINT, so this is its way out.
+    previous = signal.signal(signal.SIGTERM, _raise_keyboard_interrupt)
     try:
         run_all(pending, config, args.jobs,
                 on_result=lambda *_: summary_table.write_csv(summary_table.collect(out_dir),
@@ -180,6 +184,8 @@ def _sweep(args, command_line, worlds, strategies, episodes, launch_file, out_di
         interrupted = True
         print("\ninterrupted: the running episodes were stopped and left unrecorded; run the same command "
               "again to resume", file=sys.stderr)
+    finally:
+        signal.signal(signal.SIGTERM, previous)
     actual = time.monotonic() - began
     timing = "sweep wall time %s for %d episodes with %d jobs (estimated %s)" % (
         format_duration(actual), len(pending), args.jobs, format_duration(guess.total_s))
@@ -190,6 +196,10 @@ def _sweep(args, command_line, worlds, strategies, episodes, launch_file, out_di
     print("wrote %s and %s (%d episodes, %d crashed)" % (os.path.join(out_dir, "summary.csv"), report,
                                                          len(rows), crashed))
     return 130 if interrupted else 0
+
+
+def _raise_keyboard_interrupt(signum, _frame):
+    raise KeyboardInterrupt("signal %d" % signum)
 
 
 def _log_invocation(out_dir, command_line, pending, estimate_s, actual_s=None):

@@ -109,3 +109,35 @@ def test_oracles_only_for_worlds_with_episodes(tmp_path, fake_launch):
     build_outputs(out, worlds, grids, None, "experiment ...", "timing")
     assert len(os.listdir(os.path.join(out, "oracle"))) == 1
     assert "## Oracle bound" in open(os.path.join(out, "report.md")).read()
+
+
+def test_sigterm_stops_the_sweep_like_ctrl_c(tmp_path, fake_launch):
+    """A sweep run in the background (SIGINT ignored, as a shell does for its background jobs) ends on
+    SIGTERM: running episodes stopped and left for resume, report written, exit status 130."""
+    import signal
+    import time
+    world = write_tiny_world(str(tmp_path))
+    out = str(tmp_path / "out")
+    script = os.path.join(os.path.dirname(__file__), "..", "..", "scripts", "experiment")
+    sweep = subprocess.Popen([sys.executable, script, "--worlds", world, "--strategies", "nbv,hang",
+                              "--runs", "1", "--jobs", "2", "--out", out],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN))
+    hang = os.path.join(out, "episodes", "tiny", "hang", "a0.5", "s0", "seen.json")
+    finished = os.path.join(out, "episodes", "tiny", "nbv", "a0.5", "s0", "summary.json")
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline and not (os.path.exists(hang) and os.path.exists(finished)):
+        time.sleep(0.2)
+    assert os.path.exists(hang) and os.path.exists(finished), "the episodes did not start"
+    sweep.send_signal(signal.SIGINT)  # ignored, as for a background job
+    time.sleep(1.0)
+    assert sweep.poll() is None
+    sweep.send_signal(signal.SIGTERM)
+    _, err = sweep.communicate(timeout=60)
+    assert sweep.returncode == 130, err
+    assert "interrupted" in err
+    assert os.path.isfile(os.path.join(out, "report.md"))
+    assert not os.path.exists(os.path.join(out, "episodes", "tiny", "hang", "a0.5", "s0", "summary.json"))
+    assert os.path.isfile(finished)
+    from partial_map.process_cleanup import is_alive
+    assert not is_alive(json.load(open(hang))["pid"])
