@@ -353,10 +353,7 @@ class NavigatorNode {
     if (res.status == explore_msgs::GetNextGoal::Response::NO_FRONTIERS) {
       if (current_goal_) {
         // The map seen while driving has no frontier left: stop and ask once more from where we are.
-        move_base_.cancelGoal();
-        record_.addGoal({simElapsed(), current_goal_->pose.position.x, current_goal_->pose.position.y, "preempted"});
-        current_goal_.reset();
-        pending_goal_.reset();
+        preemptCurrentGoal();
         return;
       }
       finish("no_frontiers");
@@ -370,12 +367,19 @@ class NavigatorNode {
     if (dist(goal.pose.position, current_goal_->pose.position) < same_goal_radius_) return;  // same target
     if (preempt_explored_goals_ && !currentGoalStillFrontier(res.frontiers)) {
       ROS_INFO("navigator: the current goal's frontier is explored; switching goal");
-      move_base_.cancelGoal();
-      record_.addGoal({simElapsed(), current_goal_->pose.position.x, current_goal_->pose.position.y, "preempted"});
+      preemptCurrentGoal();
       sendGoal(goal);
       return;
     }
     pending_goal_ = goal;  // thesis §5.3: stored until the current goal is finished
+  }
+
+  // Cancels the current goal (recorded as preempted) and forgets the pending one.
+  void preemptCurrentGoal() {
+    move_base_.cancelGoal();
+    record_.addGoal({simElapsed(), current_goal_->pose.position.x, current_goal_->pose.position.y, "preempted"});
+    current_goal_.reset();
+    pending_goal_.reset();
   }
 
   bool currentGoalStillFrontier(const std::vector<explore_msgs::Frontier>& frontiers) const {
@@ -393,10 +397,7 @@ class NavigatorNode {
     const bool none = res.status == explore_msgs::GetNextGoal::Response::NO_FRONTIERS;
     if (current_goal_ && (none || (preempt_explored_goals_ && !currentGoalStillFrontier(res.frontiers)))) {
       ROS_INFO("navigator: the current goal's frontier is explored; choosing the next goal");
-      move_base_.cancelGoal();
-      record_.addGoal({simElapsed(), current_goal_->pose.position.x, current_goal_->pose.position.y, "preempted"});
-      current_goal_.reset();
-      pending_goal_.reset();
+      preemptCurrentGoal();
       startRequest(false);
       if (request_.valid()) return;  // still paused; resumed when the goal arrives
     }
