@@ -39,6 +39,13 @@ int main(int argc, char** argv) {
     msg.clock = ros::Time(sim0 + factor * (ros::WallTime::now() - wall0).toSec());
     clock_pub.publish(msg);
   });
+  // Offer the service only once our own /clock has come back to us, so no answer is stamped 0
+  // (the subscription to /clock connects a moment after the first publication).
+  const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(30.0);
+  while (ros::ok() && ros::Time::now().isZero() && ros::WallTime::now() < give_up) {
+    ros::spinOnce();
+    ros::WallDuration(0.01).sleep();
+  }
   ros::ServiceServer srv = nh.advertiseService("toolchain/next_goal", answer);
   ros::spin();
   return 0;

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Toolchain rostest node: calls the C++ fixture's explore_msgs service under use_sim_time."""
 import sys
+import time
 import unittest
 
 import rospy
@@ -27,6 +28,11 @@ class ToolchainTest(unittest.TestCase):
         rospy.init_node("toolchain_client_test")
         rospy.wait_for_service("toolchain/next_goal", timeout=30.0)
         cls.call = rospy.ServiceProxy("toolchain/next_goal", GetNextGoal)
+        # Our own subscription to /clock connects a moment after the service is up: until then
+        # rospy's simulated time reads 0.
+        deadline = time.monotonic() + 30.0
+        while rospy.Time.now().is_zero() and time.monotonic() < deadline:
+            time.sleep(0.01)
 
     def test_interpreter_is_the_venv(self):
         self.assertIn(".venv", sys.executable)
