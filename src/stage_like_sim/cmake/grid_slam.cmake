@@ -20,7 +20,7 @@ add_library(${PROJECT_NAME}_slam
 find_package(Threads REQUIRED)
 target_link_libraries(${PROJECT_NAME}_slam ${PROJECT_NAME}_geometry Threads::Threads)
 
-add_executable(grid_slam nodes/grid_slam_node.cpp)
+add_executable(grid_slam nodes/grid_slam_node.cpp nodes/grid_slam_params.cpp)
 add_dependencies(grid_slam ${catkin_EXPORTED_TARGETS})
 target_link_libraries(grid_slam ${PROJECT_NAME}_slam ${catkin_LIBRARIES})
 

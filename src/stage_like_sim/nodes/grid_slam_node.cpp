@@ -22,6 +22,7 @@
 #include <tf2_ros/transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
 
+#include "grid_slam_params.h"
 #include "stage_like_sim/slam/grid_slam.h"
 #include "stage_like_sim/slam/occupancy_export.h"
 
@@ -33,81 +34,18 @@ stage_like_sim::Pose2D poseFromTransform(const geometry_msgs::Transform& t) {
   return stage_like_sim::Pose2D{t.translation.x, t.translation.y, tf2::getYaw(t.rotation)};
 }
 
-template <typename T>
-T positiveParam(ros::NodeHandle& pnh, const std::string& name, T fallback) {
-  T value = pnh.param<T>(name, fallback);
-  if (!(value > T(0))) {
-    ROS_WARN("grid_slam: ~%s must be > 0, using %g", name.c_str(), static_cast<double>(fallback));
-    value = fallback;
-  }
-  return value;
-}
-
 class GridSlamNode {
  public:
   GridSlamNode() : pnh_("~"), tf_listener_(tf_buffer_) {
     map_frame_ = pnh_.param<std::string>("map_frame", "map");
     odom_frame_ = pnh_.param<std::string>("odom_frame", "odom");
     base_frame_ = pnh_.param<std::string>("base_frame", "base_link");
-    const double map_update_interval = positiveParam(pnh_, "map_update_interval", 1.0);
+    const double map_update_interval = grid_slam_params::positiveParam(pnh_, "map_update_interval", 1.0);
     transform_publish_period_ = pnh_.param("transform_publish_period", 0.05);
-    tf_timeout_ = positiveParam(pnh_, "tf_timeout", 0.5);
+    tf_timeout_ = grid_slam_params::positiveParam(pnh_, "tf_timeout", 0.5);
 
-    slam::GridSlamParams p;
-    p.resolution = positiveParam(pnh_, "resolution", p.resolution);
-    p.linear_update = pnh_.param("linear_update", p.linear_update);
-    p.angular_update = pnh_.param("angular_update", p.angular_update);
-    p.temporal_update = pnh_.param("temporal_update", p.temporal_update);
-    p.max_usable_range = pnh_.param("max_usable_range", p.max_usable_range);
-    p.beam.log_odds_hit = static_cast<float>(
-        slam::logOddsFromProbability(probabilityParam("prob_hit", 0.7, 0.5, 1.0)));
-    p.beam.log_odds_miss = static_cast<float>(
-        slam::logOddsFromProbability(probabilityParam("prob_miss", 0.4, 0.0, 0.5)));
-    p.clamp_min = slam::logOddsFromProbability(probabilityParam("prob_clamp_min", 0.12, 0.0, 0.5));
-    p.clamp_max = slam::logOddsFromProbability(probabilityParam("prob_clamp_max", 0.97, 0.5, 1.0));
-    p.matcher.linear_window = pnh_.param("match_linear_window", p.matcher.linear_window);
-    p.matcher.angular_window = pnh_.param("match_angular_window", p.matcher.angular_window);
-    p.matcher.angular_step = pnh_.param("match_angular_step", p.matcher.angular_step);
-    p.matcher.coarse_block = pnh_.param("match_coarse_block", p.matcher.coarse_block);
-    p.matcher.sigma = positiveParam(pnh_, "match_sigma", p.matcher.sigma);
-    p.matcher.min_score = pnh_.param("match_min_score", p.matcher.min_score);
-    p.matcher.min_points = pnh_.param("match_min_points", p.matcher.min_points);
-    p.matcher.point_spacing = pnh_.param("match_point_spacing", p.matcher.point_spacing);
-    p.matcher.prior_weight = pnh_.param("match_prior_weight", p.matcher.prior_weight);
-    p.matcher.refine = pnh_.param("match_refine", p.matcher.refine);
-    // Loop closure (doc/grid_slam.md, "Loop closure"); ~loop_closure false gives the plain front end.
-    slam::LoopClosureParams& lc = p.loop;
-    lc.enabled = pnh_.param("loop_closure", true);
-    lc.search_interval = positiveParam(pnh_, "loop_search_interval", lc.search_interval);
-    lc.verify = pnh_.param("loop_verify", lc.verify);
-    lc.verify_xy = positiveParam(pnh_, "loop_verify_xy", lc.verify_xy);
-    lc.verify_yaw = positiveParam(pnh_, "loop_verify_yaw", lc.verify_yaw);
-    lc.verify_path = positiveParam(pnh_, "loop_verify_path", lc.verify_path);
-    lc.detector.min_translation_constraint =
-        pnh_.param("loop_min_translation_constraint", lc.detector.min_translation_constraint);
-    lc.max_duty = probabilityParam("loop_max_duty", lc.max_duty, 0.0, 1.0 + 1e-9);
-    lc.min_correction = pnh_.param("loop_min_correction", lc.min_correction);
-    lc.loop_sigma_xy = positiveParam(pnh_, "loop_sigma_xy", lc.loop_sigma_xy);
-    lc.loop_sigma_yaw = positiveParam(pnh_, "loop_sigma_yaw", lc.loop_sigma_yaw);
-    lc.detector.min_path_gap = positiveParam(pnh_, "loop_min_path_gap", lc.detector.min_path_gap);
-    lc.detector.search_radius = positiveParam(pnh_, "loop_search_radius", lc.detector.search_radius);
-    lc.detector.submap_radius = positiveParam(pnh_, "loop_submap_radius", lc.detector.submap_radius);
-    lc.detector.submap_path = positiveParam(pnh_, "loop_submap_path", lc.detector.submap_path);
-    lc.detector.query_path = pnh_.param("loop_query_path", lc.detector.query_path);
-    lc.detector.matcher.linear_window = positiveParam(pnh_, "loop_linear_window", lc.detector.matcher.linear_window);
-    lc.detector.matcher.angular_window =
-        positiveParam(pnh_, "loop_angular_window", lc.detector.matcher.angular_window);
-    lc.detector.matcher.min_score = probabilityParam("loop_min_score", lc.detector.matcher.min_score, 0.0, 1.0);
-    lc.detector.matcher.min_points = positiveParam(pnh_, "loop_min_points", lc.detector.matcher.min_points);
-    lc.detector.matcher.ambiguity_ratio =
-        probabilityParam("loop_ambiguity_ratio", lc.detector.matcher.ambiguity_ratio, 0.0, 1.0 + 1e-9);
-    lc.detector.matcher.ambiguity_radius =
-        pnh_.param("loop_ambiguity_radius", lc.detector.matcher.ambiguity_radius);
-    lc.detector.matcher.sigma = p.matcher.sigma;
-    lc.detector.matcher.coarse_block = p.matcher.coarse_block;
-    lc.detector.matcher.refine = p.matcher.refine;
-    export_.occupied_threshold = probabilityParam("occupied_threshold", export_.occupied_threshold, 0.5, 1.0);
-    export_.probabilities = pnh_.param("publish_probabilities", export_.probabilities);
+    const slam::GridSlamParams p = grid_slam_params::readSlamParams(pnh_);
+    export_ = grid_slam_params::readExportParams(pnh_);
     slam_.reset(new slam::GridSlam(p));
 
     map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
@@ -166,13 +104,6 @@ class GridSlamNode {
                   e.score, e.second_score, e.points, e.translation_constraint, e.correction.x, e.correction.y,
                   e.correction.yaw);
     }
-  }
-
-  double probabilityParam(const std::string& name, double fallback, double lo, double hi) {
-    const double v = pnh_.param(name, fallback);
-    if (v > lo && v < hi) return v;
-    ROS_WARN("grid_slam: ~%s must be in (%g, %g), using %g", name.c_str(), lo, hi, fallback);
-    return fallback;
   }
 
   // The laser's mounting on the robot; static, so looked up once per frame id.
