@@ -5,14 +5,14 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS
-  actionlib actionlib_msgs explore_msgs geometry_msgs move_base_msgs nav_msgs roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2 tf2_geometry_msgs tf2_ros visualization_msgs)
+  actionlib actionlib_msgs explore_msgs geometry_msgs move_base_msgs nav_msgs rosbag roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2 tf2_geometry_msgs tf2_msgs tf2_ros visualization_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
 pkg_check_modules(FCL REQUIRED fcl)
 find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
 
-# One ROS-free library per component, all on a shared geometry library; the three nodes are thin adapters.
+# One ROS-free library per component, all on a shared geometry library; the nodes are thin adapters.
 set(STAGE_LIKE_SIM_LIBRARIES ${PROJECT_NAME}_geometry ${PROJECT_NAME}_world ${PROJECT_NAME}_slam ${PROJECT_NAME}_planning)
 catkin_package(
   INCLUDE_DIRS include

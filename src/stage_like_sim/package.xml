@@ -29,8 +29,12 @@
   <depend>yaml-cpp</depend>
   <depend>libfcl-dev</depend>
   <build_depend>libstb-dev</build_depend>
+  <build_depend>rosbag</build_depend>
+  <build_depend>tf2_msgs</build_depend>
   <!-- scripts/benchmark_simulator and the simulator rostest node -->
   <exec_depend>rospy</exec_depend>
+  <exec_depend>rosbag</exec_depend>
+  <exec_depend>tf2_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-opencv</exec_depend>
   <exec_depend>rviz</exec_depend>

@@ -24,13 +24,18 @@ add_executable(grid_slam nodes/grid_slam_node.cpp nodes/grid_slam_params.cpp)
 add_dependencies(grid_slam ${catkin_EXPORTED_TARGETS})
 target_link_libraries(grid_slam ${PROJECT_NAME}_slam ${catkin_LIBRARIES})
 
+# grid_slam offline over a recorded bag, measured against its ground truth (doc/grid_slam.md).
+add_executable(slam_replay nodes/grid_slam_params.cpp nodes/slam_replay_node.cpp)
+add_dependencies(slam_replay ${catkin_EXPORTED_TARGETS})
+target_link_libraries(slam_replay ${PROJECT_NAME}_slam ${PROJECT_NAME}_world ${catkin_LIBRARIES})
+
 install(TARGETS ${PROJECT_NAME}_slam
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS grid_slam RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS grid_slam slam_replay RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-catkin_install_python(PROGRAMS scripts/evaluate_slam test/slam/grid_slam_rostest.py
+catkin_install_python(PROGRAMS scripts/evaluate_slam test/slam/grid_slam_rostest.py test/slam/slam_replay_rostest.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
@@ -48,4 +53,5 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_slam_library ${PROJECT_NAME}_slam)
   endif()
   add_rostest(test/grid_slam.test DEPENDENCIES grid_slam simulator)
+  add_rostest(test/slam_replay.test DEPENDENCIES grid_slam simulator slam_replay)
 endif()
