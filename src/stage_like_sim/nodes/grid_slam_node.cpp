@@ -23,6 +23,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include "grid_slam_params.h"
+#include "slam_msg_conversions.h"
 #include "stage_like_sim/slam/grid_slam.h"
 #include "stage_like_sim/slam/occupancy_export.h"
 
@@ -30,9 +31,7 @@ namespace slam = stage_like_sim::slam;
 
 namespace {
 
-stage_like_sim::Pose2D poseFromTransform(const geometry_msgs::Transform& t) {
-  return stage_like_sim::Pose2D{t.translation.x, t.translation.y, tf2::getYaw(t.rotation)};
-}
+using slam_msg_conversions::poseFromTransform;
 
 class GridSlamNode {
  public:
@@ -145,12 +144,7 @@ class GridSlamNode {
       return;
     }
 
-    slam::LaserScan2D scan;
-    scan.angle_min = msg->angle_min;
-    scan.angle_increment = msg->angle_increment;
-    scan.range_min = msg->range_min;
-    scan.range_max = msg->range_max;
-    scan.ranges = msg->ranges;
+    const slam::LaserScan2D scan = slam_msg_conversions::laserScanFromMsg(*msg);
 
     std::lock_guard<std::mutex> lock(mutex_);
     slam_->setLaserPose(laser);

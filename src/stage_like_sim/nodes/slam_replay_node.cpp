@@ -33,6 +33,7 @@
 #include <tf2_msgs/TFMessage.h>
 
 #include "grid_slam_params.h"
+#include "slam_msg_conversions.h"
 #include "stage_like_sim/slam/grid_slam.h"
 #include "stage_like_sim/slam/occupancy_export.h"
 #include "stage_like_sim/world/distance_transform.h"
@@ -48,10 +49,6 @@ struct Stamped {
   double t;
   sls::Pose2D pose;
 };
-
-sls::Pose2D poseOf(const geometry_msgs::Transform& t) {
-  return {t.translation.x, t.translation.y, tf2::getYaw(t.rotation)};
-}
 
 // Ground truth at time t, linearly interpolated; false outside the recorded span.
 bool truthAt(const std::vector<Stamped>& truth, double t, sls::Pose2D* out) {
@@ -262,21 +259,16 @@ int run(ros::NodeHandle& pnh) {
     sls::Pose2D odom;
     try {
       if (!have_laser) {
-        slam.setLaserPose(poseOf(tf.lookupTransform(base_frame, msg->header.frame_id, ros::Time(0)).transform));
+        slam.setLaserPose(slam_msg_conversions::poseFromTransform(tf.lookupTransform(base_frame, msg->header.frame_id, ros::Time(0)).transform));
         have_laser = true;
       }
-      odom = poseOf(tf.lookupTransform(odom_frame, base_frame, msg->header.stamp).transform);
+      odom = slam_msg_conversions::poseFromTransform(tf.lookupTransform(odom_frame, base_frame, msg->header.stamp).transform);
     } catch (const tf2::TransformException& e) {
       if (no_odometry++ == 0) ROS_WARN("slam_replay: dropping scans without odometry (first: %s)", e.what());
       continue;
     }
-    slam::LaserScan2D scan;
-    scan.angle_min = msg->angle_min;
-    scan.angle_increment = msg->angle_increment;
-    scan.range_min = msg->range_min;
-    scan.range_max = msg->range_max;
-    scan.ranges = msg->ranges;
-    const slam::SlamUpdate u = slam.addScan(scan, odom, msg->header.stamp.toSec());
+    const slam::SlamUpdate u =
+        slam.addScan(slam_msg_conversions::laserScanFromMsg(*msg), odom, msg->header.stamp.toSec());
     sls::Pose2D t;
     if (u.processed && truthAt(truth, msg->header.stamp.toSec(), &t)) {
       const sls::Pose2D t_map = compose(world_to_map, t);
