@@ -186,7 +186,8 @@ int run(ros::NodeHandle& pnh) {
   try {
     bag.open(bag_path, rosbag::bagmode::Read);
   } catch (const rosbag::BagException& e) {
-    ROS_FATAL("slam_replay: cannot open %s: %s", bag_path.c_str(), e.what());
+    ROS_FATAL("slam_replay: cannot open %s: %s (a recording cut short, e.g. a .bag.active file, can be "
+              "repaired with `rosbag reindex`)", bag_path.c_str(), e.what());
     return 2;
   }
 
@@ -347,5 +348,10 @@ int run(ros::NodeHandle& pnh) {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "slam_replay", ros::init_options::AnonymousName);
   ros::NodeHandle pnh("~");
-  return run(pnh);
+  try {
+    return run(pnh);
+  } catch (const rosbag::BagException& e) {  // a truncated or corrupt bag, found while reading it
+    ROS_FATAL("slam_replay: cannot read the bag: %s", e.what());
+    return 2;
+  }
 }

@@ -129,6 +129,14 @@ class SlamReplay(unittest.TestCase):
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True, timeout=30)
         self.assertEqual(empty.returncode, 1, empty.stderr)
         self.assertEqual(json.loads(empty.stdout)['scans'], 0)
+        garbage_path = os.path.join(self.dir, 'garbage.bag')
+        with open(garbage_path, 'wb') as f:
+            f.write(b'#ROSBAG V2.0\n' + os.urandom(4096))
+        garbage = subprocess.run(['rosrun', 'stage_like_sim', 'slam_replay', '__name:=replay_garbage',
+                                  '_bag:=' + garbage_path],
+                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True, timeout=30)
+        self.assertEqual(garbage.returncode, 2, garbage.stdout + garbage.stderr)
+        self.assertIn('slam_replay: cannot', garbage.stderr + garbage.stdout)
         world = subprocess.run(['rosrun', 'stage_like_sim', 'slam_replay', '__name:=replay_world', '_bag:=' + empty_path,
                                 '_world:=' + os.path.join(self.dir, 'no_such.world')],
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True, timeout=30)
