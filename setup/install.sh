@@ -46,7 +46,9 @@ PY="$WS/.venv/bin/python3"
 mkdir -p build devel/lib/python3/dist-packages
 touch build/CATKIN_IGNORE devel/CATKIN_IGNORE
 log "building the catkin workspace"
-catkin_make --source "$WS" -DPYTHON_EXECUTABLE="$PY" "-DNOSETESTS=$PY -m nose" \
+# Python3_EXECUTABLE too: Debian's rosbag_storage pulls in pluginlib's ament_cmake, whose FindPython3 would
+# otherwise take the first python3 on PATH (pyenv's, without ament_package).
+catkin_make --source "$WS" -DPYTHON_EXECUTABLE="$PY" -DPython3_EXECUTABLE="$PY" "-DNOSETESTS=$PY -m nose" \
   -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=ON -j"$(nproc)" > build/catkin_make.log 2>&1 \
   || { tail -60 build/catkin_make.log >&2; echo "[setup] catkin_make failed, full log: build/catkin_make.log" >&2; exit 1; }
 log "ready: source $WS/env.sh"
