@@ -37,7 +37,6 @@
 #include "stage_like_sim/slam/grid_slam.h"
 #include "stage_like_sim/slam/occupancy_export.h"
 #include "stage_like_sim/world/distance_transform.h"
-#include "stage_like_sim/world/world_error.h"
 #include "stage_like_sim/world/world_loader.h"
 
 namespace sls = stage_like_sim;
@@ -182,6 +181,32 @@ int run(ros::NodeHandle& pnh) {
   params.loop.async = !pnh.param("loop_synchronous", true);
   const slam::ExportParams export_params = grid_slam_params::readExportParams(pnh);
 
+  // The map frame starts at the robot's start pose in the world. Checked before the bag is read,
+  // which takes a minute for a whole exploration.
+  sls::Pose2D start;
+  sls::GridMap truth_grid;
+  bool have_start = false;
+  if (!world_path.empty()) {
+    try {
+      sls::WorldLoadOptions options;
+      options.resolution = truth_resolution;
+      sls::LoadedWorld world = sls::loadWorld(world_path, options);
+      truth_grid = std::move(world.grid);
+      start = world.start;
+      have_start = true;
+    } catch (const std::exception& e) {
+      ROS_FATAL("slam_replay: cannot load ~world %s: %s", world_path.c_str(), e.what());
+      return 2;
+    }
+  }
+  if (!start_text.empty()) {
+    if (!parsePose(start_text, &start)) {
+      ROS_FATAL("slam_replay: ~start must be X,Y,YAW, got '%s'", start_text.c_str());
+      return 2;
+    }
+    have_start = true;
+  }
+
   rosbag::Bag bag;
   try {
     bag.open(bag_path, rosbag::bagmode::Read);
@@ -216,34 +241,7 @@ int run(ros::NodeHandle& pnh) {
   std::sort(truth.begin(), truth.end(), [](const Stamped& a, const Stamped& b) { return a.t < b.t; });
   if (truth.empty()) ROS_WARN("slam_replay: no %s in the bag: no pose error", truth_topic.c_str());
 
-  // The map frame starts at the robot's start pose in the world.
-  sls::Pose2D start;
-  sls::GridMap truth_grid;
-  bool have_start = false;
-  if (!world_path.empty()) {
-    try {
-      sls::WorldLoadOptions options;
-      options.resolution = truth_resolution;
-      sls::LoadedWorld world = sls::loadWorld(world_path, options);
-      truth_grid = std::move(world.grid);
-      start = world.start;
-      have_start = true;
-    } catch (const std::exception& e) {
-      ROS_FATAL("slam_replay: cannot load ~world %s: %s", world_path.c_str(), e.what());
-      return 2;
-    }
-  }
-  if (!start_text.empty()) {
-    if (!parsePose(start_text, &start)) {
-      ROS_FATAL("slam_replay: ~start must be X,Y,YAW, got '%s'", start_text.c_str());
-      return 2;
-    }
-    have_start = true;
-  }
-  if (!have_start && !truth.empty()) {
-    start = truth.front().pose;  // the robot has not moved when the recording starts
-    have_start = true;
-  }
+  if (!have_start && !truth.empty()) start = truth.front().pose;  // the robot has not moved yet then
   const sls::Pose2D world_to_map = inverse(start);
 
   // Pass 2: the scans, in order.
