@@ -13,6 +13,7 @@ add_library(${PROJECT_NAME}_slam
   src/slam/loop_detector.cpp
   src/slam/map_renderer.cpp
   src/slam/motion_gate.cpp
+  src/slam/observed_endpoints.cpp
   src/slam/occupancy_export.cpp
   src/slam/pose_graph.cpp
   src/slam/wall_surfels.cpp)
@@ -46,6 +47,7 @@ if(CATKIN_ENABLE_TESTING)
     test/slam/test_log_odds_grid.cpp
     test/slam/test_loop_closure.cpp
     test/slam/test_main.cpp
+    test/slam/test_observed_endpoints.cpp
     test/slam/test_pose_graph.cpp
     test/slam/test_scan_matcher.cpp
     test/slam/test_wall_surfels.cpp)

@@ -9,6 +9,8 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include "stage_like_sim/slam/observed_endpoints.h"
+
 namespace stage_like_sim {
 namespace slam {
 
@@ -54,6 +56,14 @@ SlamUpdate GridSlam::addScan(const LaserScan2D& scan, const Pose2D& odom, double
       const Point2D b = transformPoint(laser_pose_, {points[i].x, points[i].y});
       in_base[i].x = b.x;
       in_base[i].y = b.y;
+    }
+    if (params_.match_observed_only) {
+      std::vector<ScanPoint> observed =
+          observedEndpoints(grid_, surfels_, update.prediction, {laser_pose_.x, laser_pose_.y}, in_base,
+                            params_.matcher.linear_window + params_.resolution, params_.matcher.occupied_log_odds);
+      // Entering unmapped space (a door, the start of a long corridor) can leave too few endpoints:
+      // then every endpoint is matched.
+      if (static_cast<int>(observed.size()) >= params_.matcher.min_points) in_base.swap(observed);
     }
     update.match = matcher_.match(grid_, &surfels_, in_base, update.prediction);
     if (update.match.accepted) {

@@ -1,7 +1,8 @@
 // The grid SLAM pipeline (the gmapping stand-in of thesis §5.2.1, with a single
 // map hypothesis instead of a particle filter): for each scan that passes the
 // motion gate, predict the robot pose from odometry and the last correction,
-// correct it by scan-to-map matching, integrate the scan at the corrected pose,
+// correct it by scan-to-map matching (of the endpoints the map can explain, observed_endpoints.h),
+// integrate the scan at the corrected pose,
 // and update the map -> odom transform that carries the correction.
 // With loop closure on, every integrated scan is also kept as a keyframe, a node of an SE(2) pose
 // graph chained to the previous one; every search_interval metres, if the estimate is near a place
@@ -41,6 +42,9 @@ struct GridSlamParams {
   double angular_update = 0.2;   // ... or this much rotation [rad]
   double temporal_update = -1.0; // ... or this many seconds (<= 0: never)
   double max_usable_range = 0.0; // returns beyond this only clear space [m]; 0 = the sensor's range_max
+  // Track with only the endpoints the map can explain (observed_endpoints.h): endpoints on walls
+  // not mapped yet would pull each match back onto the mapped part and shorten the map.
+  bool match_observed_only = true;
   float clamp_min = -2.0f;       // log-odds clamping (p = 0.12 .. 0.97)
   float clamp_max = 3.5f;
   BeamModel beam;

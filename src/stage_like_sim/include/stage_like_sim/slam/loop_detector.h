@@ -32,6 +32,9 @@ struct LoopDetectorParams {
   // this): along a corridor the best offset is wherever the noise puts it, and a loop constraint
   // there would drag the map along the corridor.
   double min_translation_constraint = 0.1;
+  // Match only the query endpoints the submap can explain (observed_endpoints.h): the rest would pull
+  // the loop constraint onto the submap's mapped part, shortening it as they shorten tracking's moves.
+  bool match_observed_only = true;
   ScanMatcherParams matcher = defaultMatcher();
 
   static ScanMatcherParams defaultMatcher() {
