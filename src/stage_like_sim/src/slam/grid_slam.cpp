@@ -57,14 +57,10 @@ SlamUpdate GridSlam::addScan(const LaserScan2D& scan, const Pose2D& odom, double
       in_base[i].x = b.x;
       in_base[i].y = b.y;
     }
-    if (params_.match_observed_only) {
-      std::vector<ScanPoint> observed =
-          observedEndpoints(grid_, surfels_, update.prediction, {laser_pose_.x, laser_pose_.y}, in_base,
-                            params_.matcher.linear_window + params_.resolution, params_.matcher.occupied_log_odds);
-      // Entering unmapped space (a door, the start of a long corridor) can leave too few endpoints:
-      // then every endpoint is matched.
-      if (static_cast<int>(observed.size()) >= params_.matcher.min_points) in_base.swap(observed);
-    }
+    if (params_.match_observed_only)
+      in_base = observedEndpoints(grid_, surfels_, update.prediction, {laser_pose_.x, laser_pose_.y}, in_base,
+                                  params_.matcher.linear_window + params_.resolution,
+                                  params_.matcher.occupied_log_odds, params_.matcher.min_points);
     update.match = matcher_.match(grid_, &surfels_, in_base, update.prediction);
     if (update.match.accepted) {
       update.matched = true;

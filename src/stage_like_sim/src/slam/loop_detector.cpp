@@ -81,13 +81,11 @@ LoopDetection LoopDetector::detect(const std::vector<KeyframePtr>& keyframes, co
     ++out.query_keyframes;
   }
 
-  if (params_.match_observed_only) {
-    // The query's scans come from several laser poses: the beams are taken from the query pose.
-    std::vector<ScanPoint> observed =
-        observedEndpoints(target.grid, target.surfels, qp, {0.0, 0.0}, points,
-                          params_.matcher.linear_window + target.grid.resolution(), params_.matcher.occupied_log_odds);
-    if (static_cast<int>(observed.size()) >= params_.matcher.min_points) points.swap(observed);
-  }
+  // The query's scans come from several laser poses: the beams are taken from the query pose.
+  if (params_.match_observed_only)
+    points = observedEndpoints(target.grid, target.surfels, qp, {0.0, 0.0}, points,
+                               params_.matcher.linear_window + target.grid.resolution(),
+                               params_.matcher.occupied_log_odds, params_.matcher.min_points);
   out.match = matcher_.match(target.grid, &target.surfels, points, qp);
   out.accepted = out.match.accepted && out.match.translation_constraint >= params_.min_translation_constraint;
   if (out.accepted) {

@@ -30,18 +30,20 @@ bool behindAMappedWall(const LogOddsGrid& grid, const WallSurfels& surfels, cons
 std::vector<ScanPoint> observedEndpoints(const LogOddsGrid& grid, const WallSurfels& surfels,
                                          const Pose2D& robot_pose, const Point2D& laser_origin,
                                          const std::vector<ScanPoint>& points, double behind_window,
-                                         float occupied_log_odds) {
-  std::vector<ScanPoint> kept;
+                                         float occupied_log_odds, int min_points) {
+  std::vector<ScanPoint> kept, hits;
   kept.reserve(points.size());
+  hits.reserve(points.size());
   const Point2D origin = transformPoint(robot_pose, laser_origin);
   for (const ScanPoint& p : points) {
     if (!p.hit) continue;
+    hits.push_back(p);
     const Point2D q = transformPoint(robot_pose, {p.x, p.y});
     if (grid.known(grid.cellOf(q.x, q.y)) ||
         behindAMappedWall(grid, surfels, origin, q, behind_window, occupied_log_odds))
       kept.push_back(p);
   }
-  return kept;
+  return static_cast<int>(kept.size()) >= min_points ? kept : hits;
 }
 
 }  // namespace slam

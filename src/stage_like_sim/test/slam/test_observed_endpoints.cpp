@@ -60,6 +60,14 @@ TEST(ObservedEndpoints, KeepsWhatTheMapHasSeenAndDropsUnseenSpace) {
   EXPECT_DOUBLE_EQ(kept[1].x, 3.05);
 }
 
+// Too few explainable endpoints (entering unmapped space): every hit, so the match is still tried.
+TEST(ObservedEndpoints, FallsBackToEveryHitBelowTheMinimum) {
+  const Map m;
+  const std::vector<ScanPoint> pts = {{2.0, 0.5, true}, {4.5, 0.8, true}, {5.0, 0.9, true}, {2.0, -0.5, false}};
+  EXPECT_EQ(observedEndpoints(m.grid, m.surfels, Pose2D{}, {0.0, 0.0}, pts, 0.4, kOccupied, 1).size(), 1u);
+  EXPECT_EQ(observedEndpoints(m.grid, m.surfels, Pose2D{}, {0.0, 0.0}, pts, 0.4, kOccupied, 2).size(), 3u);
+}
+
 // A prediction too far forward puts returns of the end wall behind it: they are the evidence that
 // corrects the pose, so they stay, although they land in cells never observed.
 TEST(ObservedEndpoints, KeepsEndpointsBehindAMappedWall) {

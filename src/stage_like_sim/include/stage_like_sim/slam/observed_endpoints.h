@@ -25,11 +25,13 @@ namespace slam {
 
 // Hits among `points` (robot frame; the laser at `laser_origin` in that frame), placed at
 // `robot_pose` in the map, that the map can explain (see above). Max-range points are dropped
-// (the matcher uses hits only). Cells above `occupied_log_odds` are walls.
+// (the matcher uses hits only). Cells above `occupied_log_odds` are walls. When fewer than
+// `min_points` are left (entering unmapped space: a door, the start of a long corridor), every hit
+// is returned, so the match is still tried.
 std::vector<ScanPoint> observedEndpoints(const LogOddsGrid& grid, const WallSurfels& surfels,
                                          const Pose2D& robot_pose, const Point2D& laser_origin,
                                          const std::vector<ScanPoint>& points, double behind_window,
-                                         float occupied_log_odds);
+                                         float occupied_log_odds, int min_points = 0);
 
 }  // namespace slam
 }  // namespace stage_like_sim
