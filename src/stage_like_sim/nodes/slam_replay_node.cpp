@@ -34,6 +34,7 @@
 
 #include "grid_slam_params.h"
 #include "slam_msg_conversions.h"
+#include "stage_like_sim/geometry/rigid_fit.h"
 #include "stage_like_sim/slam/grid_slam.h"
 #include "stage_like_sim/slam/occupancy_export.h"
 #include "stage_like_sim/world/distance_transform.h"
@@ -90,8 +91,11 @@ struct Alignment {
   std::size_t occupied = 0, within1 = 0, within2 = 0;
 };
 
-// Occupied map cells (map frame, start at `start` in the world) against the true obstacles.
-Alignment measureAlignment(const slam::OccupancyGridData& map, const sls::GridMap& truth, const sls::Pose2D& start) {
+// Occupied map cells (map frame, start at `start` in the world) against the true obstacles; `fit` moves
+// the map first (identity: the map as it is).
+Alignment measureAlignment(const slam::OccupancyGridData& map, const sls::GridMap& truth, const sls::Pose2D& start,
+                           const sls::Pose2D& fit = sls::Pose2D{}) {
+  const sls::Pose2D map_to_world = compose(start, fit);
   Alignment a;
   const std::vector<float> d2 = sls::squaredDistanceTransform(truth.cells(), truth.width(), truth.height());
   const double one = map.resolution / truth.resolution() + 1e-6, two = 2.0 * one;
@@ -100,7 +104,7 @@ Alignment measureAlignment(const slam::OccupancyGridData& map, const sls::GridMa
       if (map.data[static_cast<std::size_t>(y) * map.width + x] < 100) continue;
       ++a.occupied;
       const sls::Point2D w = sls::transformPoint(
-          start, {map.origin_x + (x + 0.5) * map.resolution, map.origin_y + (y + 0.5) * map.resolution});
+          map_to_world, {map.origin_x + (x + 0.5) * map.resolution, map.origin_y + (y + 0.5) * map.resolution});
       const int tx = truth.cellX(w.x), ty = truth.cellY(w.y);
       if (!truth.inside(tx, ty)) continue;
       const double d = std::sqrt(d2[truth.index(tx, ty)]);
@@ -128,6 +132,25 @@ std::string affineFitJson(const std::vector<sls::Pose2D>& estimate, const std::v
   char buf[200];
   std::snprintf(buf, sizeof(buf), "{\"scale_max\": %.5f, \"scale_min\": %.5f, \"residual_mean_m\": %.4f, "
                 "\"residual_max_m\": %.4f}", sv(0), sv(1), residual.mean(), residual.maxCoeff());
+  return buf;
+}
+
+std::string alignmentJson(const Alignment& a) {
+  char buf[160];
+  std::snprintf(buf, sizeof(buf), "{\"occupied_cells\": %zu, \"within_1_cell\": %.6g, \"within_2_cells\": %.6g}",
+                a.occupied, a.occupied ? static_cast<double>(a.within1) / a.occupied : 0.0,
+                a.occupied ? static_cast<double>(a.within2) / a.occupied : 0.0);
+  return buf;
+}
+
+// The rigid transform that best takes the estimated positions onto the true ones: the rotation and
+// offset of the whole estimate, and the error left without them.
+std::string rigidFitJson(const sls::RigidFit& fit) {
+  if (!fit.valid) return "null";
+  char buf[200];
+  std::snprintf(buf, sizeof(buf), "{\"x_m\": %.4f, \"y_m\": %.4f, \"yaw_rad\": %.5f, \"residual_mean_m\": %.4f, "
+                "\"residual_max_m\": %.4f}", fit.transform.x, fit.transform.y, fit.transform.yaw, fit.residual_mean,
+                fit.residual_max);
   return buf;
 }
 
@@ -307,6 +330,12 @@ int run(ros::NodeHandle& pnh) {
     ROS_ERROR("slam_replay: cannot write %s_{estimate,truth}.tum", trajectory_output.c_str());
 
   const slam::OccupancyGridData map = slam::exportOccupancy(slam.grid(), export_params);
+  std::vector<sls::Point2D> estimate_xy, truth_xy;
+  for (std::size_t i = 0; i < final_estimate.size(); ++i) {
+    estimate_xy.push_back({final_estimate[i].x, final_estimate[i].y});
+    truth_xy.push_back({final_truth[i].x, final_truth[i].y});
+  }
+  const sls::RigidFit rigid = sls::fitRigidTransform(estimate_xy, truth_xy);
   std::ostringstream json;
   json << "{\"bag\": \"" << bag_path << "\", \"scans\": " << scans << ", \"scans_without_odometry\": " << no_odometry
        << ", \"processed\": " << slam.processedScans() << ", \"matched\": " << slam.matchedScans()
@@ -315,6 +344,7 @@ int run(ros::NodeHandle& pnh) {
        << ",\n \"pose_error_online\": " << online.json() << ",\n \"pose_error_final_trajectory\": "
        << (final_trajectory.n ? final_trajectory.json() : std::string("null"))
        << ",\n \"final_trajectory_affine_fit\": " << affineFitJson(final_estimate, final_truth)
+       << ",\n \"final_trajectory_rigid_fit\": " << rigidFitJson(rigid)
        << ",\n \"odometry_error\": " << odometry.json();
   if (params.loop.enabled) {
     const slam::LoopClosureStats& s = slam.loopStats();
@@ -325,9 +355,12 @@ int run(ros::NodeHandle& pnh) {
   }
   if (!truth_grid.cells().empty() && map.width > 0) {
     const Alignment a = measureAlignment(map, truth_grid, start);
-    json << ",\n \"map_alignment\": {\"occupied_cells\": " << a.occupied << ", \"within_1_cell\": "
-         << (a.occupied ? static_cast<double>(a.within1) / a.occupied : 0.0) << ", \"within_2_cells\": "
-         << (a.occupied ? static_cast<double>(a.within2) / a.occupied : 0.0) << "}";
+    json << ",\n \"map_alignment\": " << alignmentJson(a);
+    // The same after the rigid fit of the trajectory: the map's own consistency, without the
+    // rotation and offset of the whole map that every SLAM fixes early in the run (its gauge).
+    if (rigid.valid)
+      json << ",\n \"map_alignment_after_rigid_fit\": "
+           << alignmentJson(measureAlignment(map, truth_grid, start, rigid.transform));
   }
   json << "}\n";
   std::fputs(json.str().c_str(), stdout);

@@ -7,6 +7,7 @@ the bag: its pose error and wall alignment must be as good as the live run's bou
 must agree exactly (loop closure runs inline, so the replay is deterministic).
 """
 import json
+import math
 import os
 import subprocess
 import sys
@@ -96,6 +97,15 @@ class SlamReplay(unittest.TestCase):
         self.assertAlmostEqual(fit['scale_max'], 1.0, delta=0.01)
         self.assertAlmostEqual(fit['scale_min'], 1.0, delta=0.01)
         self.assertLessEqual(fit['residual_mean_m'], r['pose_error_final_trajectory']['mean_m'] + 1e-4)
+        # The rigid fit takes out only the whole map's rotation and offset: on a small building they are
+        # small, and the map placed by it is at least as consistent with the true walls.
+        rigid = r['final_trajectory_rigid_fit']
+        self.assertLess(abs(rigid['yaw_rad']), 0.02)
+        self.assertLess(math.hypot(rigid['x_m'], rigid['y_m']), 0.2)
+        self.assertLessEqual(rigid['residual_mean_m'], r['pose_error_final_trajectory']['mean_m'] + 0.01)
+        after = r['map_alignment_after_rigid_fit']
+        self.assertEqual(after['occupied_cells'], r['map_alignment']['occupied_cells'])
+        self.assertGreaterEqual(after['within_1_cell'], 0.95)
         self.assertGreater(r['loop_closure']['keyframes'], 50)
         with open(os.path.join(self.dir, 'first.yaml')) as f:
             self.assertIn('image: first.pgm', f.read())
@@ -106,7 +116,8 @@ class SlamReplay(unittest.TestCase):
         proc, again = replay(self.bag_path, self.world, self.dir, 'again')
         self.assertEqual(proc.returncode, 0, proc.stderr[-2000:])
         for key in ('processed', 'matched', 'pose_error_online', 'pose_error_final_trajectory', 'map_alignment',
-                    'loop_closure', 'final_trajectory_affine_fit'):
+                    'loop_closure', 'final_trajectory_affine_fit', 'final_trajectory_rigid_fit',
+                    'map_alignment_after_rigid_fit'):
             self.assertEqual(again[key], self.result[key], key)
 
     def test_3_parameters_reach_the_slam(self):
