@@ -31,7 +31,34 @@ void WallSurfels::addHit(double x, double y, double sensor_x, double sensor_y) {
 bool WallSurfels::surfel(const CellIndex& c, Surfel* out, int min_hits) const {
   const auto it = moments_.find(key(c));
   if (it == moments_.end() || it->second.n < min_hits) return false;
-  const Moments& m = it->second;
+  return toSurfel(it->second, c, out);
+}
+
+bool WallSurfels::blockSurfel(const CellIndex& c, double from_x, double from_y, Surfel* out, int min_hits) const {
+  Moments b;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const auto it = moments_.find(key(CellIndex{c.x + dx, c.y + dy}));
+      if (it == moments_.end()) continue;
+      const Moments& m = it->second;
+      // Only walls seen from this side (the other face of a thin wall is another surface).
+      const double mx = (c.x + dx) * resolution_ + m.sx / m.n, my = (c.y + dy) * resolution_ + m.sy / m.n;
+      if (m.svx * (from_x - mx) + m.svy * (from_y - my) <= 0.0) continue;
+      const double ox = dx * resolution_, oy = dy * resolution_;  // this cell's corner from c's
+      b.n += m.n;
+      b.sxx += m.sxx + 2.0 * ox * m.sx + m.n * ox * ox;
+      b.syy += m.syy + 2.0 * oy * m.sy + m.n * oy * oy;
+      b.sxy += m.sxy + ox * m.sy + oy * m.sx + m.n * ox * oy;
+      b.sx += m.sx + m.n * ox;
+      b.sy += m.sy + m.n * oy;
+      b.svx += m.svx;
+      b.svy += m.svy;
+    }
+  if (b.n < min_hits) return false;
+  return toSurfel(b, c, out);
+}
+
+bool WallSurfels::toSurfel(const Moments& m, const CellIndex& c, Surfel* out) const {
   const double mx = m.sx / m.n, my = m.sy / m.n;
   const double cxx = m.sxx / m.n - mx * mx, cxy = m.sxy / m.n - mx * my, cyy = m.syy / m.n - my * my;
   out->mean_x = c.x * resolution_ + mx;

@@ -38,6 +38,32 @@ TEST(WallSurfels, BlobIsNotLinearAndSparseCellsAreAbsent) {
   EXPECT_EQ(s.cells(), 2u);
 }
 
+// A wall along a cell boundary (y = 1.0) splits its returns between two rows of cells: each row's
+// own surfel sits off the wall on its side, the fit over the neighbouring cells lies on the wall. The
+// other face of the wall (seen from above) is left out of the fit.
+TEST(WallSurfels, BlockSurfelOfAWallOnACellBoundaryLiesOnTheWall) {
+  WallSurfels s(0.1);
+  for (int i = 0; i < 60; ++i) {
+    const double x = 0.305 + 0.0048 * i, y = 1.0 + ((i % 3) - 1) * 0.004;  // y = 0.996, 1.0, 1.004
+    s.addHit(x, y, x - 1.0, 0.0);  // seen from below
+  }
+  s.addHit(0.42, 1.12, 0.4, 3.0);  // the far face of a 0.12 m thick wall, seen from above
+  s.addHit(0.44, 1.12, 0.4, 3.0);
+  Surfel low, high, block;
+  ASSERT_TRUE(s.surfel(CellIndex{4, 9}, &low));
+  ASSERT_TRUE(s.surfel(CellIndex{4, 10}, &high));
+  EXPECT_NEAR(low.mean_y, 0.996, 1e-9);
+  EXPECT_GT(high.mean_y, 1.0015);
+  ASSERT_TRUE(s.blockSurfel(CellIndex{4, 10}, 0.4, 0.0, &block));
+  EXPECT_TRUE(block.linear);
+  EXPECT_NEAR(block.mean_y, 1.0, 1e-3);
+  EXPECT_NEAR(block.normal_y, -1.0, 1e-3);
+  EXPECT_EQ(block.hits, 60);  // every return of the lower face (x = 0.305 .. 0.59), not the far face's
+  // From the other side only the far face is there: two hits, below the minimum.
+  EXPECT_FALSE(s.blockSurfel(CellIndex{4, 11}, 0.4, 3.0, &block));
+  EXPECT_FALSE(s.blockSurfel(CellIndex{40, 40}, 0.0, 0.0, &block));
+}
+
 TEST(LikelihoodField, PeaksOnWallsAndBoundsWithMaxPooling) {
   LogOddsGrid g(0.1);
   for (int x = 0; x < 20; ++x) g.update(CellIndex{x, 5}, 2.0f);

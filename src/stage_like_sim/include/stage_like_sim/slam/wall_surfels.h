@@ -37,6 +37,11 @@ class WallSurfels {
   void addHit(double x, double y, double sensor_x, double sensor_y);
   // The cell's surfel; false when it has fewer than min_hits endpoints.
   bool surfel(const CellIndex& c, Surfel* out, int min_hits = 2) const;
+  // The surfel of the endpoints in the 3 x 3 cells around c whose walls were seen from the side of
+  // (from_x, from_y): a line fit over 0.3 m of wall that does not depend on where the cell
+  // boundaries fall. A wall along a cell boundary splits its endpoints between two rows of
+  // cells, and each row's own surfel then sits a little off the wall on its side.
+  bool blockSurfel(const CellIndex& c, double from_x, double from_y, Surfel* out, int min_hits = 3) const;
   std::size_t cells() const { return moments_.size(); }
 
  private:
@@ -44,6 +49,8 @@ class WallSurfels {
     double n = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0, syy = 0.0;  // relative to the cell corner
     double svx = 0.0, svy = 0.0;  // sum of unit directions to the sensor
   };
+  // Mean, normal and line test of moments taken relative to the corner of cell c.
+  bool toSurfel(const Moments& m, const CellIndex& c, Surfel* out) const;
   static std::uint64_t key(const CellIndex& c) {
     return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.x)) << 32) | static_cast<std::uint32_t>(c.y);
   }
