@@ -38,6 +38,7 @@ slam::GridSlamParams readSlamParams(ros::NodeHandle& pnh) {
   p.matcher.point_spacing = pnh.param("match_point_spacing", p.matcher.point_spacing);
   p.matcher.prior_weight = pnh.param("match_prior_weight", p.matcher.prior_weight);
   p.matcher.refine = pnh.param("match_refine", p.matcher.refine);
+  p.matcher.wall_fit_over_neighbours = pnh.param("match_wall_fit_over_neighbours", p.matcher.wall_fit_over_neighbours);
   p.match_observed_only = pnh.param("match_observed_only", p.match_observed_only);
   p.loop.detector.match_observed_only = p.match_observed_only;
   // Loop closure (doc/grid_slam.md, "Loop closure"); ~loop_closure false gives the plain front end.

@@ -91,19 +91,30 @@ Pose2D CorrelativeScanMatcher::refine(const WallSurfels& surfels, const std::vec
       Surfel best, sf;
       double best_d2 = gate2;
       bool found = false;
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          if (!surfels.surfel(CellIndex{cell.x + dx, cell.y + dy}, &sf)) continue;
-          // Only surfaces seen from this side: the robot (its laser is within centimetres) is on
-          // the side of the wall the endpoint's ray came from.
-          if (sf.view_x * (pose.x - sf.mean_x) + sf.view_y * (pose.y - sf.mean_y) <= 0.0) continue;
-          const double d2 = (qx - sf.mean_x) * (qx - sf.mean_x) + (qy - sf.mean_y) * (qy - sf.mean_y);
-          if (d2 < best_d2) {
-            best_d2 = d2;
-            best = sf;
-            found = true;
-          }
+      // The wall line over the neighbouring cells, when they hold one within the gate across it;
+      // else (corners, wall ends, sparse cells) the nearest cell's own surfel.
+      if (params_.wall_fit_over_neighbours && surfels.blockSurfel(cell, pose.x, pose.y, &sf) && sf.linear) {
+        const double e = sf.normal_x * (qx - sf.mean_x) + sf.normal_y * (qy - sf.mean_y);
+        if (e * e < best_d2) {
+          best = sf;
+          found = true;
         }
+      }
+      if (!found) {
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            if (!surfels.surfel(CellIndex{cell.x + dx, cell.y + dy}, &sf)) continue;
+            // Only surfaces seen from this side: the robot (its laser is within centimetres) is on
+            // the side of the wall the endpoint's ray came from.
+            if (sf.view_x * (pose.x - sf.mean_x) + sf.view_y * (pose.y - sf.mean_y) <= 0.0) continue;
+            const double d2 = (qx - sf.mean_x) * (qx - sf.mean_x) + (qy - sf.mean_y) * (qy - sf.mean_y);
+            if (d2 < best_d2) {
+              best_d2 = d2;
+              best = sf;
+              found = true;
+            }
+          }
+      }
       if (!found) continue;
       ++used;
       const double ex = qx - best.mean_x, ey = qy - best.mean_y;

@@ -128,3 +128,49 @@ TEST(GridSlam, IgnoresEmptyAndInvalidScans) {
   EXPECT_FALSE(slam.addScan(empty, Pose2D{}, 0.1).processed);
   EXPECT_FALSE(slam.grid().hasKnownCells());
 }
+
+namespace {
+// Drives 40 m down the middle of a 2 m wide corridor whose walls (y = +-1 from the start, where
+// the map's cells begin) lie on cell boundaries, with exact odometry; returns the final pose error.
+Pose2D corridorDriveError(bool wall_fit_over_neighbours, unsigned seed) {
+  SyntheticWorld world;
+  world.addSegment(-2.0, -1.0, 45.0, -1.0);
+  world.addSegment(-2.0, 1.0, 45.0, 1.0);
+  world.addSegment(-2.0, -1.0, -2.0, 1.0);
+  GridSlamParams p;
+  p.loop.enabled = false;
+  p.matcher.wall_fit_over_neighbours = wall_fit_over_neighbours;
+  GridSlam slam(p);
+  std::mt19937 rng(seed);
+  LaserConfig laser;
+  Pose2D truth;
+  for (int i = 0; truth.x < 40.0; ++i) {
+    truth.x = 0.05 * i;
+    slam.addScan(world.scan(truth, laser, &rng), truth, 0.1 * i);
+  }
+  const Pose2D est = slam.robotPose(truth);
+  return Pose2D{est.x - truth.x, est.y - truth.y, normalizeAngle(est.yaw - truth.yaw)};
+}
+}  // namespace
+
+// Each row of a wall split between two rows of cells has a surfel a little off the wall on its
+// side; matched against those, the heading drifted by up to 0.0068 rad over 40 m (3 seeds) and bent
+// the map (0.19 m across the corridor at its end). Fitting the wall over the neighbouring cells keeps
+// it straight (0.0016 rad, 0.048 m). Along the corridor nothing constrains the pose, so only across and heading are tested.
+TEST(GridSlam, CorridorAlongCellBoundariesStaysStraight) {
+  double worst_yaw = 0.0, worst_y = 0.0, worst_yaw_per_cell = 0.0, worst_y_per_cell = 0.0;
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    const Pose2D e = corridorDriveError(true, seed);
+    worst_yaw = std::max(worst_yaw, std::abs(e.yaw));
+    worst_y = std::max(worst_y, std::abs(e.y));
+    const Pose2D per_cell = corridorDriveError(false, seed);
+    worst_yaw_per_cell = std::max(worst_yaw_per_cell, std::abs(per_cell.yaw));
+    worst_y_per_cell = std::max(worst_y_per_cell, std::abs(per_cell.y));
+  }
+  EXPECT_LT(worst_yaw, 0.003);
+  EXPECT_LT(worst_y, 0.08);
+  RecordProperty("worst_yaw_error_rad", std::to_string(worst_yaw));
+  RecordProperty("worst_cross_error_m", std::to_string(worst_y));
+  RecordProperty("worst_yaw_error_per_cell_surfels_rad", std::to_string(worst_yaw_per_cell));
+  RecordProperty("worst_cross_error_per_cell_surfels_m", std::to_string(worst_y_per_cell));
+}

@@ -41,6 +41,11 @@ struct ScanMatcherParams {
                                   // any thinning measurably biased the heading, see doc/grid_slam.md)
   bool refine = true;             // sub-cell point-to-line refinement after the grid search
   int refine_iterations = 10;     // Gauss-Newton iterations at most
+  // Refine against the wall line fitted over the 3 x 3 cells around each endpoint
+  // (WallSurfels::blockSurfel) where that is a line, instead of the nearest cell's own surfel: a wall
+  // along a cell boundary splits its returns between two rows, whose surfels sit off the wall on
+  // either side, and matching against them let the heading random-walk along corridors.
+  bool wall_fit_over_neighbours = true;
   // Ambiguity check (for loop closure, off when ambiguity_radius <= 0): after the search, every
   // pose farther than ambiguity_radius [m] or ambiguity_angle [rad] from the best one that could
   // score at least ambiguity_ratio * best is evaluated exactly; ScanMatch::second_score is the best

@@ -48,6 +48,9 @@ struct LoopDetectorParams {
     m.ambiguity_radius = 0.4;
     m.ambiguity_angle = 0.05;
     m.ambiguity_ratio = 0.9;
+    // A loop query overlays the scans of 2 m of travel against a submap of another visit: with the
+    // neighbour fit the gtest GridSlamClosesLoopsAndCorrectsDrift ended 0.59 m off instead of 0.23 m.
+    m.wall_fit_over_neighbours = false;
     return m;
   }
 };
