@@ -130,13 +130,14 @@ TEST(GridSlam, IgnoresEmptyAndInvalidScans) {
 }
 
 namespace {
-// Drives 40 m down the middle of a 2 m wide corridor whose walls (y = +-1 from the start, where
-// the map's cells begin) lie on cell boundaries, with exact odometry; returns the final pose error.
-Pose2D corridorDriveError(bool wall_fit_over_neighbours, unsigned seed) {
+// Drives 40 m down a 2 m wide corridor with exact odometry; returns the final pose error. The walls
+// are at y = -1 + offset and 1 + offset from the start, where the map's cells begin: offset 0 puts
+// them on cell boundaries, 0.05 at cell centres.
+Pose2D corridorDriveError(bool wall_fit_over_neighbours, unsigned seed, double offset = 0.0) {
   SyntheticWorld world;
-  world.addSegment(-2.0, -1.0, 45.0, -1.0);
-  world.addSegment(-2.0, 1.0, 45.0, 1.0);
-  world.addSegment(-2.0, -1.0, -2.0, 1.0);
+  world.addSegment(-2.0, -1.0 + offset, 45.0, -1.0 + offset);
+  world.addSegment(-2.0, 1.0 + offset, 45.0, 1.0 + offset);
+  world.addSegment(-2.0, -1.0 + offset, -2.0, 1.0 + offset);
   GridSlamParams p;
   p.loop.enabled = false;
   p.matcher.wall_fit_over_neighbours = wall_fit_over_neighbours;
@@ -158,7 +159,7 @@ Pose2D corridorDriveError(bool wall_fit_over_neighbours, unsigned seed) {
 // the map (0.19 m across the corridor at its end). Fitting the wall over the neighbouring cells keeps
 // it straight (0.0016 rad, 0.048 m). Along the corridor nothing constrains the pose, so only across and heading are tested.
 TEST(GridSlam, CorridorAlongCellBoundariesStaysStraight) {
-  double worst_yaw = 0.0, worst_y = 0.0, worst_yaw_per_cell = 0.0, worst_y_per_cell = 0.0;
+  double worst_yaw = 0.0, worst_y = 0.0, worst_yaw_per_cell = 0.0, worst_y_per_cell = 0.0, worst_yaw_centred = 0.0;
   for (unsigned seed = 1; seed <= 3; ++seed) {
     const Pose2D e = corridorDriveError(true, seed);
     worst_yaw = std::max(worst_yaw, std::abs(e.yaw));
@@ -166,6 +167,7 @@ TEST(GridSlam, CorridorAlongCellBoundariesStaysStraight) {
     const Pose2D per_cell = corridorDriveError(false, seed);
     worst_yaw_per_cell = std::max(worst_yaw_per_cell, std::abs(per_cell.yaw));
     worst_y_per_cell = std::max(worst_y_per_cell, std::abs(per_cell.y));
+    worst_yaw_centred = std::max(worst_yaw_centred, std::abs(corridorDriveError(false, seed, 0.05).yaw));
   }
   EXPECT_LT(worst_yaw, 0.003);
   EXPECT_LT(worst_y, 0.08);
@@ -173,4 +175,5 @@ TEST(GridSlam, CorridorAlongCellBoundariesStaysStraight) {
   RecordProperty("worst_cross_error_m", std::to_string(worst_y));
   RecordProperty("worst_yaw_error_per_cell_surfels_rad", std::to_string(worst_yaw_per_cell));
   RecordProperty("worst_cross_error_per_cell_surfels_m", std::to_string(worst_y_per_cell));
+  RecordProperty("worst_yaw_error_per_cell_surfels_walls_at_cell_centres_rad", std::to_string(worst_yaw_centred));
 }
