@@ -30,11 +30,16 @@ add_executable(slam_replay nodes/grid_slam_params.cpp nodes/slam_replay_node.cpp
 add_dependencies(slam_replay ${catkin_EXPORTED_TARGETS})
 target_link_libraries(slam_replay ${PROJECT_NAME}_slam ${PROJECT_NAME}_world ${catkin_LIBRARIES})
 
+# Heading drift along synthetic corridors (doc/grid_slam.md): rosrun stage_like_sim corridor_drift
+add_executable(corridor_drift scripts/corridor_drift.cpp test/slam/synthetic_world.cpp)
+target_include_directories(corridor_drift PRIVATE test/slam)
+target_link_libraries(corridor_drift ${PROJECT_NAME}_slam)
+
 install(TARGETS ${PROJECT_NAME}_slam
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS grid_slam slam_replay RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS corridor_drift grid_slam slam_replay RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 catkin_install_python(PROGRAMS scripts/evaluate_slam test/slam/grid_slam_rostest.py test/slam/slam_replay_rostest.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
