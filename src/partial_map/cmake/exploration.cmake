@@ -15,7 +15,9 @@ add_library(${PROJECT_NAME}_exploration
   src/path_distance.cpp
   src/repeated_goal_detector.cpp
   src/strategies/exploration_strategy.cpp
+  src/strategies/layout_early_stop.cpp
   src/strategies/layout_strategy.cpp
+  src/strategies/nbv_es_strategy.cpp
   src/strategies/nbv_exp_strategy.cpp
   src/strategies/nbv_strategy.cpp
   src/strategies/nearest_frontier_strategy.cpp

@@ -149,6 +149,131 @@ TEST_F(StrategiesTest, OpenFrontierGuardVetoesAVacuousEarlyStop) {
   EXPECT_EQ(run("layout_es").status, GoalStatus::kEarlyStop);
 }
 
+// nbv_es: the nbv goals whatever the layout says (here it ties only the small opening, which
+// `layout` would choose with alpha 0); the layout is called on every request for the stop alone.
+TEST_F(StrategiesTest, NbvEsChoosesTheNbvFrontier) {
+  const auto probe = run("nearest");
+  oracle->answer.ok = true;
+  oracle->answer.latency_s = 0.01;
+  oracle->answer.gains = {{frontierAtX(probe, false), 4.0}};
+  for (double alpha : {0.0, 0.5, 1.0}) {
+    sp.alpha = alpha;
+    const auto nbv = run("nbv");
+    const int calls = oracle->calls;
+    const auto es = run("nbv_es");
+    EXPECT_EQ(oracle->calls, calls + 1);
+    ASSERT_EQ(es.status, GoalStatus::kGoal) << alpha;
+    EXPECT_EQ(es.chosen_frontier_id, nbv.chosen_frontier_id) << alpha;
+    EXPECT_EQ(es.goal.x, nbv.goal.x);
+    EXPECT_EQ(es.goal.y, nbv.goal.y);
+    ASSERT_EQ(es.strategy.evaluations.size(), nbv.strategy.evaluations.size());
+    for (std::size_t k = 0; k < es.strategy.evaluations.size(); ++k) {
+      EXPECT_EQ(es.strategy.evaluations[k].evaluated, nbv.strategy.evaluations[k].evaluated);
+      EXPECT_EQ(es.strategy.evaluations[k].gain, nbv.strategy.evaluations[k].gain);
+      EXPECT_EQ(es.strategy.evaluations[k].utility, nbv.strategy.evaluations[k].utility);
+    }
+    EXPECT_TRUE(es.strategy.layout_called);
+    EXPECT_DOUBLE_EQ(es.strategy.layout_latency_s, 0.01);
+    EXPECT_FALSE(es.strategy.fallback);
+    EXPECT_FALSE(es.strategy.early_stop);
+    EXPECT_FALSE(es.strategy.layout_early_stop);
+  }
+  sp.alpha = 0.0;
+  EXPECT_EQ(run("nbv_es").chosen_frontier_id, frontierAtX(probe, true));
+  EXPECT_EQ(run("layout").chosen_frontier_id, frontierAtX(probe, false));
+}
+
+// The same rule and open-frontier guard as layout_es (§4.4).
+TEST_F(StrategiesTest, NbvEsStopsOnTheLayoutRuleUnlessTheGuardVetoes) {
+  const auto probe = run("nearest");
+  const int right = frontierAtX(probe, true);
+  const double right_length = probe.frontiers[right].cells.size() * grid.resolution();
+  oracle->answer.ok = true;
+  oracle->answer.early_stop = true;
+  oracle->answer.gains = {{frontierAtX(probe, false), 0.5}};  // the wide opening is tied to no room
+  auto stopped = run("nbv_es");
+  EXPECT_EQ(stopped.status, GoalStatus::kEarlyStop);
+  EXPECT_TRUE(stopped.strategy.early_stop);
+  EXPECT_TRUE(stopped.strategy.layout_early_stop);
+  EXPECT_FALSE(stopped.strategy.fallback);
+  sp.es_open_frontier_length = right_length + 0.05;  // the untied opening is shorter: a small gap, stop
+  EXPECT_EQ(run("nbv_es").status, GoalStatus::kEarlyStop);
+  sp.es_open_frontier_length = right_length - 0.05;  // a doorway the layout does not describe: go on
+  const auto vetoed = run("nbv_es");
+  EXPECT_EQ(vetoed.status, GoalStatus::kGoal);
+  EXPECT_FALSE(vetoed.strategy.early_stop);
+  EXPECT_FALSE(vetoed.strategy.layout_early_stop);
+  EXPECT_EQ(vetoed.chosen_frontier_id, run("nbv").chosen_frontier_id);
+  EXPECT_EQ(run("layout_es").status, GoalStatus::kGoal);  // layout_es agrees
+  oracle->answer.early_stop = false;
+  sp.es_open_frontier_length = 0.0;
+  EXPECT_EQ(run("nbv_es").status, GoalStatus::kGoal);
+}
+
+TEST_F(StrategiesTest, NbvEsDoesNotStopWhenTheLayoutFails) {
+  oracle->answer.ok = false;
+  oracle->answer.early_stop = true;  // not to be trusted on an error
+  oracle->answer.error = "service /map_analyzer/predict_layout is not up";
+  oracle->answer.latency_s = 0.002;
+  const auto r = run("nbv_es");
+  ASSERT_EQ(r.status, GoalStatus::kGoal);
+  EXPECT_FALSE(r.strategy.early_stop);
+  EXPECT_FALSE(r.strategy.layout_early_stop);
+  EXPECT_TRUE(r.strategy.fallback);  // counted in summary.json's fallbacks
+  EXPECT_NE(r.strategy.fallback_reason.find("is not up"), std::string::npos) << r.strategy.fallback_reason;
+  EXPECT_TRUE(r.strategy.layout_called);
+  EXPECT_EQ(r.chosen_frontier_id, run("nbv").chosen_frontier_id);
+  auto no_oracle = makeStrategy("nbv_es", sp, nullptr);
+  const auto alone = selectNextGoal(grid, robot, *no_oracle, blacklist, params);
+  EXPECT_EQ(alone.status, GoalStatus::kGoal);
+  EXPECT_TRUE(alone.strategy.fallback);
+  EXPECT_EQ(alone.strategy.fallback_reason, "no layout service configured");
+  EXPECT_FALSE(alone.strategy.layout_called);
+}
+
+// `layout` reports the rule (with the same guard) without acting on it; layout_es acts on it.
+TEST_F(StrategiesTest, LayoutReportsTheEarlyStopRuleWithoutStopping) {
+  const auto probe = run("nearest");
+  const int right = frontierAtX(probe, true);
+  const double right_length = probe.frontiers[right].cells.size() * grid.resolution();
+  oracle->answer.ok = true;
+  oracle->answer.early_stop = true;
+  oracle->answer.gains = {{frontierAtX(probe, false), 0.5}};
+  const auto layout = run("layout");
+  EXPECT_EQ(layout.status, GoalStatus::kGoal);
+  EXPECT_FALSE(layout.strategy.early_stop);
+  EXPECT_TRUE(layout.strategy.layout_early_stop);
+  const auto es = run("layout_es");
+  EXPECT_EQ(es.status, GoalStatus::kEarlyStop);
+  EXPECT_TRUE(es.strategy.layout_early_stop);
+  sp.es_open_frontier_length = right_length - 0.05;  // the guard vetoes the reported rule too
+  EXPECT_FALSE(run("layout").strategy.layout_early_stop);
+  sp.es_open_frontier_length = 0.0;
+  oracle->answer.gains.clear();  // F' empty: the nbv-gain fallback, but the rule still holds
+  const auto fallback = run("layout");
+  EXPECT_TRUE(fallback.strategy.fallback);
+  EXPECT_TRUE(fallback.strategy.layout_early_stop);
+  oracle->answer.early_stop = false;
+  EXPECT_FALSE(run("layout").strategy.layout_early_stop);
+  oracle->answer.ok = false;
+  oracle->answer.early_stop = true;
+  EXPECT_FALSE(run("layout").strategy.layout_early_stop);
+  EXPECT_FALSE(run("layout_es").strategy.layout_early_stop);
+  EXPECT_EQ(run("layout_es").status, GoalStatus::kGoal);
+}
+
+// The navigator waits for map_analyzer exactly for the strategies that call it.
+TEST_F(StrategiesTest, StrategyUsesLayoutIffItCallsTheOracle) {
+  oracle->answer.ok = true;
+  for (const auto& name : strategyNames()) {
+    const int calls = oracle->calls;
+    const auto r = run(name);
+    EXPECT_EQ(oracle->calls > calls, strategyUsesLayout(name)) << name;
+    if (!strategyUsesLayout(name)) EXPECT_FALSE(r.strategy.layout_early_stop) << name;
+  }
+  EXPECT_FALSE(strategyUsesLayout("bogus"));
+}
+
 TEST_F(StrategiesTest, NoFrontiersWhenEverythingIsKnown) {
   grid = GridMap::filled(10, 10, 0.1, 0);
   EXPECT_EQ(run("nbv").status, GoalStatus::kNoFrontiers);

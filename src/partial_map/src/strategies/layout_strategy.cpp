@@ -1,30 +1,21 @@
 #include "partial_map/strategies/layout_strategy.h"
 
+#include "partial_map/strategies/layout_early_stop.h"
 #include "partial_map/utility.h"
 
 namespace partial_map {
 
-bool LayoutStrategy::openFrontierOutsideLayout(const StrategyContext& ctx, const LayoutPrediction& pred) const {
-  if (open_frontier_length_ <= 0.0) return false;
-  const double res = ctx.grid.resolution();
-  for (const Frontier& f : ctx.frontiers)
-    if (!pred.gains.count(f.id) && static_cast<double>(f.cells.size()) * res >= open_frontier_length_) return true;
-  return false;
-}
-
 StrategyResult LayoutStrategy::evaluate(const StrategyContext& ctx) {
   StrategyResult r;
   r.evaluations = initialEvaluations(ctx);
-  const LayoutPrediction pred = oracle_ ? oracle_->predict(ctx.grid, ctx.frontiers) : LayoutPrediction{};
-  r.layout_called = pred.latency_s >= 0.0;
-  r.layout_latency_s = pred.latency_s;
+  const LayoutPrediction pred = consultLayout(oracle_.get(), ctx, &r);
   if (!pred.ok) {
-    r.fallback = true;
-    r.fallback_reason = oracle_ ? "layout service failed: " + pred.error : "no layout service configured";
     nbv_.scoreWithVisibleArea(ctx, &r.evaluations);
     return r;
   }
-  if (early_stop_ && pred.early_stop) r.early_stop = !openFrontierOutsideLayout(ctx, pred);  // §4.4; goal still filled in
+  // §4.4; recorded for `layout` too, acted on by layout_es only (its goal is still filled in).
+  r.layout_early_stop = layoutEarlyStopHolds(ctx, pred, open_frontier_length_);
+  r.early_stop = early_stop_ && r.layout_early_stop;
   // F': reachable frontiers the layout service tied to a partial room (§4.2.3).
   std::vector<FrontierEvaluation> tied = r.evaluations;
   bool any_tied = false;

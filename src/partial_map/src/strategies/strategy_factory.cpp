@@ -1,6 +1,7 @@
 #include "partial_map/strategies/strategy_factory.h"
 
 #include "partial_map/strategies/layout_strategy.h"
+#include "partial_map/strategies/nbv_es_strategy.h"
 #include "partial_map/strategies/nbv_exp_strategy.h"
 #include "partial_map/strategies/nbv_strategy.h"
 #include "partial_map/strategies/nearest_frontier_strategy.h"
@@ -8,20 +9,28 @@
 namespace partial_map {
 
 const std::vector<std::string>& strategyNames() {
-  static const std::vector<std::string> names{"nearest", "nbv", "nbv_exp", "layout", "layout_es"};
+  static const std::vector<std::string> names{"nearest", "nbv", "nbv_exp", "layout", "layout_es", "nbv_es"};
   return names;
 }
+
+bool strategyUsesLayout(const std::string& name) { return name == "layout" || name == "layout_es" || name == "nbv_es"; }
 
 std::unique_ptr<ExplorationStrategy> makeStrategy(const std::string& name, const StrategyParams& p,
                                                   std::shared_ptr<LayoutOracle> oracle) {
   if (name == "nearest") return std::make_unique<NearestFrontierStrategy>();
   if (name == "nbv") return std::make_unique<NbvStrategy>(p.alpha, p.view);
   if (name == "nbv_exp") return std::make_unique<NbvExpStrategy>(p.nbv_exp_lambda, p.view);
-  if (name == "layout") return std::make_unique<LayoutStrategy>(p.alpha, false, std::move(oracle), p.view);
-  if (name == "layout_es") {
-    auto es = std::make_unique<LayoutStrategy>(p.alpha, true, std::move(oracle), p.view);
-    es->setOpenFrontierGuard(p.es_open_frontier_length);
-    return es;
+  // The guard applies to every strategy that consults the layout, so the rule `layout` reports is the
+  // one layout_es / nbv_es would have stopped on (§4.4).
+  if (name == "layout" || name == "layout_es") {
+    auto s = std::make_unique<LayoutStrategy>(p.alpha, name == "layout_es", std::move(oracle), p.view);
+    s->setOpenFrontierGuard(p.es_open_frontier_length);
+    return s;
+  }
+  if (name == "nbv_es") {
+    auto s = std::make_unique<NbvEsStrategy>(p.alpha, std::move(oracle), p.view);
+    s->setOpenFrontierGuard(p.es_open_frontier_length);
+    return s;
   }
   return nullptr;
 }

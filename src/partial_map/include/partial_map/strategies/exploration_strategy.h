@@ -34,8 +34,11 @@ struct StrategyContext {
 
 struct StrategyResult {
   std::vector<FrontierEvaluation> evaluations;  // one per frontier, same order
-  bool early_stop = false;
-  bool fallback = false;           // the layout gain could not be used, nbv was
+  bool early_stop = false;         // the strategy ends the exploration (status EARLY_STOP)
+  // The §4.4 early-stop rule held on this request's layout (layoutEarlyStopHolds), whether or not the
+  // strategy acts on it: `layout` only reports it, so a *with L* run shows when ES would have fired.
+  bool layout_early_stop = false;
+  bool fallback = false;           // the layout could not be used (layout gain or nbv_es's stop decision)
   std::string fallback_reason;
   bool layout_called = false;
   double layout_latency_s = -1.0;  // negative when the layout service was not called

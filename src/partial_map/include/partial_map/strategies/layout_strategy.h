@@ -21,14 +21,14 @@ class LayoutStrategy : public ExplorationStrategy {
   // The early stop of §4.4 is meant for the small gaps left in partially seen rooms. When the
   // layout has no partial room at all, "every partial room is below the threshold" holds
   // vacuously while doorways into unseen rooms may still be open: with a length > 0 the stop is
-  // vetoed while a reachable frontier of at least that length [m] is tied to no partial room.
+  // vetoed while a reachable frontier of at least that length [m] is tied to no partial room
+  // (layoutEarlyStopHolds). `layout` applies it too to the rule it only reports.
   void setOpenFrontierGuard(double min_length_m) { open_frontier_length_ = min_length_m; }
 
  private:
   double alpha_;
   bool early_stop_;
   double open_frontier_length_ = 0.0;
-  bool openFrontierOutsideLayout(const StrategyContext& ctx, const LayoutPrediction& pred) const;
   std::shared_ptr<LayoutOracle> oracle_;
   NbvStrategy nbv_;
 };

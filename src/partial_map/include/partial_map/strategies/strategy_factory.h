@@ -14,12 +14,16 @@ struct StrategyParams {
   double alpha = 0.5;          // criteria weight of Eq. 4.1
   double nbv_exp_lambda = 0.2; // lambda of A*exp(-lambda*L) [1/m]
   VisibleAreaParams view;
-  // layout_es: no early stop while a reachable frontier at least this long [m] is tied to no
-  // partial room (an opening the layout does not describe); 0 = SPEC §4 item 5 as written.
+  // layout_es / nbv_es (and the rule `layout` reports): no early stop while a reachable frontier at
+  // least this long [m] is tied to no partial room (an opening the layout does not describe);
+  // 0 = SPEC §4 item 5 as written.
   double es_open_frontier_length = 0.0;
 };
 
 const std::vector<std::string>& strategyNames();
+// The strategies that call the layout service on every goal request (layout, layout_es, nbv_es): the
+// navigator waits for map_analyzer before starting them.
+bool strategyUsesLayout(const std::string& name);
 // nullptr for an unknown name.
 std::unique_ptr<ExplorationStrategy> makeStrategy(const std::string& name, const StrategyParams& params,
                                                   std::shared_ptr<LayoutOracle> oracle);
