@@ -109,6 +109,7 @@ class ExplorationNode {
     res.fallback = result.strategy.fallback;
     res.fallback_reason = result.strategy.fallback_reason;
     res.layout_latency_s = result.strategy.layout_latency_s;
+    res.layout_early_stop = result.strategy.layout_early_stop;
     res.goal.header.frame_id = req.map.header.frame_id.empty() ? "map" : req.map.header.frame_id;
     res.goal.header.stamp = req.map.header.stamp;
     res.goal.pose.orientation.w = 1.0;

@@ -123,6 +123,34 @@ class ExplorationNodeTest(unittest.TestCase):
         self.assertEqual(self.request("layout_es").status, GetNextGoalResponse.EARLY_STOP)
         self.assertEqual(self.request("layout").status, GetNextGoalResponse.GOAL)
 
+    def test_layout_early_stop_reports_the_rule(self):
+        """layout reports the §4.4 rule without stopping; nbv_es stops on it with nbv's goals
+        otherwise; nbv never calls the layout."""
+        ExplorationNodeTest.mode = "early_stop"
+        layout = self.request("layout")
+        self.assertEqual(layout.status, GetNextGoalResponse.GOAL)
+        self.assertTrue(layout.layout_early_stop)
+        stopped = self.request("nbv_es")
+        self.assertEqual(stopped.status, GetNextGoalResponse.EARLY_STOP)
+        self.assertTrue(stopped.layout_early_stop)
+        self.assertGreaterEqual(stopped.layout_latency_s, 0.0)
+        ExplorationNodeTest.mode = "ok"
+        self.assertFalse(self.request("layout").layout_early_stop)
+        going = self.request("nbv_es")
+        self.assertEqual(going.status, GetNextGoalResponse.GOAL)
+        self.assertFalse(going.layout_early_stop)
+        self.assertFalse(going.fallback, going.fallback_reason)
+        self.assertGreater(going.goal.pose.position.x, 3.5)  # nbv's goal, not the layout's room
+        nbv = self.request("nbv")
+        self.assertFalse(nbv.layout_early_stop)
+        self.assertEqual(going.chosen_frontier_id, nbv.chosen_frontier_id)
+        ExplorationNodeTest.mode = "error"
+        failed = self.request("nbv_es")
+        self.assertEqual(failed.status, GetNextGoalResponse.GOAL)
+        self.assertTrue(failed.fallback)
+        self.assertIn("map too small", failed.fallback_reason)
+        self.assertFalse(failed.layout_early_stop)
+
     def test_frontiers_only_skips_the_strategy_and_the_layout(self):
         ExplorationNodeTest.mode = "early_stop"  # a layout call would end in EARLY_STOP
         calls = len(self.layout_requests)
