@@ -24,6 +24,7 @@
 
 #include "partial_map/exploration_metrics.h"
 #include "partial_map/repeated_goal_detector.h"
+#include "partial_map/strategies/strategy_factory.h"
 #include "ros_conversions.h"
 
 namespace partial_map {
@@ -213,7 +214,7 @@ class NavigatorNode {
     }
     // The layout strategies would only fall back while the analyzer is still starting (its Python
     // imports take seconds), so wait for it, up to ~layout_service_wait.
-    if (summary_.strategy.rfind("layout", 0) == 0 && !ros::service::exists(layout_service_, false)) {
+    if (strategyUsesLayout(summary_.strategy) && !ros::service::exists(layout_service_, false)) {
       if (wallNow() - init_wall_ < layout_service_wait_) {
         ROS_INFO_THROTTLE(5.0, "navigator: waiting for %s", layout_service_.c_str());
         return false;
@@ -232,7 +233,8 @@ class NavigatorNode {
   // Simulated seconds since the start; frozen once the run is over (finish() may wait for a call).
   double simElapsed() const { return end_elapsed_ >= 0.0 ? end_elapsed_ : (ros::Time::now() - start_time_).toSec(); }
 
-  void sample(const std::string& state) {
+  // Simulated time, distance and explored % now (the explored % of the newest /map).
+  RunMoment measureNow() {
     nav_msgs::OccupancyGrid::ConstPtr map;
     double d;
     {
@@ -252,9 +254,13 @@ class NavigatorNode {
       last_pct_ = pct;
       pct_map_ = map;
     }
-    const double pct = last_pct_;
+    return {std::max(0.0, simElapsed()), d, last_pct_};
+  }
+
+  void sample(const std::string& state) {
+    const RunMoment now = measureNow();
+    const double t = now.sim_time_s, d = now.distance_m, pct = now.explored_pct;
     sampleLocalization();
-    const double t = std::max(0.0, simElapsed());
     record_.addSample({t, d, pct, summary_.goals_selected, summary_.goals_failed});
     last_sample_ = t;
     explore_msgs::ExplorationStatus s;
@@ -345,6 +351,13 @@ class NavigatorNode {
       record_.addLayoutLatency(res.layout_latency_s);
     }
     if (res.fallback) ++summary_.fallbacks;
+    // Measured as layout_es's early stop is at termination, so a *with L* run shows when and where
+    // ES (§4.4) would have ended it (summary.json layout_early_stop_first).
+    if (res.layout_early_stop && !record_.layoutEarlyStopFirst()) {
+      record_.addLayoutEarlyStop(measureNow());
+      ROS_INFO("navigator: the layout's early-stop rule holds for the first time (%.1f s, %.1f %% explored)",
+               record_.layoutEarlyStopFirst()->sim_time_s, record_.layoutEarlyStopFirst()->explored_pct);
+    }
     last_response_sim_ = simElapsed();
     if (res.status == explore_msgs::GetNextGoal::Response::EARLY_STOP) {
       finish("early_stop");

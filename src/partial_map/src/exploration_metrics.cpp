@@ -60,6 +60,11 @@ std::optional<double> ExplorationRecord::timeToPct(double pct) const {
   return std::nullopt;
 }
 
+unsigned ExplorationRecord::goalsWithOutcome(const std::string& outcome) const {
+  return static_cast<unsigned>(
+      std::count_if(goals_.begin(), goals_.end(), [&](const GoalRecord& g) { return g.outcome == outcome; }));
+}
+
 bool ExplorationRecord::writeTimeseriesCsv(const std::string& path) const {
   std::ofstream f(path);
   if (!f) return false;
@@ -126,7 +131,16 @@ std::string summaryJson(const RunSummary& s, const ExplorationRecord& record) {
     << "  \"fallbacks\": " << s.fallbacks << ",\n"
     << "  \"wall_time_s\": " << jsonNumber(s.wall_time_s) << ",\n"
     << "  \"goals_repeated\": " << s.goals_repeated << ",\n"
-    << "  \"localization\": ";
+    << "  \"goals_preempted\": " << record.goalsWithOutcome("preempted") << ",\n"
+    << "  \"goals_succeeded\": " << record.goalsWithOutcome("succeeded") << ",\n"
+    << "  \"layout_early_stop_first\": ";
+  if (const auto& m = record.layoutEarlyStopFirst()) {
+    o << "{\"sim_time_s\": " << jsonNumber(m->sim_time_s) << ", \"distance_m\": " << jsonNumber(m->distance_m)
+      << ", \"explored_pct\": " << jsonNumber(m->explored_pct) << "}";
+  } else {
+    o << "null";
+  }
+  o << ",\n  \"localization\": ";
   if (s.localization) {
     const LocalizationErrorSummary& l = *s.localization;
     o << "{\"samples\": " << l.samples << ", \"mean_error_m\": " << jsonNumber(l.mean_m)

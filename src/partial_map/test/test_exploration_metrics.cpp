@@ -70,7 +70,8 @@ TEST(ExplorationRecord, FilesHaveTheSpecKeysAndColumns) {
                           "\"distance_m\"", "\"explored_pct\"", "\"goals_selected\"", "\"goals_failed\"",
                           "\"goal_failure_ratio\": 0.25", "\"time_to_pct\"", "\"90\": 12.5", "\"layout_calls\"",
                           "\"layout_latency_ms\"", "\"p50\": 250", "\"fallbacks\"", "\"wall_time_s\"",
-                          "\"goals_repeated\": 0"})
+                          "\"goals_repeated\": 0", "\"goals_preempted\": 0", "\"goals_succeeded\": 0",
+                          "\"layout_early_stop_first\": null"})
     EXPECT_NE(json.find(key), std::string::npos) << key;
   const std::string path = ::testing::TempDir() + "timeseries.csv";
   ASSERT_TRUE(r.writeTimeseriesCsv(path));
@@ -82,6 +83,48 @@ TEST(ExplorationRecord, FilesHaveTheSpecKeysAndColumns) {
   std::getline(f, row);
   EXPECT_EQ(row, "12.500,3.250,99.5000,4,1");
   EXPECT_FALSE(r.writeTimeseriesCsv("/nonexistent-dir/x.csv"));
+}
+
+// SPEC §8: goals_preempted / goals_succeeded count goals.csv's outcomes; layout_early_stop_first is
+// the first request at which the layout's early-stop rule held (§4.4), null when it never did.
+TEST(ExplorationRecord, GoalOutcomeCountsAndFirstLayoutEarlyStop) {
+  ExplorationRecord r;
+  r.addGoal({1, 0, 0, "succeeded"});
+  r.addGoal({2, 1, 0, "preempted"});
+  r.addGoal({3, 2, 0, "failed", "ABORTED: no path"});
+  r.addGoal({4, 3, 0, "succeeded"});
+  r.addGoal({5, 4, 0, "preempted"});
+  r.addGoal({6, 5, 0, "preempted"});
+  EXPECT_EQ(r.goalsWithOutcome("preempted"), 3u);
+  EXPECT_EQ(r.goalsWithOutcome("succeeded"), 2u);
+  EXPECT_EQ(r.goalsWithOutcome("failed"), 1u);
+  RunSummary s;
+  s.goals_selected = 6;
+  s.goals_failed = 1;
+  std::string json = summaryJson(s, r);
+  EXPECT_NE(json.find("\"goals_preempted\": 3,\n"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"goals_succeeded\": 2,\n"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"layout_early_stop_first\": null,\n"), std::string::npos) << json;
+  EXPECT_FALSE(r.layoutEarlyStopFirst().has_value());
+  r.addLayoutEarlyStop({412.5, 96.25, 93.5});
+  r.addLayoutEarlyStop({500.0, 120.0, 97.0});  // later ones are ignored
+  ASSERT_TRUE(r.layoutEarlyStopFirst().has_value());
+  EXPECT_DOUBLE_EQ(r.layoutEarlyStopFirst()->sim_time_s, 412.5);
+  json = summaryJson(s, r);
+  EXPECT_NE(json.find("\"layout_early_stop_first\": {\"sim_time_s\": 412.5, \"distance_m\": 96.25, "
+                      "\"explored_pct\": 93.5},\n"),
+            std::string::npos)
+      << json;
+  // The SPEC §7 keys are still there, in their order, before the extension keys.
+  std::size_t last = 0;
+  for (const char* key : {"\"world\"", "\"termination\"", "\"goals_failed\"", "\"fallbacks\"", "\"wall_time_s\"",
+                          "\"goals_repeated\"", "\"goals_preempted\"", "\"goals_succeeded\"",
+                          "\"layout_early_stop_first\"", "\"localization\"", "\"map_alignment\""}) {
+    const std::size_t at = json.find(key);
+    ASSERT_NE(at, std::string::npos) << key;
+    EXPECT_GT(at, last) << key;
+    last = at;
+  }
 }
 
 TEST(ExplorationRecord, LocalizationIsNullWithoutGroundTruthAndAnObjectWithIt) {

@@ -48,6 +48,11 @@ struct GoalRecord {
   std::string reason = "";  // why a goal failed: the planner's status text, or the navigator's timeout
 };
 
+// Where a run stood at one moment (simulated s, ground-truth path length, explored %).
+struct RunMoment {
+  double sim_time_s = 0, distance_m = 0, explored_pct = 0;
+};
+
 struct LatencyStats {
   std::optional<double> p50_ms, p95_ms, max_ms;
 };
@@ -59,6 +64,14 @@ class ExplorationRecord {
   void addSample(const TimeseriesSample& s);
   void addGoal(const GoalRecord& g) { goals_.push_back(g); }
   void addLayoutLatency(double s) { layout_latencies_s_.push_back(s); }
+  // A goal request at which the layout's early-stop rule held (§4.4); only the first is kept, so a
+  // *with L* run tells when layout_es would have stopped (thesis Fig. 6.40).
+  void addLayoutEarlyStop(const RunMoment& m) {
+    if (!layout_early_stop_first_) layout_early_stop_first_ = m;
+  }
+  const std::optional<RunMoment>& layoutEarlyStopFirst() const { return layout_early_stop_first_; }
+  // Goals recorded with this outcome (succeeded | failed | preempted), as goals.csv lists them.
+  unsigned goalsWithOutcome(const std::string& outcome) const;
   // First sim time at which explored_pct reached pct, if it did.
   std::optional<double> timeToPct(double pct) const;
   const std::vector<TimeseriesSample>& samples() const { return samples_; }
@@ -72,6 +85,7 @@ class ExplorationRecord {
   std::vector<TimeseriesSample> samples_;
   std::vector<GoalRecord> goals_;
   std::vector<double> layout_latencies_s_;
+  std::optional<RunMoment> layout_early_stop_first_;
 };
 
 struct RunSummary {
@@ -87,8 +101,9 @@ struct RunSummary {
   std::optional<MapAlignment> map_alignment;
 };
 
-// summary.json with the SPEC §7 keys plus "localization" and "map_alignment"; goals.csv beside it lists every goal,
-// its outcome and, for failures, the reason.
+// summary.json with the SPEC §7 keys plus "goals_repeated", "goals_preempted", "goals_succeeded",
+// "layout_early_stop_first", "localization" and "map_alignment"; goals.csv beside it lists every goal, its
+// outcome and, for failures, the reason.
 std::string summaryJson(const RunSummary& s, const ExplorationRecord& record);
 bool writeSummaryJson(const std::string& path, const RunSummary& s, const ExplorationRecord& record);
 bool writeGoalsCsv(const std::string& path, const ExplorationRecord& record);

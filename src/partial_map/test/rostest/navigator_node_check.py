@@ -25,7 +25,8 @@ SPEC_KEYS = {"world", "strategy", "alpha", "seed", "termination", "sim_time_s", 
              "goals_selected", "goals_failed", "goal_failure_ratio", "time_to_pct", "layout_calls",
              "layout_latency_ms", "fallbacks", "wall_time_s"}
 # Documented extensions (package README); the SPEC keys keep their names and meaning.
-EXTENSION_KEYS = {"goals_repeated", "localization", "map_alignment"}
+EXTENSION_KEYS = {"goals_repeated", "goals_preempted", "goals_succeeded", "layout_early_stop_first", "localization",
+                  "map_alignment"}
 
 
 class NavigatorTest(unittest.TestCase):
@@ -44,6 +45,7 @@ class NavigatorTest(unittest.TestCase):
         res.goal.pose.orientation.w = 1.0
         res.layout_latency_s = 0.05
         res.fallback = n == 2
+        res.layout_early_stop = n >= 2  # the first time it holds is recorded, not the later ones
         if n == 1:
             res.status = GetNextGoalResponse.GOAL
             res.goal.pose.position.x, res.goal.pose.position.y = WALL_GOAL
@@ -121,6 +123,15 @@ class NavigatorTest(unittest.TestCase):
         self.assertEqual([g["outcome"] for g in goals], ["failed", "succeeded"])
         self.assertTrue(goals[0]["reason"].startswith("ABORTED"), goals[0]["reason"])
         self.assertEqual(goals[1]["reason"], "")
+        self.assertEqual(summary["goals_succeeded"], 1)
+        self.assertEqual(summary["goals_preempted"], 0)
+        # The second request (after the failure, before the 0.3 s drive to the free goal ends).
+        first = summary["layout_early_stop_first"]
+        self.assertEqual(set(first), {"sim_time_s", "distance_m", "explored_pct"})
+        self.assertGreaterEqual(first["sim_time_s"], float(goals[0]["sim_time_s"]) - 0.01)
+        self.assertLess(first["sim_time_s"], float(goals[1]["sim_time_s"]) - 0.1)
+        self.assertAlmostEqual(first["explored_pct"], 50.0, places=3)
+        self.assertGreaterEqual(first["distance_m"], 0.0)
 
 
 if __name__ == "__main__":
