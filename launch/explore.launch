@@ -5,11 +5,11 @@
          roslaunch launch/explore.launch world:=small strategy:=layout_es rviz:=true -->
   <arg name="world" default="default"
        doc="bundled world name (worlds/NAME/NAME.world), or a Stage .world / map_server .yaml path"/>
-  <arg name="strategy" default="layout_es" doc="nearest | nbv | nbv_exp | layout | layout_es"/>
+  <arg name="strategy" default="layout_es" doc="nearest | nbv | nbv_exp | layout | layout_es | nbv_es (nbv goals, layout early stop)"/>
   <arg name="alpha" default="0.5" doc="criteria weight of Eq. 4.1"/>
   <arg name="distance_metric" default="path" doc="d of Eq. 4.1: path | euclidean (thesis §4.2.4)"/>
   <arg name="goal_clearance" default="0.3" doc="m: candidates closer to a wall move to the nearest cell this far from one; 0 = Algorithm 3's middle cell"/>
-  <arg name="es_open_frontier_length" default="0" doc="m: layout_es does not stop while a frontier this long is tied to no partial room; 0 = SPEC §4 item 5 as written"/>
+  <arg name="es_open_frontier_length" default="0" doc="m: layout_es / nbv_es do not stop while a frontier this long is tied to no partial room; 0 = SPEC §4 item 5 as written"/>
   <arg name="seed" default="0" doc="simulator noise seed"/>
   <arg name="loop_closure" default="true" doc="grid_slam closes loops (pose graph + re-render); false = scan matching only"/>
   <arg name="sync" default="true" doc="pause simulated time while a goal / layout is computed"/>
@@ -25,7 +25,7 @@
   <arg name="world_path" value="$(eval arg('world') if ('/' in arg('world') or arg('world').endswith(('.world', '.yaml'))) else dirname() + '/../worlds/' + arg('world') + '/' + arg('world') + '.world')"/>
   <arg name="world_name" value="$(eval arg('world').split('/')[-1].rsplit('.', 1)[0])"/>
   <arg name="bag_path" value="$(eval (arg('results_dir') or '.') + '/explore.bag')"/>
-  <arg name="uses_layout" value="$(eval arg('strategy') in ('layout', 'layout_es'))"/>
+  <arg name="uses_layout" value="$(eval arg('strategy') in ('layout', 'layout_es', 'nbv_es'))"/>
 
   <param name="/use_sim_time" value="true"/>
 

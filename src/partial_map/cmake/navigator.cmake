@@ -19,7 +19,7 @@ endif()
 if(CATKIN_ENABLE_TESTING)
   catkin_install_python(PROGRAMS test/rostest/e2e_check.py test/rostest/e2e_wall_goal_check.py
     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-  foreach(t e2e_layout_es e2e_nbv e2e_analyzer_killed e2e_wall_goal)
+  foreach(t e2e_layout_es e2e_nbv e2e_nbv_es e2e_analyzer_killed e2e_wall_goal)
     add_rostest(test/rostest/${t}.test DEPENDENCIES exploration_node navigator_node)
   endforeach()
 endif()

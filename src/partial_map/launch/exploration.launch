@@ -1,11 +1,11 @@
 <launch>
   <!-- The exploration node (thesis §4.2): /exploration/next_goal and /exploration/markers. -->
-  <arg name="strategy" default="layout" doc="nearest | nbv | nbv_exp | layout | layout_es"/>
+  <arg name="strategy" default="layout" doc="nearest | nbv | nbv_exp | layout | layout_es | nbv_es (nbv goals, layout early stop)"/>
   <arg name="alpha" default="0.5" doc="criteria weight of Eq. 4.1"/>
   <arg name="layout_timeout" default="10.0" doc="seconds to wait for map_analyzer before the nbv fallback"/>
   <arg name="distance_metric" default="path" doc="d of Eq. 4.1: path | euclidean (thesis §4.2.4)"/>
   <arg name="goal_clearance" default="0.3" doc="m: candidates closer to a wall move to the nearest cell this far from one; 0 = Algorithm 3's middle cell"/>
-  <arg name="es_open_frontier_length" default="0" doc="m: layout_es does not stop while a frontier this long is tied to no partial room; 0 = SPEC §4 item 5 as written"/>
+  <arg name="es_open_frontier_length" default="0" doc="m: layout_es / nbv_es do not stop while a frontier this long is tied to no partial room; 0 = SPEC §4 item 5 as written"/>
   <node pkg="partial_map" type="exploration" name="exploration" output="screen">
     <rosparam command="load" file="$(find partial_map)/config/exploration.yaml"/>
     <param name="strategy" value="$(arg strategy)"/>

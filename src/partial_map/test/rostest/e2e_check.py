@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """End-to-end rostest checker: waits for the navigator's final /exploration/status and checks the
-run (termination, explored %, result files). Optionally kills map_analyzer once it has answered
-`~kill_analyzer_after_calls` layout calls, and then expects fallbacks."""
+run (termination, explored %, layout calls, result files and their goal counts). Optionally kills
+map_analyzer once it has answered `~kill_analyzer_after_calls` layout calls, and then expects
+fallbacks."""
+import csv
 import json
 import os
 import time
@@ -20,6 +22,7 @@ class EndToEnd(unittest.TestCase):
         terminations = rospy.get_param("~terminations", "no_frontiers,early_stop").split(",")
         kill_after = rospy.get_param("~kill_analyzer_after_calls", 0)
         results_dir = rospy.get_param("~results_dir")
+        min_layout_calls = rospy.get_param("~min_layout_calls", 0)
         timeout = rospy.get_param("~timeout", 170.0)
         statuses = []
         rospy.Subscriber("/exploration/status", ExplorationStatus, statuses.append)
@@ -38,6 +41,7 @@ class EndToEnd(unittest.TestCase):
                       final.goals_selected, final.layout_calls, final.fallbacks)
         self.assertIn(final.termination, terminations)
         self.assertGreaterEqual(final.explored_pct, min_pct)
+        self.assertGreaterEqual(final.layout_calls, min_layout_calls)
         if kill_after:
             self.assertIsNotNone(killed_at, "map_analyzer was never killed")
             self.assertGreater(final.fallbacks, 0, "no fallback recorded after map_analyzer died")
@@ -47,6 +51,31 @@ class EndToEnd(unittest.TestCase):
         self.assertEqual(summary["termination"], final.termination)
         self.assertGreaterEqual(summary["explored_pct"], min_pct)
         self.assertTrue(os.path.isfile(os.path.join(results_dir, "timeseries.csv")))
+        self.check_goal_counts(summary, results_dir)
+        self.check_layout_early_stop_first(summary)
+
+    def check_goal_counts(self, summary, results_dir):
+        """goals_succeeded / goals_preempted are goals.csv's outcomes; every selected goal has one."""
+        with open(os.path.join(results_dir, "goals.csv")) as f:
+            outcomes = [g["outcome"] for g in csv.DictReader(f)]
+        self.assertEqual(summary["goals_succeeded"], outcomes.count("succeeded"))
+        self.assertEqual(summary["goals_preempted"], outcomes.count("preempted"))
+        self.assertEqual(summary["goals_failed"], outcomes.count("failed"))
+        self.assertEqual(summary["goals_selected"], len(outcomes))
+
+    def check_layout_early_stop_first(self, summary):
+        """An early stop is the first request at which the layout's rule held (§4.4); without a
+        layout call the rule never held."""
+        first = summary["layout_early_stop_first"]
+        if summary["layout_calls"] == 0:
+            self.assertIsNone(first)
+        if summary["termination"] == "early_stop":
+            self.assertIsNotNone(first)
+            self.assertAlmostEqual(first["sim_time_s"], summary["sim_time_s"], delta=2.0)
+            self.assertAlmostEqual(first["explored_pct"], summary["explored_pct"], delta=2.0)
+        if first is not None:
+            self.assertLessEqual(first["sim_time_s"], summary["sim_time_s"] + 1e-6)
+            self.assertLessEqual(first["distance_m"], summary["distance_m"] + 1e-6)
 
 
 if __name__ == "__main__":
