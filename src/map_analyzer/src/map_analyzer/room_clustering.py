@@ -42,6 +42,13 @@ def cluster_rooms(arr, internal, eps):
     if idx.size == 0:
         return []
     i, j, w = face_pair_coverage(arr, internal)
+    if i.size == 0:
+        # No two internal faces are adjacent (one internal face, or internal faces kept apart
+        # by external ones, e.g. two rooms seen with an unknown gap between them, early in an
+        # exploration): the graph of §4.3.1 has no edge and every face is a room of its own,
+        # which is what DBSCAN with min_samples = 1 returns. scikit-learn's sparse
+        # precomputed path fails on a graph without entries, so it is not called.
+        return [idx[k:k + 1] for k in range(idx.size)]
     pos = np.full(arr.n_faces, -1)
     pos[idx] = np.arange(idx.size)
     n = idx.size
