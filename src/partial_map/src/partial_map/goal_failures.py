@@ -2,10 +2,9 @@
 abort kinds, so a report shows whether failures are frontiers that became walls (thesis §6.4) or
 something the stack could fix."""
 import collections
-import csv
 import os
 
-GOALS_FILE = "goals.csv"
+from partial_map.goal_outcomes import read_goals
 
 # (substring of the planner's / navigator's text, category) in the order they are tried.
 CATEGORIES = (
@@ -32,12 +31,7 @@ def categorize(reason):
 
 def read_failures(episode_dir):
     """Reasons of the failed goals of one episode; [] when goals.csv is missing or unreadable."""
-    path = os.path.join(episode_dir, GOALS_FILE)
-    try:
-        with open(path, newline="") as handle:
-            return [row.get("reason") or "" for row in csv.DictReader(handle) if row.get("outcome") == "failed"]
-    except (OSError, csv.Error, UnicodeDecodeError):
-        return []
+    return [row.get("reason") or "" for row in read_goals(episode_dir) if row.get("outcome") == "failed"]
 
 
 def count_by_strategy(out_dir, rows):
