@@ -1,26 +1,25 @@
 """`rosrun partial_map experiment`: the command line of SPEC §7 (thesis chapter 6 as one command).
 
     experiment --worlds W[,W...] --strategies S[,S...] [--alpha A[,A...]] [--runs N] [--seed S0]
-               [--jobs J] [--time-limit SECONDS] [--start X,Y,YAW] --out DIR
+               [--jobs J] [--time-limit SECONDS] [--start X,Y,YAW] [--levels L[,L...]] --out DIR
 """
 import argparse
 import json
 import os
 import shlex
 import signal
-import subprocess
 import sys
 import time
 from datetime import datetime, timezone
 
+from partial_map import coverage_levels
 from partial_map import episode_results as results
 from partial_map import summary_table
 from partial_map.episode_matrix import build_matrix
 from partial_map.episode_runner import COMMAND_OVERRIDE_VARIABLE, RunnerConfig
 from partial_map.episode_scheduler import run_all, split_finished
-from partial_map.experiment_report import write_report
 from partial_map.ground_truth_grid import load_ground_truth
-from partial_map.oracle_bound import cached_oracle
+from partial_map.report_outputs import build_outputs, episode_revisions, git_revision, sweep_history
 from partial_map.results_lock import FolderBusy, ResultsLock
 from partial_map.wall_time_estimate import estimate, format_duration
 from partial_map.world_resolution import repository_root, resolve_worlds
@@ -61,6 +60,13 @@ def _launch_arg(text):
     return text
 
 
+def _levels(text):
+    try:
+        return coverage_levels.parse_levels(text)
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(str(error))
+
+
 def _positive_int(text):
     value = int(text)
     if value < 1:
@@ -87,50 +93,32 @@ def parser():
     p.add_argument("--launch-arg", type=_launch_arg, action="append", default=[], metavar="NAME:=VALUE",
                    help="extra argument for launch/explore.launch in every episode, e.g. goal_clearance:=0 "
                         "(repeatable); results are keyed without it, so use a separate --out per setting")
+    p.add_argument("--levels", type=_levels, default=coverage_levels.DEFAULT_LEVELS,
+                   help="coverage levels in percent of the free area for the matched-coverage comparison; default %s" %
+                   ",".join(coverage_levels.level_name(l) for l in coverage_levels.DEFAULT_LEVELS))
     p.add_argument("--out", required=True, help="results folder (re-running with the same DIR resumes)")
     return p
 
 
 def _free_areas(worlds):
-    areas, grids = {}, {}
+    areas = {}
     for key, path in worlds:
         try:
-            grids[key] = load_ground_truth(path)
-            areas[key] = grids[key].free_area_m2
+            areas[key] = load_ground_truth(path).free_area_m2
         except (ValueError, OSError) as error:
             print("warning: cannot read the map of %s (%s); no oracle for it" % (key, error), file=sys.stderr)
-    return areas, grids
+    return areas
 
 
-def _git_revision(root):
-    try:
-        return subprocess.run(["git", "-C", root, "describe", "--always", "--dirty"], capture_output=True,
-                              text=True, timeout=10).stdout.strip() or "unknown"
-    except (OSError, subprocess.SubprocessError):
-        return "unknown"
-
-
-def build_outputs(out_dir, worlds, grids, start, command_line, timing_line):
-    """summary.csv, the oracles and report.md from everything DIR holds."""
-    rows = summary_table.collect(out_dir)
-    summary_table.write_csv(rows, os.path.join(out_dir, "summary.csv"))
-    oracles = {}
-    # An interrupted sweep has no episode of its later worlds: their oracle (minutes each on the large
-    # worlds) would only delay the report.
-    with_episodes = {row["episode_dir"].split(os.sep)[1] for row in rows if row.get("episode_dir")}
-    for key, path in worlds:
-        if key in grids and key in with_episodes:
-            try:
-                oracles[key] = cached_oracle(path, grids[key], os.path.join(out_dir, "oracle"), start)
-            except (ValueError, RuntimeError) as error:
-                print("warning: no oracle for %s: %s" % (key, error), file=sys.stderr)
+def report_header(out_dir, command_line, timing_line):
+    revisions = episode_revisions(out_dir)
     header = ["Command: `%s`" % command_line, "",
-              "Workspace revision %s; %s; machine: %d CPU cores." % (
-                  _git_revision(repository_root()), timing_line, os.cpu_count() or 0), ""]
-    history = _sweep_history(out_dir)
+              "Episodes ran at revision %s; report written at revision %s; %s; machine: %d CPU cores." % (
+                  ", ".join(revisions) or "unknown", git_revision(), timing_line, os.cpu_count() or 0), ""]
+    history = sweep_history(out_dir)
     if history:
         header += ["Sweeps that ran the episodes in this folder:", ""] + history + [""]
-    return write_report(out_dir, rows, oracles, header), rows
+    return header
 
 
 def main(argv=None):
@@ -162,7 +150,7 @@ def _sweep(args, command_line, worlds, strategies, episodes, launch_file, out_di
     config = RunnerConfig(out_dir=out_dir, launch_file=launch_file, time_limit_s=args.time_limit, start=start,
                           snapshots=True, launch_args=tuple(args.launch_arg))
     done, pending = split_finished(episodes, out_dir)
-    areas, grids = _free_areas(worlds)
+    areas = _free_areas(worlds)
     finished = [results.read_summary(os.path.join(out_dir, row["episode_dir"]))
                 for row in summary_table.collect(out_dir)]
     guess = estimate(pending, [s for s in finished if s], areas, args.jobs, config.effective_wall_timeout())
@@ -178,8 +166,8 @@ def _sweep(args, command_line, worlds, strategies, episodes, launch_file, out_di
     previous = signal.signal(signal.SIGTERM, _raise_keyboard_interrupt)
     try:
         run_all(pending, config, args.jobs,
-                on_result=lambda *_: summary_table.write_csv(summary_table.collect(out_dir),
-                                                             os.path.join(out_dir, "summary.csv")))
+                on_result=lambda *_: summary_table.write_csv(summary_table.collect(out_dir, args.levels),
+                                                             os.path.join(out_dir, "summary.csv"), args.levels))
     except KeyboardInterrupt:
         interrupted = True
         print("\ninterrupted: the running episodes were stopped and left unrecorded; run the same command "
@@ -190,7 +178,8 @@ def _sweep(args, command_line, worlds, strategies, episodes, launch_file, out_di
     timing = "sweep wall time %s for %d episodes with %d jobs (estimated %s)" % (
         format_duration(actual), len(pending), args.jobs, format_duration(guess.total_s))
     _log_invocation(out_dir, command_line, len(pending), guess.total_s, actual)
-    report, rows = build_outputs(out_dir, worlds, grids, args.start, command_line, timing)
+    report, rows = build_outputs(out_dir, worlds, args.start, report_header(out_dir, command_line, timing),
+                                 args.levels)
     crashed = sum(1 for r in rows if r["termination"] == "crashed")
     print("actual wall time: %s (estimated %s)" % (format_duration(actual), format_duration(guess.total_s)))
     print("wrote %s and %s (%d episodes, %d crashed)" % (os.path.join(out_dir, "summary.csv"), report,
@@ -203,26 +192,11 @@ def _raise_keyboard_interrupt(signum, _frame):
 
 
 def _log_invocation(out_dir, command_line, pending, estimate_s, actual_s=None):
-    """One line when a sweep starts and one when it ends (with its actual wall time)."""
+    """One line when a sweep starts and one when it ends (with its actual wall time and the
+    workspace revision that ran the episodes)."""
     record = {"utc": datetime.now(timezone.utc).isoformat(timespec="seconds"), "command": command_line,
-              "to_run": pending, "estimated_wall_s": round(estimate_s, 1)}
+              "to_run": pending, "estimated_wall_s": round(estimate_s, 1), "revision": git_revision()}
     if actual_s is not None:
         record["actual_wall_s"] = round(actual_s, 1)
     with open(os.path.join(out_dir, "invocations.jsonl"), "a") as handle:
         handle.write(json.dumps(record) + "\n")
-
-
-def _sweep_history(out_dir):
-    """Report lines for every finished sweep in DIR: command, episodes run, estimated and actual time."""
-    lines = []
-    try:
-        with open(os.path.join(out_dir, "invocations.jsonl")) as handle:
-            records = [json.loads(line) for line in handle if line.strip()]
-    except (OSError, ValueError):
-        return lines
-    for record in records:
-        if "actual_wall_s" in record and record.get("to_run"):
-            lines.append("- %s UTC: `%s`: %d episodes in %s (estimated %s)" % (
-                record["utc"], record["command"], record["to_run"], format_duration(record["actual_wall_s"]),
-                format_duration(record["estimated_wall_s"])))
-    return lines

@@ -1,6 +1,12 @@
-"""Statistics of thesis §6.3-6.5: mean ± std per world and strategy, gains of *with L* and ES over
-*without L* (Tables 6.12-6.15), each with a significance test (Wilcoxon signed-rank on runs paired
-by seed, Welch's t-test on the unpaired samples)."""
+"""Statistics in the form of thesis Tables 6.12-6.15: mean ± std of the time and distance at
+termination per world and strategy, gains of *with L* and ES over *without L*, each with a
+significance test (Wilcoxon signed-rank on runs paired by seed, Welch's t-test on the unpaired
+samples).
+
+Termination values are what the thesis compares; they are not the primary comparison here, because
+runs end at different coverage (paired_comparison compares at matched coverage). A time-limited run
+enters at the limit, a lower bound of its true length (counted as `lower_bounds`), so no pair loses
+a side; a crashed run has no meaningful end and is counted, not averaged."""
 import math
 import warnings
 from dataclasses import dataclass, field
@@ -8,10 +14,14 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import stats
 
+from partial_map.paired_comparison import signed_rank_p
+
 BASELINE = "nbv"                       # *without L* (thesis [13], SPEC §4 item 4)
 COMPARED = ("layout", "layout_es")     # *with L*, *with L + ES*
 COMPLETED = ("no_frontiers", "early_stop")
-LABELS = {"nbv": "without L", "layout": "with L", "layout_es": "with L + ES", "nearest": "nearest frontier"}
+AT_LIMIT = ("time_limit",)            # in the means at the limit: a lower bound
+LABELS = {"nbv": "without L", "layout": "with L", "layout_es": "with L + ES", "nbv_es": "without L + ES",
+          "nearest": "nearest frontier", "nbv_exp": "nbv exp"}
 METRICS = ("sim_time_s", "distance_m", "goal_failure_ratio")
 
 
@@ -29,7 +39,8 @@ def mean_std(values):
 
 @dataclass
 class CellStats:
-    """One (world, strategy, alpha) cell: run counts by outcome and mean ± std over completed runs."""
+    """One (world, strategy, alpha) cell: run counts by outcome and mean ± std over the completed and
+    time-limited runs (the latter at the limit, a lower bound)."""
     world: str
     strategy: str
     alpha: float
@@ -42,7 +53,12 @@ class CellStats:
     mean: dict = field(default_factory=dict)
     std: dict = field(default_factory=dict)
     explored_pct_mean: float = float("nan")
-    by_seed: dict = field(default_factory=dict)     # seed -> completed row
+    by_seed: dict = field(default_factory=dict)     # seed -> completed or time-limited row
+
+    @property
+    def lower_bounds(self):
+        """Runs whose value in the means is a lower bound (time-limited)."""
+        return self.time_limit
 
 
 @dataclass
@@ -68,8 +84,9 @@ def cell_stats(rows):
             cell.completed += 1
             cell.by_seed[int(row["seed"])] = row
             cell.early_stops += termination == "early_stop"
-        elif termination == "time_limit":
+        elif termination in AT_LIMIT:
             cell.time_limit += 1
+            cell.by_seed[int(row["seed"])] = row
         else:
             cell.crashed += 1
     for cell in cells.values():
@@ -82,15 +99,10 @@ def cell_stats(rows):
 
 
 def _p_wilcoxon(a, b):
+    """Two-sided signed-rank p of the paired differences (exact; paired_comparison.signed_rank_p)."""
     if len(a) < 1:
         return float("nan")
-    diff = np.asarray(a, float) - np.asarray(b, float)
-    if np.allclose(diff, 0.0):
-        return 1.0
-    try:
-        return float(stats.wilcoxon(a, b).pvalue)
-    except ValueError:
-        return float("nan")
+    return signed_rank_p(np.asarray(a, float) - np.asarray(b, float))
 
 
 def _p_welch(a, b):
@@ -126,7 +138,7 @@ def world_gains(cells, baseline=BASELINE, compared=COMPARED):
         if strategy not in compared:
             continue
         base = cells.get((world, baseline, alpha))
-        if base is None or not base.completed or not cell.completed:
+        if base is None or not base.by_seed or not cell.by_seed:
             continue
         out[(world, alpha, strategy)] = {metric: gain(base, cell, metric) for metric in METRICS}
     return out
