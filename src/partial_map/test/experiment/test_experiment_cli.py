@@ -93,7 +93,7 @@ def test_launch_args_reach_every_episode_command_and_bad_ones_are_refused():
 def test_oracles_only_for_worlds_with_episodes(tmp_path, fake_launch):
     """An interrupted sweep reports only the worlds it reached: no oracle (minutes on a large world)
     is computed for a world without episodes."""
-    from partial_map.experiment_cli import _free_areas, build_outputs
+    from partial_map.report_outputs import build_outputs
     (tmp_path / "a").mkdir()
     (tmp_path / "b").mkdir()
     first = write_tiny_world(str(tmp_path / "a"))
@@ -104,9 +104,7 @@ def test_oracles_only_for_worlds_with_episodes(tmp_path, fake_launch):
     assert main(["--worlds", first, "--strategies", "nbv", "--runs", "1", "--out", out]) == 0
     assert len(os.listdir(os.path.join(out, "oracle"))) == 1
     worlds = [("tiny", first), ("other", second)]
-    _, grids = _free_areas(worlds)
-    assert set(grids) == {"tiny", "other"}
-    build_outputs(out, worlds, grids, None, "experiment ...", "timing")
+    build_outputs(out, worlds, None, ["experiment ..."])
     assert len(os.listdir(os.path.join(out, "oracle"))) == 1
     assert "## Oracle bound" in open(os.path.join(out, "report.md")).read()
 

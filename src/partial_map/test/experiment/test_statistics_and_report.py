@@ -10,7 +10,7 @@ from scipy import stats
 from partial_map import strategy_comparison as comparison
 from partial_map import summary_table
 from partial_map.experiment_report import write_report
-from partial_map.report_figures import mean_curve
+from partial_map.report_figures import median_curve
 from synthetic_results import standard_sweep, write_episode
 
 
@@ -24,6 +24,7 @@ def test_summary_csv_has_one_flat_row_per_episode(tmp_path):
     with open(os.path.join(out, "summary.csv")) as handle:
         table = list(csv.DictReader(handle))
     assert tuple(table[0].keys()) == summary_table.COLUMNS
+    assert summary_table.COLUMNS[:len(summary_table.BASE_COLUMNS)] == summary_table.BASE_COLUMNS
     crashed = [r for r in table if r["termination"] == "crashed"]
     assert len(crashed) == 1 and crashed[0]["crash_reason"].startswith("launch exited")
     first = next(r for r in table if r["world"] == "alpha_world" and r["strategy"] == "nbv" and r["seed"] == "0")
@@ -52,10 +53,10 @@ def test_gains_match_hand_computed_values_and_scipy(tmp_path):
     assert es["sim_time_s"].gain_pct == pytest.approx(20.0)
     overall = comparison.overall(cells, gains, "layout_es", 0.5)
     assert overall.worlds == 2 and overall.mean_gain_pct == pytest.approx(20.0) and overall.pairs == 6
-    assert overall.wilcoxon_p == pytest.approx(stats.wilcoxon([1.0] * 6, [0.8] * 6).pvalue)
+    assert overall.wilcoxon_p == pytest.approx(2 / 2 ** 6)              # six pairs, all one sign: exact
 
 
-def test_crashed_and_time_limited_runs_are_counted_not_averaged(tmp_path):
+def test_time_limited_runs_enter_at_the_limit_and_crashed_runs_are_counted(tmp_path):
     out = str(tmp_path)
     write_episode(out, "w", "nbv", 0.5, 0, 100, 10)
     write_episode(out, "w", "nbv", 0.5, 1, 300, 30)
@@ -63,7 +64,8 @@ def test_crashed_and_time_limited_runs_are_counted_not_averaged(tmp_path):
     write_episode(out, "w", "nbv", 0.5, 3, 50, 5, termination="crashed", final_pct=10.0)
     cell = comparison.cell_stats(summary_table.collect(out))[("w", "nbv", 0.5)]
     assert (cell.runs, cell.completed, cell.time_limit, cell.crashed) == (4, 2, 1, 1)
-    assert cell.mean["sim_time_s"] == 200.0
+    assert cell.lower_bounds == 1 and sorted(cell.by_seed) == [0, 1, 2]
+    assert cell.mean["sim_time_s"] == pytest.approx((100 + 300 + 9000) / 3)
 
 
 def test_unpaired_seeds_use_only_common_seeds_for_wilcoxon(tmp_path):
@@ -76,13 +78,14 @@ def test_unpaired_seeds_use_only_common_seeds_for_wilcoxon(tmp_path):
     assert gains[("w", 0.5, "layout")]["sim_time_s"].pairs == 2
 
 
-def test_mean_curve_holds_final_values_and_averages():
+def test_median_curve_holds_final_values_and_takes_the_median_of_unexplored():
     runs = [[{"sim_time_s": 0, "explored_pct": 0}, {"sim_time_s": 10, "explored_pct": 100}],
-            [{"sim_time_s": 0, "explored_pct": 0}, {"sim_time_s": 20, "explored_pct": 50}]]
-    grid, mean, std = mean_curve(runs, "sim_time_s", 20.0, points=5)
+            [{"sim_time_s": 0, "explored_pct": 0}, {"sim_time_s": 20, "explored_pct": 50}],
+            [{"sim_time_s": 0, "explored_pct": 10}, {"sim_time_s": 5, "explored_pct": 60}]]
+    grid, median = median_curve(runs, "sim_time_s", 20.0, points=5)
     assert list(grid) == [0, 5, 10, 15, 20]
-    assert mean == pytest.approx([0, (50 + 12.5) / 2, (100 + 25) / 2, (100 + 37.5) / 2, 75])
-    assert std[-1] == pytest.approx(np.std([100, 50], ddof=1))
+    # last row at or before each x, held after the end; 100 % explored sits on the log axis' floor
+    assert median == pytest.approx([100, 100, 40, 40, 40])
 
 
 def test_report_has_tables_figures_oracle_ratio_and_alpha_sweep(tmp_path):
