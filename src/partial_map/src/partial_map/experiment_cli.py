@@ -80,7 +80,7 @@ def parser():
         "episode its own ROS graph, in parallel, resumable; writes DIR/summary.csv and DIR/report.md.")
     p.add_argument("--worlds", required=True, help="bundled names (worlds/<name>/<name>.world) or .world/.yaml paths")
     p.add_argument("--strategies", default=DEFAULT_STRATEGIES,
-                   help="exploration strategies (nbv = without L, layout = with L, layout_es = with L + ES, "
+                   help="exploration strategies (nbv = without L, layout = with L, layout_es = with L + ES, nbv_es = without L + ES, "
                    "nearest ...); default %(default)s")
     p.add_argument("--alpha", type=_alphas, default=[0.5], help="criteria weight(s) α of Eq. 4.1; default 0.5")
     p.add_argument("--runs", type=_positive_int, default=10, help="runs per cell (seeds S0..S0+N-1); default 10")
