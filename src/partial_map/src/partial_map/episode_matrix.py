@@ -53,6 +53,9 @@ def build_matrix(worlds, strategies, alphas, runs, first_seed):
     if not alphas:
         raise ValueError("no alpha given")
     keys = [key for key, _ in worlds]
+    paths = [path for _, path in worlds]
+    if len(set(paths)) != len(paths):
+        raise ValueError("the world %r is given twice" % next(k for k, p in worlds if paths.count(p) > 1))
     if len(set(keys)) != len(keys):
         raise ValueError("two worlds share the key %r; rename one of the files" %
                          next(k for k in keys if keys.count(k) > 1))

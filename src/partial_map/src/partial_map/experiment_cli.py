@@ -25,6 +25,9 @@ from partial_map.wall_time_estimate import estimate, format_duration
 from partial_map.world_resolution import repository_root, resolve_worlds
 
 DEFAULT_STRATEGIES = "nbv,layout,layout_es"
+# The exploration node's strategies (strategy_factory.cpp strategyNames(); a pytest keeps the two equal), so a
+# misspelt name is refused before any episode starts instead of crashing every episode.
+KNOWN_STRATEGIES = ("nearest", "nbv", "nbv_exp", "layout", "layout_es", "nbv_es")
 
 
 def _floats(text, what):
@@ -67,6 +70,16 @@ def _levels(text):
         raise argparse.ArgumentTypeError(str(error))
 
 
+def _positive_float(text):
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError("a number of seconds expected, got %r" % text)
+    if not value > 0.0:
+        raise argparse.ArgumentTypeError("must be positive, got %s" % text)
+    return value
+
+
 def _positive_int(text):
     value = int(text)
     if value < 1:
@@ -86,7 +99,7 @@ def parser():
     p.add_argument("--runs", type=_positive_int, default=10, help="runs per cell (seeds S0..S0+N-1); default 10")
     p.add_argument("--seed", type=int, default=0, help="first seed S0; default 0")
     p.add_argument("--jobs", type=_positive_int, default=1, help="episodes in parallel; default 1")
-    p.add_argument("--time-limit", type=float, default=7200.0,
+    p.add_argument("--time-limit", type=_positive_float, default=7200.0,
                    help="simulated seconds per episode before termination time_limit; default 7200")
     p.add_argument("--start", type=_start, default=None, help="robot start pose X,Y,YAW in the world frame "
                    "(default: the world file's robot pose)")
@@ -127,6 +140,11 @@ def main(argv=None):
     try:
         worlds = resolve_worlds(args.worlds)
         strategies = [s.strip() for s in args.strategies.split(",") if s.strip()]
+        unknown = [s for s in strategies if s not in KNOWN_STRATEGIES]
+        # A substitute episode command (tests only) defines its own strategy names.
+        if unknown and not os.environ.get(COMMAND_OVERRIDE_VARIABLE):
+            raise ValueError("unknown strategy %s; known: %s" % (", ".join(map(repr, unknown)),
+                                                                ", ".join(KNOWN_STRATEGIES)))
         episodes = build_matrix(worlds, strategies, args.alpha, args.runs, args.seed)
     except ValueError as error:
         print("experiment: %s" % error, file=sys.stderr)
@@ -136,7 +154,14 @@ def main(argv=None):
         print("experiment: %s does not exist (is the workspace complete?)" % launch_file, file=sys.stderr)
         return 2
     out_dir = os.path.abspath(args.out)
-    os.makedirs(out_dir, exist_ok=True)
+    try:
+        os.makedirs(out_dir, exist_ok=True)
+        if not os.access(out_dir, os.W_OK | os.X_OK):
+            raise PermissionError("not writable")
+    except OSError as error:
+        print("experiment: cannot write the results folder %s: %s" % (out_dir, error.strerror or error),
+              file=sys.stderr)
+        return 2
     try:
         with ResultsLock(out_dir):
             return _sweep(args, command_line, worlds, strategies, episodes, launch_file, out_dir)

@@ -139,3 +139,28 @@ def test_sigterm_stops_the_sweep_like_ctrl_c(tmp_path, fake_launch):
     assert os.path.isfile(finished)
     from partial_map.process_cleanup import is_alive
     assert not is_alive(json.load(open(hang))["pid"])
+
+
+def test_bad_arguments_are_refused_before_any_episode_runs(tmp_path, monkeypatch, capsys):
+    from partial_map.episode_runner import COMMAND_OVERRIDE_VARIABLE
+    monkeypatch.delenv(COMMAND_OVERRIDE_VARIABLE, raising=False)
+    world = write_tiny_world(str(tmp_path))
+    out = str(tmp_path / "out")
+    assert main(["--worlds", world, "--strategies", "nbv,layuot", "--out", out]) == 2
+    assert "unknown strategy 'layuot'; known: nearest, nbv" in capsys.readouterr().err
+    assert main(["--worlds", "%s,%s" % (world, world), "--strategies", "nbv", "--out", out]) == 2
+    assert "is given twice" in capsys.readouterr().err
+    assert main(["--worlds", world, "--strategies", "nbv", "--out", "/proc/no/such/folder"]) == 2
+    assert "cannot write the results folder" in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        main(["--worlds", world, "--strategies", "nbv", "--time-limit", "-5", "--out", out])
+    assert "must be positive" in capsys.readouterr().err
+    assert not os.path.exists(os.path.join(out, "episodes"))
+
+
+def test_known_strategies_are_the_exploration_nodes():
+    import re
+    from partial_map.experiment_cli import KNOWN_STRATEGIES
+    factory = os.path.join(os.path.dirname(__file__), "..", "..", "src", "strategies", "strategy_factory.cpp")
+    names = re.search(r"names\{([^}]*)\}", open(factory).read()).group(1)
+    assert set(re.findall(r'"([a-z_]+)"', names)) == set(KNOWN_STRATEGIES)
