@@ -99,10 +99,31 @@ class StageDescriber {
     }
   }
 
+  // Stage keeps apart what rangers see (ranger_return, < 0 = transparent) and what position models
+  // collide with (obstacle_return). The simulator has one ground-truth grid for the laser and for
+  // collisions (SPEC §6), so a model is an obstacle when either sees it: a wall the laser sees is
+  // solid (Stage's stock map.inc sets the floorplan's obstacle_return 0, and a robot would otherwise
+  // drive through every stock floorplan), and only a model neither sees (a `zone`) is left out.
+  bool isObstacle(const Entity& e) {
+    const bool solid = e.number("obstacle_return", 1.0) != 0.0;
+    bool seen = true;  // Stage's default ranger_return is 1
+    if (e.has("ranger_return")) seen = e.number("ranger_return", 1.0) >= 0.0;
+    else if (e.has("laser_return")) seen = e.number("laser_return", 1.0) != 0.0;  // Stage 3: 0 = transparent
+    if (!solid && !seen) {
+      warn(e.where, "'" + nameOf(e) + "' is neither an obstacle nor seen by rangers (obstacle_return 0, " +
+                        (e.has("ranger_return") ? "ranger_return < 0" : "laser_return 0") + "); ignored");
+      return false;
+    }
+    if (solid && !seen)
+      warn(e.where, "'" + nameOf(e) + "' is transparent to rangers but an obstacle; one grid serves the laser "
+                    "and collisions, so the laser sees it too");
+    return true;
+  }
+
   // A static model: its body (bitmap, blocks or the default unit square), then its children.
   void model(const Entity& e, const Pose2D& parent) {
     const Pose2D pose = compose(parent, readPose(e, "pose"));
-    if (e.number("obstacle_return", 1.0) != 0.0) body(e, pose);
+    if (isObstacle(e)) body(e, pose);
     for (const Entity& c : e.children) {
       if (c.type == "model" || c.type == "position") model(c, pose);
       else if (c.type == "block" || c.type == "sensor") continue;  // part of the body / of a ranger

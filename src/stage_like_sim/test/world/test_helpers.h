@@ -1,4 +1,5 @@
-// Small helpers shared by the world gtests: temporary files and a grid builder.
+// Small helpers shared by the world gtests: temporary files, a grid builder,
+// and a simulation of a loaded Stage world as the simulator node sets it up.
 #pragma once
 
 #include <cstdlib>
@@ -7,6 +8,9 @@
 #include <vector>
 
 #include "stage_like_sim/world/grid_map.h"
+#include "stage_like_sim/world/laser_selection.h"
+#include "stage_like_sim/world/simulation.h"
+#include "stage_like_sim/world/world_loader.h"
 
 namespace test_helpers {
 
@@ -37,6 +41,42 @@ inline stage_like_sim::GridMap gridFromAscii(const std::vector<std::string>& row
   for (int r = 0; r < h; ++r)
     for (int x = 0; x < w; ++x) g.set(x, h - 1 - r, rows[r][x] == '#');
   return g;
+}
+
+// The simulation the simulator node would run for `w`: the world's laser (as
+// selectLaser picks it) without noise, the world's speed limits, the default radius.
+inline stage_like_sim::Simulation simulationOf(const stage_like_sim::LoadedWorld& w) {
+  using namespace stage_like_sim;
+  SimulationConfig c;
+  if (const RangerSpec* r = selectLaser(w.description.robot.rangers, "")) {
+    c.laser.range_min = r->range_min;
+    c.laser.range_max = r->range_max;
+    c.laser.fov = r->fov;
+    c.laser.samples = r->samples;
+    c.laser.mount = r->pose;
+  }
+  c.laser.noise_sigma = 0.0;
+  const RobotSpec& rs = w.description.robot;
+  if (rs.max_linear_speed > 0) c.limits.max_linear_speed = rs.max_linear_speed;
+  if (rs.max_angular_speed > 0) c.limits.max_angular_speed = rs.max_angular_speed;
+  return Simulation(w.grid, w.start, c);
+}
+
+// First scan of a simulation (the laser fires before the robot has moved).
+inline std::vector<float> firstScan(stage_like_sim::Simulation& sim) {
+  while (!sim.step().scan) {
+  }
+  return sim.ranges();
+}
+
+// Drives straight at `speed` until the robot stalls or `max_seconds` pass; true on a stall.
+inline bool driveUntilStall(stage_like_sim::Simulation& sim, double speed, double max_seconds) {
+  const double end = sim.time() + max_seconds;
+  while (sim.time() < end) {
+    sim.setCommand(speed, 0.0);
+    if (sim.step().odom && sim.stalledSinceLastOdom()) return true;
+  }
+  return false;
 }
 
 }  // namespace test_helpers

@@ -1,0 +1,98 @@
+// Features of Stage's example worlds, one test each, checked as a user would
+// see them: the ground-truth grid, what the laser returns and where the robot
+// stops. Every world stands in rooms.png (interior x in [-9.8, 9.8], y in
+// [-5.8, 5.8], a wall at x = 0 with a door at y in [-0.5, 0.5], a wall at
+// y in [2.8, 3.0] for x > 0.2), on a 5 cm grid whose cell edges are at
+// multiples of 0.05 m, so faces placed on them give exact ranges.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "stage_like_sim/world/disc_collision.h"
+#include "stage_like_sim/world/stage_world_loader.h"
+#include "stage_like_sim/world/world_loader.h"
+#include "test_helpers.h"
+
+using namespace stage_like_sim;
+
+static const std::string kFixtures = FIXTURE_DIR;
+
+static bool occupiedAt(const GridMap& g, double x, double y) { return g.occupied(g.cellX(x), g.cellY(y)); }
+
+// rooms.png as a floorplan, then `body`. The first position model in `body` is the robot.
+static std::string writeWorld(const std::string& body) {
+  const std::string dir = test_helpers::tempDir();
+  std::system(("cp " + kFixtures + "/rooms.png " + dir + "/").c_str());
+  return test_helpers::writeFile(dir, "f.world",
+                                 "resolution 0.05\nmodel( name \"rooms\" bitmap \"rooms.png\" size [20 12 0.8] )\n" +
+                                     body);
+}
+
+static LoadedWorld load(const std::string& body, const WorldLoadOptions& o = {}) {
+  return loadWorld(writeWorld(body), o);
+}
+
+static bool hasWarning(const WorldDescription& w, const std::string& part) {
+  return std::any_of(w.warnings.begin(), w.warnings.end(),
+                     [&](const std::string& s) { return s.find(part) != std::string::npos; });
+}
+
+// A robot with a 181-beam, 180 degree laser: beam 90 looks straight ahead.
+static const std::string kBot =
+    "define bot position ( ranger( sensor( range [0 10] fov 180 samples 181 ) ) )\n";
+
+static float ahead(const std::vector<float>& scan) { return scan[scan.size() / 2]; }
+
+TEST(StageReturns, RangerVisibleModelsAreSolidOnlyModelsNothingSeesAreIgnored) {
+  const LoadedWorld lw = load(kBot +
+      "bot( name \"r\" pose [-5 0 0 0] )\n"
+      // Stage's stock map.inc floorplan: seen by rangers, obstacle_return 0.
+      "model( name \"stock\" pose [5 -2 0 0] size [1 1 1] obstacle_return 0 ranger_return 0.5 )\n"
+      "model( name \"zero\" pose [5 -4 0 0] size [1 1 1] obstacle_return 0 ranger_return 0 )\n"
+      "model( name \"zone\" pose [2 -2 0 0] size [1 1 1] obstacle_return 0 ranger_return -1 )\n"
+      "model( name \"glass\" pose [2 -4 0 0] size [1 1 1] ranger_return -1 )\n"
+      "model( name \"s3_dark\" pose [8 -2 0 0] size [1 1 1] obstacle_return 0 laser_return 0 )\n"
+      "model( name \"s3_seen\" pose [8 -4 0 0] size [1 1 1] obstacle_return 0 laser_return 1 )\n");
+  const GridMap& g = lw.grid;
+  EXPECT_TRUE(occupiedAt(g, 5.0, -2.0));   // rangers see it: solid for our robot too
+  EXPECT_TRUE(occupiedAt(g, 5.0, -4.0));   // ranger_return 0 is still seen (only < 0 is transparent)
+  EXPECT_FALSE(occupiedAt(g, 2.0, -2.0));  // neither collides nor is seen: a zone
+  EXPECT_TRUE(occupiedAt(g, 2.0, -4.0));   // collides; one grid, so the laser sees it as well
+  EXPECT_FALSE(occupiedAt(g, 8.0, -2.0));  // Stage 3 laser_return 0 without ranger_return: transparent
+  EXPECT_TRUE(occupiedAt(g, 8.0, -4.0));
+  const WorldDescription& w = lw.description;
+  EXPECT_TRUE(hasWarning(w, "'zone' is neither an obstacle nor seen by rangers (obstacle_return 0, ranger_return < 0); ignored"));
+  EXPECT_TRUE(hasWarning(w, "'s3_dark' is neither an obstacle nor seen by rangers (obstacle_return 0, laser_return 0)"));
+  EXPECT_TRUE(hasWarning(w, "'glass' is transparent to rangers but an obstacle"));
+  EXPECT_FALSE(hasWarning(w, "'stock'"));
+}
+
+TEST(StageReturns, StockFloorplanWithObstacleReturnZeroStopsTheRobot) {
+  // map.inc's floorplan as Stage ships it, and a wall of that kind 3.9 m ahead.
+  const LoadedWorld lw = loadWorld(writeWorld(kBot +
+      "define floorplan model ( boundary 1 gui_move 0 ranger_return 0.5 obstacle_return 0 )\n"
+      "floorplan( name \"cave\" bitmap \"rooms.png\" size [20 12 0.8] )\n"
+      "bot( name \"r\" pose [-5 0 0 0] )\n"
+      "floorplan( name \"wall\" pose [-1 0 0 0] size [0.2 2 1] )\n"), {});
+  EXPECT_TRUE(occupiedAt(lw.grid, -9.9, 0.0));  // the floorplan's outer wall
+  Simulation sim = test_helpers::simulationOf(lw);
+  EXPECT_NEAR(ahead(test_helpers::firstScan(sim)), 3.9, 1e-3);  // the wall's face at x = -1.1
+  ASSERT_TRUE(test_helpers::driveUntilStall(sim, 0.5, 20.0));
+  EXPECT_NEAR(sim.truePose().x, -1.1 - 0.2, 2e-3);
+}
+
+TEST(StageZone, ZoneIsIgnoredByTheLaserAndTheRobot) {
+  // map.inc's zone (obstacle_return 0, ranger_return -1) around the start, a wall 3.9 m ahead.
+  const LoadedWorld lw = load(kBot +
+      "define zone model ( color \"orange\" size [4 4 0.01] obstacle_return 0 ranger_return -1 )\n"
+      "bot( name \"r\" pose [-5 0 0 0] )\n"
+      "zone( name \"z\" pose [-3.5 0 0 0] )\n"
+      "model( name \"wall\" pose [-1 0 0 0] size [0.2 2 1] )\n");
+  EXPECT_FALSE(occupiedAt(lw.grid, -3.5, 0.0));
+  EXPECT_FALSE(occupiedAt(lw.grid, -1.52, 1.98));  // the zone's corner
+  EXPECT_TRUE(hasWarning(lw.description, "'z' is neither an obstacle nor seen by rangers"));
+  Simulation sim = test_helpers::simulationOf(lw);
+  EXPECT_NEAR(ahead(test_helpers::firstScan(sim)), 3.9, 1e-3);  // through the zone to the wall
+  ASSERT_TRUE(test_helpers::driveUntilStall(sim, 0.5, 20.0));
+  EXPECT_NEAR(sim.truePose().x, -1.1 - 0.2, 2e-3);
+}
