@@ -45,6 +45,7 @@ if(CATKIN_ENABLE_TESTING)
     test/world/test_reachable_area.cpp
     test/world/test_simulation.cpp
     test/world/test_stage_features.cpp
+    test/world/test_stage_simple_world.cpp
     test/world/test_stage_world_loader.cpp
     test/world/test_worldfile_parser.cpp
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/test/world)

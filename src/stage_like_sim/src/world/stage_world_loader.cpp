@@ -263,6 +263,8 @@ class StageDescriber {
     r.where = e.where;
     r.pose_where = e.locationOf("pose");
     r.pose = readPose(e, "pose");
+    if (e.has("ctrl"))  // e.g. simple.world's "wander": /cmd_vel drives our robot (SPEC §2)
+      warn(e.locationOf("ctrl"), "controller '" + e.string("ctrl", "") + "' (ctrl) is not run; the robot follows /cmd_vel");
     const auto vb = e.tuple("velocity_bounds");  // [xmin xmax ymin ymax zmin zmax amin amax]
     if (vb.size() == 8) {
       r.max_linear_speed = len(std::max(std::fabs(vb[0]), std::fabs(vb[1])));
