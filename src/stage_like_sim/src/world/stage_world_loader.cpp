@@ -142,8 +142,9 @@ class StageDescriber {
     for (const Entity& c : e.children)
       if (c.type == "block") blocks.push_back(&c);
     const std::vector<std::vector<Point2D>> indexed = indexedPolygons(e);
+    Point2D size;  // the body's extent, which boundary 1 frames
     if (e.has("bitmap")) {
-      const Point2D size = readSize(e, {0, 0});
+      size = readSize(e, {0, 0});
       if (size.x <= 0) throw WorldError(e.locationOf("bitmap"), "a bitmap model needs a size [x y z]");
       std::string file = e.string("bitmap", "");
       if (file.empty()) throw WorldError(e.locationOf("bitmap"), "empty bitmap file name");
@@ -197,7 +198,7 @@ class StageDescriber {
         }
         polys.push_back(poly);
       }
-      const Point2D size = readSize(e, {maxx - minx, maxy - miny});
+      size = readSize(e, {maxx - minx, maxy - miny});
       if (!(maxx > minx) || !(maxy > miny))
         throw WorldError(blocks.empty() ? e.where : blocks.front()->where, "degenerate block polygon");
       // As for bitmaps, Stage scales the blocks' bounding box to the model size.
@@ -211,11 +212,11 @@ class StageDescriber {
       }
     } else {
       // Stage's default body: a unit square scaled to the model size.
-      const Point2D size = readSize(e, {0.1, 0.1});
+      size = readSize(e, {0.1, 0.1});
       rect(frame, -size.x / 2, -size.y / 2, size.x / 2, size.y / 2, label);
     }
     if (e.integer("boundary", 0) != 0) {
-      const Point2D size = readSize(e, {0.1, 0.1});
+      // Stage frames the body's bounding box, which blocks and bitmaps fill out to `size`.
       const double t = out_.resolution, hx = size.x / 2, hy = size.y / 2;
       rect(frame, -hx, -hy, hx, -hy + t, label + " boundary");
       rect(frame, -hx, hy - t, hx, hy, label + " boundary");

@@ -19,10 +19,15 @@ static const std::string kFixtures = FIXTURE_DIR;
 
 static bool occupiedAt(const GridMap& g, double x, double y) { return g.occupied(g.cellX(x), g.cellY(y)); }
 
-// rooms.png as a floorplan, then `body`. The first position model in `body` is the robot.
-static std::string writeWorld(const std::string& body) {
+// A temporary folder holding rooms.png.
+static std::string newDir() {
   const std::string dir = test_helpers::tempDir();
   std::system(("cp " + kFixtures + "/rooms.png " + dir + "/").c_str());
+  return dir;
+}
+
+// rooms.png as a floorplan, then `body`. The first position model in `body` is the robot.
+static std::string writeWorld(const std::string& body, const std::string& dir = newDir()) {
   return test_helpers::writeFile(dir, "f.world",
                                  "resolution 0.05\nmodel( name \"rooms\" bitmap \"rooms.png\" size [20 12 0.8] )\n" +
                                      body);
@@ -30,6 +35,17 @@ static std::string writeWorld(const std::string& body) {
 
 static LoadedWorld load(const std::string& body, const WorldLoadOptions& o = {}) {
   return loadWorld(writeWorld(body), o);
+}
+
+// The loader's message for a refused world, from the world file's name on.
+static std::string errorOf(const std::string& body) {
+  try {
+    load(body);
+  } catch (const WorldError& e) {
+    const std::string msg = e.what();
+    return msg.substr(msg.find("f.world"));
+  }
+  return "";
 }
 
 static bool hasWarning(const WorldDescription& w, const std::string& part) {
@@ -95,4 +111,54 @@ TEST(StageZone, ZoneIsIgnoredByTheLaserAndTheRobot) {
   EXPECT_NEAR(ahead(test_helpers::firstScan(sim)), 3.9, 1e-3);  // through the zone to the wall
   ASSERT_TRUE(test_helpers::driveUntilStall(sim, 0.5, 20.0));
   EXPECT_NEAR(sim.truePose().x, -1.1 - 0.2, 2e-3);
+}
+
+TEST(StageBoundary, Boundary1FramesABitmapModel) {
+  // Only the four corner pixels are dark: without a boundary the model is open.
+  const std::string dir = newDir();
+  std::vector<unsigned char> px(100 * 60, 255);
+  px[0] = px[99] = px[59 * 100] = px[59 * 100 + 99] = 0;
+  test_helpers::writePgm(dir, "corners.pgm", 100, 60, px);
+  for (int boundary : {1, 0}) {
+    const LoadedWorld lw = loadWorld(
+        writeWorld(kBot + "bot( name \"r\" pose [5 -2 0 0] )\n"
+                          "model( name \"pen\" bitmap \"corners.pgm\" size [4 2 1] pose [5 -2 0 0] boundary " +
+                       std::to_string(boundary) + " )\n",
+                   dir),
+        {});
+    const GridMap& g = lw.grid;
+    Simulation sim = test_helpers::simulationOf(lw);
+    const float range = ahead(test_helpers::firstScan(sim));
+    ASSERT_TRUE(test_helpers::driveUntilStall(sim, 0.5, 30.0));
+    if (boundary) {
+      // A one-cell frame along the model's size: x in [3, 7], y in [-3, -1].
+      for (const Point2D& p : {Point2D{3.02, -2}, Point2D{6.98, -2}, Point2D{5, -2.98}, Point2D{5, -1.02}})
+        EXPECT_TRUE(occupiedAt(g, p.x, p.y)) << p.x << " " << p.y;
+      EXPECT_FALSE(occupiedAt(g, 3.07, -2.0));
+      EXPECT_FALSE(occupiedAt(g, 6.93, -2.0));
+      EXPECT_FALSE(occupiedAt(g, 5.0, -1.07));
+      EXPECT_NEAR(range, 1.95, 1e-3);
+      EXPECT_NEAR(sim.truePose().x, 6.95 - 0.2, 2e-3);
+    } else {
+      EXPECT_FALSE(occupiedAt(g, 3.02, -2.0));
+      EXPECT_FALSE(occupiedAt(g, 6.98, -2.0));
+      EXPECT_TRUE(occupiedAt(g, 6.99, -1.01));  // a corner pixel
+      EXPECT_NEAR(range, 9.8 - 5.0, 1e-3);     // out to the floorplan's east wall
+      EXPECT_NEAR(sim.truePose().x, 9.8 - 0.2, 2e-3);
+    }
+  }
+}
+
+TEST(StageBoundary, Boundary1FramesTheBlocksWhenTheModelHasNoSize) {
+  // The triangle's bounding box, 2 m x 1 m around (5, -4.5), is the body's extent.
+  const LoadedWorld lw = load(kBot +
+      "bot( name \"r\" pose [-5 0 0 0] )\n"
+      "model( name \"tri\" pose [5 -4.5 0 0] boundary 1\n"
+      "       block( points 3 point[0] [0 0] point[1] [2 0] point[2] [0 1] ) )\n");
+  const GridMap& g = lw.grid;
+  EXPECT_TRUE(occupiedAt(g, 4.5, -4.75));   // the triangle
+  EXPECT_FALSE(occupiedAt(g, 5.5, -4.3));   // above its hypotenuse, inside the frame
+  EXPECT_TRUE(occupiedAt(g, 5.5, -4.02));   // the frame's top side
+  EXPECT_TRUE(occupiedAt(g, 5.98, -4.3));   // its right side
+  EXPECT_FALSE(occupiedAt(g, 5.5, -3.97));
 }
