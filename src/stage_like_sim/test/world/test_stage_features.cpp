@@ -162,3 +162,106 @@ TEST(StageBoundary, Boundary1FramesTheBlocksWhenTheModelHasNoSize) {
   EXPECT_TRUE(occupiedAt(g, 5.98, -4.3));   // its right side
   EXPECT_FALSE(occupiedAt(g, 5.5, -3.97));
 }
+
+TEST(StageOrigin, OriginOffsetsTheBodyButNotThePoseOrTheChildren) {
+  // Turned by 90 degrees, origin [1 0]: the 1 m x 0.5 m body is centred 1 m north of the pose.
+  const LoadedWorld lw = load(kBot +
+      "bot( name \"r\" pose [5 -3 0 90] )\n"
+      "model( name \"o\" pose [5 -2 0 90] size [1 0.5 1] origin [1 0 0 0] )\n"
+      "model( name \"parent\" pose [8 -4 0 0] size [0.5 0.5 1] origin [0 1 0 0]\n"
+      "       model( name \"child\" pose [0 -1 0 0] size [0.5 0.5 1] ) )\n");
+  const GridMap& g = lw.grid;
+  EXPECT_TRUE(occupiedAt(g, 5.0, -1.0));
+  EXPECT_TRUE(occupiedAt(g, 4.78, -1.0));
+  EXPECT_TRUE(occupiedAt(g, 5.0, -0.52));
+  EXPECT_FALSE(occupiedAt(g, 5.0, -2.0));  // the pose itself
+  EXPECT_FALSE(occupiedAt(g, 5.3, -1.0));
+  EXPECT_FALSE(occupiedAt(g, 5.0, -0.47));
+  EXPECT_TRUE(occupiedAt(g, 8.0, -3.0));   // the parent's body, offset by its origin
+  EXPECT_TRUE(occupiedAt(g, 8.0, -5.0));   // the child, posed from the parent's pose (as in Stage)
+  EXPECT_FALSE(occupiedAt(g, 8.0, -4.0));
+  // The robot (north-facing) sees the body's south face at y = -1.5 and stops 0.2 m before it.
+  Simulation sim = test_helpers::simulationOf(lw);
+  EXPECT_NEAR(ahead(test_helpers::firstScan(sim)), 1.5, 1e-3);
+  ASSERT_TRUE(test_helpers::driveUntilStall(sim, 0.5, 20.0));
+  EXPECT_NEAR(sim.truePose().y, -1.5 - 0.2, 2e-3);
+}
+
+TEST(StageBlocks, BlockPointsAreFilledPolygonsScaledToTheModelSize) {
+  // An L in [0, 4]^2 scaled to 2 m x 2 m around (5, -2): (4,-3) (6,-3) (6,-2) (5,-2) (5,-1) (4,-1).
+  const LoadedWorld lw = load(kBot +
+      "bot( name \"r\" pose [2 -2.5 0 0] )\n"
+      "model( name \"L\" pose [5 -2 0 0] size [2 2 1]\n"
+      "       block( points 6 point[0] [0 0] point[1] [4 0] point[2] [4 2] point[3] [2 2]\n"
+      "              point[4] [2 4] point[5] [0 4] z [0 1] ) )\n"
+      // Two blocks share one bounding box [0, 4] x [0, 1], scaled to 2 m x 0.5 m around (5, -4.5).
+      "model( name \"pair\" pose [5 -4.5 0 0] size [2 0.5 1]\n"
+      "       block( points 4 point[0] [0 0] point[1] [1 0] point[2] [1 1] point[3] [0 1] )\n"
+      "       block( points 4 point[0] [3 0] point[1] [4 0] point[2] [4 1] point[3] [3 1] ) )\n");
+  const GridMap& g = lw.grid;
+  EXPECT_TRUE(occupiedAt(g, 4.5, -2.5));
+  EXPECT_TRUE(occupiedAt(g, 5.5, -2.5));
+  EXPECT_TRUE(occupiedAt(g, 4.5, -1.5));
+  EXPECT_TRUE(occupiedAt(g, 4.1, -1.1));   // filled, not just outlined
+  EXPECT_FALSE(occupiedAt(g, 5.5, -1.5));  // the notch
+  EXPECT_FALSE(occupiedAt(g, 6.1, -2.5));
+  EXPECT_FALSE(occupiedAt(g, 3.9, -2.0));
+  EXPECT_TRUE(occupiedAt(g, 4.25, -4.5));
+  EXPECT_TRUE(occupiedAt(g, 5.75, -4.5));
+  EXPECT_FALSE(occupiedAt(g, 5.0, -4.5));  // the gap between the two
+  EXPECT_FALSE(occupiedAt(g, 6.1, -4.5));
+  EXPECT_FALSE(occupiedAt(g, 5.0, -4.8));
+  Simulation sim = test_helpers::simulationOf(lw);
+  EXPECT_NEAR(ahead(test_helpers::firstScan(sim)), 2.0, 1e-3);
+  ASSERT_TRUE(test_helpers::driveUntilStall(sim, 0.5, 20.0));
+  EXPECT_NEAR(sim.truePose().x, 4.0 - 0.2, 2e-3);
+}
+
+TEST(StageBlocks, BadBlocksAreRefusedWithTheirLine) {
+  const std::string bot = kBot + "bot( pose [-5 0 0 0] )\n";
+  EXPECT_EQ(errorOf(bot + "model( size [1 1 1]\n block( points 2 point[0] [0 0] point[1] [1 0] ) )\n"),
+            "f.world:6: a block needs 'points' >= 3");
+  EXPECT_EQ(errorOf(bot + "model( size [1 1 1]\n block( points 3 point[0] [0 0]\n point[1] [1 0] ) )\n"),
+            "f.world:6: block is missing point[2] [x y]");
+  EXPECT_EQ(errorOf(bot + "model( size [1 1 1]\n block( points 3 point[0] [0 0] point[1] [1 0] point[2] [2 0] ) )\n"),
+            "f.world:6: degenerate block polygon");
+}
+
+TEST(StageRobots, FirstPositionModelIsOursTheOthersAreStaticObstacles) {
+  const std::string bots = kBot +
+      "define pioneer bot ( size [0.44 0.38 0.22] origin [-0.04 0 0 0]\n"
+      "  block( points 4 point[0] [-1 -1] point[1] [1 -1] point[2] [1 1] point[3] [-1 1] ) )\n"
+      "pioneer( name \"a\" pose [-5 0 0 0] )\n"
+      "pioneer( name \"b\" pose [-1.82 0 0 180] )\n"
+      "pioneer( name \"c\" pose [-5 3 0 90] )\n";
+  const LoadedWorld lw = load(bots);
+  const WorldDescription& w = lw.description;
+  EXPECT_EQ(w.robot.name, "a");
+  EXPECT_EQ(w.robot.rangers.size(), 1u);  // only a's laser
+  EXPECT_TRUE(hasWarning(w, "position model 'b' is not the simulated robot; it is a static obstacle"));
+  EXPECT_TRUE(hasWarning(w, "position model 'c' is not the simulated robot; it is a static obstacle"));
+  const GridMap& g = lw.grid;
+  EXPECT_FALSE(occupiedAt(g, -5.0, 0.0));  // our robot is not in the grid
+  // b, turned by 180 degrees, its body 0.04 m behind its pose: x in [-2.0, -1.56].
+  EXPECT_TRUE(occupiedAt(g, -1.6, 0.0));
+  EXPECT_FALSE(occupiedAt(g, -1.53, 0.0));
+  EXPECT_FALSE(occupiedAt(g, -2.03, 0.0));
+  // c, turned by 90 degrees: y in [2.74, 3.18].
+  EXPECT_TRUE(occupiedAt(g, -5.0, 2.76));
+  EXPECT_TRUE(occupiedAt(g, -5.0, 3.16));
+  EXPECT_FALSE(occupiedAt(g, -5.0, 2.68));
+  EXPECT_FALSE(occupiedAt(g, -5.0, 3.22));
+  // a's laser sees b, and a stops at it.
+  Simulation sim = test_helpers::simulationOf(lw);
+  EXPECT_NEAR(ahead(test_helpers::firstScan(sim)), 3.0, 1e-3);
+  ASSERT_TRUE(test_helpers::driveUntilStall(sim, 0.5, 20.0));
+  EXPECT_NEAR(sim.truePose().x, -2.0 - 0.2, 2e-3);
+  // ~robot_name picks another one; a becomes an obstacle in its place.
+  WorldLoadOptions o;
+  o.robot_name = "b";
+  const LoadedWorld lb = load(bots, o);
+  EXPECT_EQ(lb.description.robot.name, "b");
+  EXPECT_FALSE(occupiedAt(lb.grid, -1.8, 0.0));
+  EXPECT_TRUE(occupiedAt(lb.grid, -5.0, 0.0));
+  EXPECT_TRUE(hasWarning(lb.description, "position model 'a' is not the simulated robot"));
+}
