@@ -7,6 +7,8 @@ add_message_files(FILES
   ExplorationStatus.msg
   Frontier.msg
   FrontierGain.msg
+  LockstepDone.msg
+  LockstepStep.msg
   Room.msg
 )
 add_service_files(FILES
