@@ -52,6 +52,8 @@ slam::GridSlamParams readSlamParams(ros::NodeHandle& pnh) {
   lc.detector.min_translation_constraint =
       pnh.param("loop_min_translation_constraint", lc.detector.min_translation_constraint);
   lc.max_duty = probabilityParam(pnh, "loop_max_duty", lc.max_duty, 0.0, 1.0 + 1e-9);
+  // Lockstep (README "Lockstep"): a closure lands at a scan fixed by the scan stamps, not by the worker's speed.
+  lc.apply_after = pnh.param("loop_apply_after", pnh.param("lockstep", false) ? 2.0 : -1.0);
   lc.min_correction = pnh.param("loop_min_correction", lc.min_correction);
   lc.loop_sigma_xy = positiveParam(pnh, "loop_sigma_xy", lc.loop_sigma_xy);
   lc.loop_sigma_yaw = positiveParam(pnh, "loop_sigma_yaw", lc.loop_sigma_yaw);

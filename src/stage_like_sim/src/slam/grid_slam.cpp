@@ -39,7 +39,11 @@ MapParams GridSlam::mapParams() const {
 SlamUpdate GridSlam::addScan(const LaserScan2D& scan, const Pose2D& odom, double stamp) {
   SlamUpdate update;
   ++received_;
-  if (job_.valid()) pollLoopJob(false);  // a finished closure is swapped in before this scan is used
+  // A finished closure is swapped in before this scan is used; with apply_after at a fixed scan.
+  if (job_.valid()) {
+    if (params_.loop.apply_after < 0) pollLoopJob(false);
+    else if (stamp >= job_stamp_ + params_.loop.apply_after) pollLoopJob(true);
+  }
   update.prediction = robotPose(odom);
   update.pose = update.prediction;
   if (!gate_.shouldProcess(odom, stamp)) return update;
@@ -76,7 +80,7 @@ SlamUpdate GridSlam::addScan(const LaserScan2D& scan, const Pose2D& odom, double
   ++processed_;
   if (params_.loop.enabled) {
     storeKeyframe(scan, update.pose, stamp);
-    maybeStartLoopJob();
+    maybeStartLoopJob(stamp);
   }
 
   update.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -108,10 +112,10 @@ void GridSlam::storeKeyframe(const LaserScan2D& scan, const Pose2D& pose, double
   keyframes_.push_back(kf);
 }
 
-void GridSlam::maybeStartLoopJob() {
+void GridSlam::maybeStartLoopJob(double stamp) {
   const LoopClosureParams& lp = params_.loop;
   if (job_.valid() || path_ - last_attempt_path_ < lp.search_interval) return;
-  if (lp.async && std::chrono::steady_clock::now() < next_job_allowed_) return;
+  if (lp.async && lp.apply_after < 0 && std::chrono::steady_clock::now() < next_job_allowed_) return;
   last_attempt_path_ = path_;
   const int q = graph_.nodeCount() - 1;
   // Cheap pre-check on this thread (one pass over the poses): is any old keyframe near?
@@ -141,6 +145,7 @@ void GridSlam::maybeStartLoopJob() {
     return;
   }
   job_start_ = std::chrono::steady_clock::now();
+  job_stamp_ = stamp;
   const LoopClosureParams params = lp;
   const std::atomic<bool>* cancel = &cancel_;
   job_ = std::async(std::launch::async, [input, params, map, cancel]() {

@@ -1,11 +1,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <cmath>
 #include <memory>
 #include <numeric>
 #include <random>
+#include <thread>
 #include <vector>
 
 #include "stage_like_sim/slam/grid_slam.h"
@@ -322,4 +324,30 @@ TEST(LoopClosure, AsynchronousClosuresAreAppliedConsistently) {
   const DriveResult on = drive(world, truth, p);
   EXPECT_GE(on.stats.applied, 1);
   EXPECT_EQ(on.differing_from_rerender, 0);
+}
+
+// Lockstep (README "Lockstep"): with apply_after the worker still runs beside the front end, but
+// each result is swapped in at the scan apply_after seconds after the one that started it, however
+// fast the worker is; two runs, one beside a busy thread, give the same poses scan for scan.
+TEST(LoopClosure, ApplyAfterMakesClosuresIndependentOfTheWorkersSpeed) {
+  const SyntheticWorld world = makeOfficeWorld();
+  const auto truth = trajectory(kLoopTour, 0.5, 0.8);
+  GridSlamParams p = deadReckoningParams(true, true);
+  p.loop.apply_after = 0.5;
+  const DriveResult quiet = drive(world, truth, p);
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> hogs;
+  for (int i = 0; i < 1; ++i)
+    hogs.emplace_back([&stop] {
+      volatile double x = 0.0;
+      while (!stop) x = x + 1.0;
+    });
+  const DriveResult busy = drive(world, truth, p);
+  stop = true;
+  for (auto& h : hogs) h.join();
+  EXPECT_GE(quiet.stats.applied, 1);
+  EXPECT_EQ(quiet.stats.applied, busy.stats.applied);
+  EXPECT_EQ(quiet.stats.attempts, busy.stats.attempts);
+  EXPECT_EQ(quiet.errors, busy.errors);
+  EXPECT_EQ(busy.differing_from_rerender, 0);
 }

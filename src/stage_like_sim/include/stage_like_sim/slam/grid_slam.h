@@ -137,7 +137,7 @@ class GridSlam {
 
  private:
   void storeKeyframe(const LaserScan2D& scan, const Pose2D& pose, double stamp);
-  void maybeStartLoopJob();
+  void maybeStartLoopJob(double stamp);
   void pollLoopJob(bool wait);
   void applyLoopResult(LoopJobResult* result);
   MapParams mapParams() const;
@@ -163,6 +163,7 @@ class GridSlam {
   double last_attempt_path_ = -1e9;
   std::future<LoopJobResult> job_;
   std::chrono::steady_clock::time_point job_start_, next_job_allowed_;
+  double job_stamp_ = 0.0;           // scan stamp the running attempt started at
   std::atomic<bool> cancel_{false};
   LoopClosureStats loop_stats_;
   std::vector<LoopEvent> events_;

@@ -29,6 +29,11 @@ struct LoopClosureParams {
   bool async = true;               // run attempts on a worker thread (false: inline, deterministic, for tests)
   double search_interval = 1.0;    // travel between two attempts [m]
   double max_duty = 0.3;           // async: the worker is idle at least 1 - max_duty of the wall time
+  // async, >= 0: the result of an attempt started at a scan stamped s is swapped in at the first scan
+  // stamped s + apply_after or later, waiting for the worker if needed, and max_duty is not applied:
+  // which scans see the closure then depends on the scans alone, not on how fast the worker ran
+  // (lockstep, SPEC §8). < 0: as soon as the worker is done (wall time decides).
+  double apply_after = -1.0;       // [s of scan time]
   double min_correction = 0.05;    // an accepted loop moving the pose less than this [m] ...
   double min_correction_yaw = 0.005;  // ... and this [rad] only adds its constraint (no re-render)
   // Verification: a significant correction is applied only when the next accepted attempt (within
