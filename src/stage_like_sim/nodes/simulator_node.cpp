@@ -1,7 +1,10 @@
 // ROS adapter for the stage_like_sim simulation (the Stage stand-in, thesis §5.1.2):
 // parameters -> SimulationConfig, the simulation loop paced by wall time with
 // /clock published by this node, messages out, /cmd_vel and services in.
-// All algorithms live in the stage_like_sim_world library.
+// With ~lockstep (what sync:=true means, SPEC §8) the clock moves to the next step only when every
+// consumer has answered for the previous one (README "Lockstep"; the handshake is the ROS-free
+// LockstepBarrier, this file only translates messages).
+// All algorithms live in the stage_like_sim_world and stage_like_sim_lockstep libraries.
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/Twist.h>
@@ -17,14 +20,19 @@
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <explore_msgs/GetGroundTruth.h>
+#include <explore_msgs/LockstepDone.h>
+#include <explore_msgs/LockstepStep.h>
 
 #include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <future>
 #include <cmath>
 #include <iostream>
 #include <mutex>
 #include <sstream>
 
+#include "stage_like_sim/lockstep/lockstep_barrier.h"
 #include "stage_like_sim/world/laser_selection.h"
 #include "stage_like_sim/world/simulation.h"
 #include "stage_like_sim/world/world_loader.h"
@@ -116,6 +124,31 @@ T param(const ros::NodeHandle& pnh, const std::string& name, T fallback) {
   return pnh.getParam(name, v) ? v : fallback;
 }
 
+// ~lockstep_consumers: {name: stage, ...}; absent = the navigation.launch stack (grid_slam, then the planner).
+std::map<std::string, int> readConsumers(const ros::NodeHandle& pnh) {
+  XmlRpc::XmlRpcValue v;
+  if (!pnh.getParam("lockstep_consumers", v)) return {{"grid_slam", 0}, {"move_base", 1}};
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct)
+    throw std::runtime_error("~lockstep_consumers must be a dictionary {node name: stage}");
+  std::map<std::string, int> out;
+  for (auto it = v.begin(); it != v.end(); ++it) {
+    if (it->second.getType() != XmlRpc::XmlRpcValue::TypeInt)
+      throw std::runtime_error("~lockstep_consumers: the stage of '" + it->first + "' must be an integer");
+    out[it->first] = static_cast<int>(it->second);
+  }
+  return out;
+}
+
+double steadySeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -130,6 +163,20 @@ int main(int argc, char** argv) {
   }
   const double rtf = param(pnh, "real_time_factor", 10.0);
   const int seed = param(pnh, "seed", 0);
+  const bool lockstep = param(pnh, "lockstep", false);
+  const double lockstep_timeout = param(pnh, "lockstep_timeout", 30.0);
+  const double lockstep_start_timeout = param(pnh, "lockstep_start_timeout", 120.0);
+  std::map<std::string, int> consumers;
+  if (lockstep) {
+    try {
+      consumers = readConsumers(pnh);
+      if (consumers.empty()) throw std::runtime_error("~lockstep_consumers is empty");
+    } catch (const std::exception& e) {
+      ROS_FATAL("simulator: %s", e.what());
+      std::cerr << "simulator: " << e.what() << std::endl;
+      return 1;
+    }
+  }
 
   sls::WorldLoadOptions lo;
   lo.robot_name = param<std::string>(pnh, "robot_name", "");
@@ -225,7 +272,8 @@ int main(int argc, char** argv) {
         return r;
       }).share();
 
-  ros::Publisher clock_pub = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  // Latched in lockstep: a node that subscribes while the clock stands at a step still learns the time.
+  ros::Publisher clock_pub = nh.advertise<rosgraph_msgs::Clock>("/clock", 10, lockstep);
   ros::Publisher scan_pub = nh.advertise<sensor_msgs::LaserScan>("/scan", 10);
   ros::Publisher odom_pub = nh.advertise<nav_msgs::Odometry>("/odom", 20);
   ros::Publisher gt_pub = nh.advertise<nav_msgs::Odometry>("/base_pose_ground_truth", 20);
@@ -236,14 +284,50 @@ int main(int argc, char** argv) {
 
   std::mutex mtx;
   std::atomic<bool> paused{false}, reanchor{false};
+
+  // Lockstep state: the barrier and the simulator's own count of /cmd_vel messages, under lock_mtx
+  // (the spinner threads fill them in, the loop below waits on lock_cv).
+  std::mutex lock_mtx;
+  std::condition_variable lock_cv;
+  sls::lockstep::LockstepBarrier barrier(consumers);
+  std::uint64_t cmd_received = 0;
+  barrier.received("cmd_vel", 0);
+
   ros::Subscriber cmd_sub = nh.subscribe<geometry_msgs::Twist>("/cmd_vel", 10, [&](const geometry_msgs::TwistConstPtr& m) {
+    if (lockstep) {  // counted before it is used, so the barrier never lets a step start without it
+      std::lock_guard<std::mutex> lock(mtx);
+      if (std::isfinite(m->linear.x) && std::isfinite(m->angular.z)) sim.setCommand(m->linear.x, m->angular.z);
+      std::lock_guard<std::mutex> l(lock_mtx);
+      barrier.received("cmd_vel", ++cmd_received);
+      lock_cv.notify_all();
+    }
     if (!std::isfinite(m->linear.x) || !std::isfinite(m->angular.z)) {
       ROS_WARN_THROTTLE(5.0, "simulator: ignoring a non-finite /cmd_vel");
       return;
     }
+    if (lockstep) return;
     std::lock_guard<std::mutex> lock(mtx);
     sim.setCommand(m->linear.x, m->angular.z);
   });
+  ros::Subscriber done_sub;
+  ros::Publisher step_pub;
+  if (lockstep) {
+    // Latched, so a consumer that subscribes late still gets the step it is waited for.
+    step_pub = nh.advertise<explore_msgs::LockstepStep>("/simulator/step", 10, true);
+    done_sub = nh.subscribe<explore_msgs::LockstepDone>(
+        "/simulator/step_done", 100, [&](const explore_msgs::LockstepDone::ConstPtr& m) {
+          sls::lockstep::Counters c;
+          for (std::size_t i = 0; i < m->keys.size() && i < m->values.size(); ++i) c[m->keys[i]] = m->values[i];
+          std::lock_guard<std::mutex> l(lock_mtx);
+          const bool was_lost = barrier.lost(m->consumer);
+          if (!barrier.done(m->consumer, static_cast<sls::lockstep::Stamp>(m->stamp.toNSec()), c))
+            ROS_WARN_THROTTLE(30.0, "simulator: lockstep answer from '%s', which is not in ~lockstep_consumers",
+                              m->consumer.c_str());
+          else if (was_lost && !barrier.lost(m->consumer))
+            ROS_WARN("simulator: lockstep consumer '%s' answers again; waiting for it from now on", m->consumer.c_str());
+          lock_cv.notify_all();
+        });
+  }
   ros::ServiceServer pause_srv = nh.advertiseService<std_srvs::Empty::Request, std_srvs::Empty::Response>(
       "/simulator/pause", [&](std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
         std::lock_guard<std::mutex> lock(mtx);  // a step in progress finishes first
@@ -253,6 +337,7 @@ int main(int argc, char** argv) {
   ros::ServiceServer resume_srv = nh.advertiseService<std_srvs::Empty::Request, std_srvs::Empty::Response>(
       "/simulator/resume", [&](std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
         if (paused.exchange(false)) reanchor = true;
+        lock_cv.notify_all();
         return true;
       });
   ros::ServiceServer gt_srv = nh.advertiseService<explore_msgs::GetGroundTruth::Request, explore_msgs::GetGroundTruth::Response>(
@@ -300,11 +385,55 @@ int main(int argc, char** argv) {
     clock_pub.publish(c);
     last_clock = ros::WallTime::now();
   };
-  while (ros::ok()) {
-    if (paused) {
-      ros::WallDuration(0.001).sleep();
-      continue;
+  // What one physics step produced, for its publications.
+  struct StepOutput {
+    sls::Simulation::Events ev;
+    double t = 0.0, v = 0.0, w = 0.0;
+    sls::Pose2D truth, odom;
+    bool stall = false;
+  };
+  // The step's sensor messages (not /clock), all stamped with its time; caller holds mtx.
+  auto publishData = [&](const StepOutput& s) {
+    const ros::Time stamp(s.t);
+    if (s.ev.odom) {
+      nav_msgs::Odometry o;
+      o.header.stamp = stamp;
+      o.header.frame_id = "odom";
+      o.child_frame_id = "base_link";
+      o.pose.pose = toPose(s.odom);
+      o.twist.twist.linear.x = s.v;  // the wheel velocities, as Stage reports them
+      o.twist.twist.angular.z = s.w;
+      odom_pub.publish(o);
+      geometry_msgs::TransformStamped tf;
+      tf.header = o.header;
+      tf.child_frame_id = "base_link";
+      tf.transform.translation.x = s.odom.x;
+      tf.transform.translation.y = s.odom.y;
+      tf.transform.rotation = o.pose.pose.orientation;
+      tf_pub.sendTransform(tf);
+      nav_msgs::Odometry g;
+      g.header.stamp = stamp;
+      g.header.frame_id = "world";
+      g.child_frame_id = "base_link";
+      g.pose.pose = toPose(s.truth);
+      g.twist.twist.linear.x = s.v;
+      g.twist.twist.angular.z = s.w;
+      gt_pub.publish(g);
+      std_msgs::Bool b;
+      b.data = s.stall;
+      stall_pub.publish(b);
     }
+    if (s.ev.scan) {
+      scan.header.stamp = stamp;
+      scan_pub.publish(scan);
+    }
+  };
+  // One physics step with its publications. False when the step has to wait (real-time factor, pause).
+  // The lock covers the step and its publications, so once /simulator/pause has returned no message
+  // of a later step can appear. In lockstep the clock is published only with the steps the consumers
+  // are released for, so no node ever sees a time in between; with hold_data the step's sensor
+  // messages wait for publishData (the first step: published once every consumer has joined).
+  auto stepOnce = [&](StepOutput* out, bool hold_data) {
     if (reanchor.exchange(false)) {
       wall_anchor = ros::WallTime::now();
       sim_anchor = sim.time();
@@ -314,68 +443,174 @@ int main(int argc, char** argv) {
       const double now = (ros::WallTime::now() - wall_anchor).toSec();
       if (due > now) {
         ros::WallDuration(std::min(due - now, 0.01)).sleep();
-        continue;
+        return false;
       }
       if (now - due > max_lag) {
-        ROS_WARN_THROTTLE(10.0, "simulator: cannot keep real_time_factor %.1f; running slower", rtf);
+        // In lockstep waiting for the consumers is the point; only the free-running mode warns.
+        if (!lockstep) ROS_WARN_THROTTLE(10.0, "simulator: cannot keep real_time_factor %.1f; running slower", rtf);
         wall_anchor = ros::WallTime::now();
         sim_anchor = sim.time();
       }
     }
-    sls::Simulation::Events ev;
-    double t;
-    sls::Pose2D truth, odom;
-    double v, w;
-    bool stall;
-    // The lock covers the step and its publications, so once /simulator/pause has
-    // returned no message of a later step can appear.
+    StepOutput o;
     std::lock_guard<std::mutex> lock(mtx);
-    if (paused) continue;
-    {
-      ev = sim.step();
-      t = sim.time();
-      truth = sim.truePose();
-      odom = sim.odomPose();
-      v = sim.linearVelocity();
-      w = sim.angularVelocity();
-      stall = sim.stalledSinceLastOdom();
-      if (ev.scan) scan.ranges = sim.ranges();
+    if (paused) return false;
+    o.ev = sim.step();
+    o.t = sim.time();
+    o.truth = sim.truePose();
+    o.odom = sim.odomPose();
+    o.v = sim.linearVelocity();
+    o.w = sim.angularVelocity();
+    o.stall = sim.stalledSinceLastOdom();
+    if (o.ev.scan) scan.ranges = sim.ranges();
+    if (lockstep ? (o.ev.scan || o.ev.odom)
+                 : (o.ev.scan || o.ev.odom || (ros::WallTime::now() - last_clock).toSec() >= 1.0 / clock_rate))
+      publishClock(o.t);
+    if (!hold_data) publishData(o);
+    *out = o;
+    return true;
+  };
+
+  if (!lockstep) {
+    while (ros::ok()) {
+      if (paused) {
+        ros::WallDuration(0.001).sleep();
+        continue;
+      }
+      StepOutput o;
+      stepOnce(&o, false);
     }
-    const ros::Time stamp(t);
-    if (ev.scan || ev.odom || (ros::WallTime::now() - last_clock).toSec() >= 1.0 / clock_rate) publishClock(t);
-    if (ev.odom) {
-      nav_msgs::Odometry o;
-      o.header.stamp = stamp;
-      o.header.frame_id = "odom";
-      o.child_frame_id = "base_link";
-      o.pose.pose = toPose(odom);
-      o.twist.twist.linear.x = v;  // the wheel velocities, as Stage reports them
-      o.twist.twist.angular.z = w;
-      odom_pub.publish(o);
-      geometry_msgs::TransformStamped tf;
-      tf.header = o.header;
-      tf.child_frame_id = "base_link";
-      tf.transform.translation.x = odom.x;
-      tf.transform.translation.y = odom.y;
-      tf.transform.rotation = o.pose.pose.orientation;
-      tf_pub.sendTransform(tf);
-      nav_msgs::Odometry g;
-      g.header.stamp = stamp;
-      g.header.frame_id = "world";
-      g.child_frame_id = "base_link";
-      g.pose.pose = toPose(truth);
-      g.twist.twist.linear.x = v;
-      g.twist.twist.angular.z = w;
-      gt_pub.publish(g);
-      std_msgs::Bool b;
-      b.data = stall;
-      stall_pub.publish(b);
-    }
-    if (ev.scan) {
-      scan.header.stamp = stamp;
-      scan_pub.publish(scan);
-    }
+    spinner.stop();
+    return 0;
   }
+
+  // Lockstep (README "Lockstep"): run physics to the next step that publishes something (odometry
+  // or a scan), release the consumers stage by stage, wait for all their answers and for every
+  // /cmd_vel they announced, then go on. Joining waits ~lockstep_start_timeout for the consumers to
+  // come up; a step ~lockstep_timeout, after which the missing consumers are marked lost (logged
+  // loudly, counted in every step message) and the simulation goes on.
+  const std::vector<int>& stages = barrier.stages();
+  ROS_INFO("simulator: lockstep with %zu consumer(s) in %zu stage(s), watchdog %.0f s (%.0f s to join)",
+           consumers.size(), stages.size(), lockstep_timeout, lockstep_start_timeout);
+  sls::lockstep::StepWatchdog watchdog(lockstep_start_timeout);
+  std::uint32_t timeouts = 0;
+  ros::Time step_stamp;
+  sls::Simulation::Events step_ev;
+  std::size_t stage_index = 0;
+  bool waiting = false;
+  long long steps = 0;
+  auto release = [&](std::size_t index) {  // lock_mtx held
+    explore_msgs::LockstepStep m;
+    m.stamp = step_stamp;
+    m.stage = static_cast<std::uint8_t>(stages[index]);
+    m.consumers = barrier.consumersOf(stages[index]);
+    m.scan = step_ev.scan;
+    m.odom = step_ev.odom;
+    m.timeouts = timeouts;
+    for (const auto& a : barrier.answers()) {
+      explore_msgs::LockstepDone d;
+      d.consumer = a.name;
+      d.stamp.fromNSec(a.stamp < 0 ? 0 : static_cast<std::uint64_t>(a.stamp));
+      for (const auto& kv : a.counters) {
+        d.keys.push_back(kv.first);
+        d.values.push_back(kv.second);
+      }
+      m.done.push_back(d);
+    }
+    step_pub.publish(m);
+    stage_index = index;
+    watchdog.setTimeout(lockstep_timeout);
+    watchdog.arm(steadySeconds());
+  };
+  // Every consumer joins (answers for stamp 0 once its inputs are connected) before the first step's
+  // messages go out, so no node misses them and every run starts from the same state. The clock
+  // already stands at the first step (latched): nodes that wait for a valid time before they can
+  // come up (actionlib's client does) need it.
+  StepOutput first;
+  while (ros::ok()) {
+    if (stepOnce(&first, true) && (first.ev.scan || first.ev.odom)) break;
+    if (paused) ros::WallDuration(0.001).sleep();
+  }
+  watchdog.arm(steadySeconds());
+  while (ros::ok()) {
+    std::unique_lock<std::mutex> l(lock_mtx);
+    std::vector<std::string> owed;
+    for (int s : stages)
+      for (const auto& n : barrier.missing(s, 0)) owed.push_back(n);
+    if (owed.empty()) break;
+    if (watchdog.expired(steadySeconds())) {
+      ++timeouts;
+      ROS_ERROR("simulator: LOCKSTEP WATCHDOG: %s did not join within %.0f s; starting without them (this run is no "
+                "longer reproducible)", joined(owed).c_str(), watchdog.timeout());
+      barrier.markLost(owed, 0);
+      break;
+    }
+    lock_cv.wait_for(l, std::chrono::milliseconds(5));
+  }
+  ROS_INFO("simulator: lockstep: every consumer has joined; starting the clock");
+  {
+    std::lock_guard<std::mutex> lock(mtx);
+    publishData(first);
+    std::lock_guard<std::mutex> l(lock_mtx);
+    step_stamp = ros::Time(first.t);
+    step_ev = first.ev;
+    waiting = true;
+    ++steps;
+    release(0);
+  }
+  while (ros::ok()) {
+    if (waiting) {
+      std::unique_lock<std::mutex> l(lock_mtx);
+      const double now = steadySeconds();
+      if (paused) {  // the navigator's pause (SPEC §4 item 7): no step, and no watchdog either
+        watchdog.suspend(now);
+        lock_cv.wait_for(l, std::chrono::milliseconds(2));
+        continue;
+      }
+      watchdog.resume(now);
+      const sls::lockstep::Stamp k = static_cast<sls::lockstep::Stamp>(step_stamp.toNSec());
+      const std::vector<std::string> owed = barrier.missing(stages[stage_index], k);
+      const auto in_flight = barrier.inFlight();
+      if (!owed.empty() || (stage_index + 1 == stages.size() && !in_flight.empty())) {
+        if (!watchdog.expired(now)) {
+          lock_cv.wait_for(l, std::chrono::milliseconds(2));
+          continue;
+        }
+        ++timeouts;
+        if (!owed.empty()) {
+          ROS_ERROR("simulator: LOCKSTEP WATCHDOG: no answer from %s for the step at %.3f s after %.0f s; going on "
+                    "without them (this run is no longer reproducible)", joined(owed).c_str(), step_stamp.toSec(),
+                    watchdog.timeout());
+          barrier.markLost(owed, k);
+        } else {
+          ROS_ERROR("simulator: LOCKSTEP WATCHDOG: %llu announced /cmd_vel message(s) did not arrive within %.0f s; "
+                    "going on without them (this run is no longer reproducible)",
+                    static_cast<unsigned long long>(in_flight.begin()->second), watchdog.timeout());
+          barrier.received("cmd_vel", cmd_received + in_flight.begin()->second);
+          cmd_received += in_flight.begin()->second;
+        }
+        watchdog.arm(now);
+        continue;
+      }
+      if (stage_index + 1 < stages.size()) {
+        release(stage_index + 1);
+        continue;
+      }
+      waiting = false;  // every stage answered: the clock may move
+    }
+    StepOutput o;
+    if (paused || !stepOnce(&o, false) || !(o.ev.scan || o.ev.odom)) {
+      if (paused) ros::WallDuration(0.001).sleep();
+      continue;
+    }
+    std::lock_guard<std::mutex> l(lock_mtx);
+    step_stamp = ros::Time(o.t);
+    step_ev = o.ev;
+    waiting = true;
+    ++steps;
+    release(0);
+  }
+  ROS_INFO("simulator: lockstep: %lld steps, %u watchdog expiries", steps, timeouts);
   spinner.stop();
   return 0;
 }
