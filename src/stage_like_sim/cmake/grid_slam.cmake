@@ -23,7 +23,7 @@ target_link_libraries(${PROJECT_NAME}_slam ${PROJECT_NAME}_geometry Threads::Thr
 
 add_executable(grid_slam nodes/grid_slam_node.cpp nodes/grid_slam_params.cpp)
 add_dependencies(grid_slam ${catkin_EXPORTED_TARGETS})
-target_link_libraries(grid_slam ${PROJECT_NAME}_slam ${catkin_LIBRARIES})
+target_link_libraries(grid_slam ${PROJECT_NAME}_slam ${PROJECT_NAME}_lockstep ${catkin_LIBRARIES})
 
 # grid_slam offline over a recorded bag, measured against its ground truth (doc/grid_slam.md).
 add_executable(slam_replay nodes/grid_slam_params.cpp nodes/slam_replay_node.cpp)

@@ -15,7 +15,7 @@ target_link_libraries(${PROJECT_NAME}_planning ${PROJECT_NAME}_geometry)
 
 add_executable(planner nodes/planner_node.cpp)
 add_dependencies(planner ${catkin_EXPORTED_TARGETS})
-target_link_libraries(planner ${PROJECT_NAME}_planning ${catkin_LIBRARIES})
+target_link_libraries(planner ${PROJECT_NAME}_planning ${PROJECT_NAME}_lockstep ${catkin_LIBRARIES})
 
 # rosrun stage_like_sim benchmark_planner [--width W --height H --runs N]
 add_executable(benchmark_planner scripts/benchmark_planner.cpp)

@@ -3,12 +3,17 @@
 //   in:  /scan (sensor_msgs/LaserScan), tf odom -> base_link, tf base_link -> <laser frame>
 //   out: /map + /map_metadata (latched), tf map -> odom, service dynamic_map (nav_msgs/GetMap)
 // Parameter names follow gmapping where a gmapping parameter means the same thing.
+// With ~lockstep (sync:=true, SPEC §8) it is a consumer of the simulator's steps (README "Lockstep"):
+// every scan is integrated (or skipped by the motion gate) before the simulator moves on, and /map
+// and map -> odom are published at steps fixed by the step stamps, not by timers.
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <condition_variable>
 
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/GetMap.h>
@@ -23,6 +28,8 @@
 #include <tf2_ros/transform_listener.h>
 
 #include "grid_slam_params.h"
+#include "lockstep_consumer.h"
+#include "stage_like_sim/lockstep/lockstep_barrier.h"
 #include "slam_msg_conversions.h"
 #include "stage_like_sim/slam/grid_slam.h"
 #include "stage_like_sim/slam/occupancy_export.h"
@@ -47,13 +54,28 @@ class GridSlamNode {
     export_ = grid_slam_params::readExportParams(pnh_);
     slam_.reset(new slam::GridSlam(p));
 
+    lockstep_ = pnh_.param("lockstep", false);
+    lockstep_input_timeout_ = grid_slam_params::positiveParam(pnh_, "lockstep_input_timeout", 10.0);
+
     map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
     metadata_pub_ = nh_.advertise<nav_msgs::MapMetaData>("map_metadata", 1, true);
     map_service_ = nh_.advertiseService("dynamic_map", &GridSlamNode::onGetMap, this);
-    scan_sub_ = nh_.subscribe("scan", 5, &GridSlamNode::onScan, this);
-    map_timer_ = nh_.createTimer(ros::Duration(map_update_interval), &GridSlamNode::onMapTimer, this);
-    if (transform_publish_period_ > 0.0)
-      tf_timer_ = nh_.createTimer(ros::Duration(transform_publish_period_), &GridSlamNode::onTfTimer, this);
+    if (lockstep_) {
+      // The step handler integrates the scans (in step order); the callback only hands them over.
+      map_schedule_.reset(new stage_like_sim::lockstep::PeriodicSchedule(map_update_interval));
+      scan_sub_ = nh_.subscribe("scan", 20, &GridSlamNode::onLockstepScan, this);
+      const std::string name = pnh_.param<std::string>("lockstep_name", ros::this_node::getName().substr(1));
+      consumer_.reset(new lockstep_consumer::LockstepConsumer(
+          nh_, name, [this](const explore_msgs::LockstepStep& s) { onStep(s); }));
+      consumer_->joinWhenConnected(nh_, static_cast<unsigned>(pnh_.param("lockstep_tf_publishers", 2)),
+                                   [this] { return scan_sub_.getNumPublishers() >= 1; }, 60.0);
+      ROS_INFO("grid_slam: lockstep consumer '%s'", name.c_str());
+    } else {
+      scan_sub_ = nh_.subscribe("scan", 5, &GridSlamNode::onScan, this);
+      map_timer_ = nh_.createTimer(ros::Duration(map_update_interval), &GridSlamNode::onMapTimer, this);
+      if (transform_publish_period_ > 0.0)
+        tf_timer_ = nh_.createTimer(ros::Duration(transform_publish_period_), &GridSlamNode::onTfTimer, this);
+    }
     ROS_INFO("grid_slam: %s -> %s -> %s, resolution %.3f m, updates after %.2f m / %.2f rad, /map every %.2f s",
              map_frame_.c_str(), odom_frame_.c_str(), base_frame_.c_str(), p.resolution, p.linear_update,
              p.angular_update, map_update_interval);
@@ -70,7 +92,7 @@ class GridSlamNode {
     const long long n = slam_->processedScans();
     ROS_INFO("grid_slam: %lld scans received, %lld dropped before reaching the node, %lld processed, "
              "%lld matched; %.2f ms mean, %.2f ms max per processed scan",
-             slam_->receivedScans(), dropped_scans_, n, slam_->matchedScans(),
+             slam_->receivedScans(), dropped_scans_.load(), n, slam_->matchedScans(),
              n > 0 ? 1e3 * slam_->totalSeconds() / n : 0.0, 1e3 * slam_->maxSeconds());
     if (slam_->params().loop.enabled) {
       const slam::LoopClosureStats& s = slam_->loopStats();
@@ -113,7 +135,10 @@ class GridSlamNode {
       return true;
     }
     try {
-      const auto t = tf_buffer_.lookupTransform(base_frame_, frame, ros::Time(0), ros::Duration(tf_timeout_));
+      // tf2's timeout sleeps in simulated time, which stands still in lockstep until we answer.
+      if (lockstep_) lockstep_consumer::waitForTransform(tf_buffer_, base_frame_, frame, ros::Time(0), tf_timeout_, nullptr);
+      const auto t = tf_buffer_.lookupTransform(base_frame_, frame, ros::Time(0),
+                                                ros::Duration(lockstep_ ? 0.0 : tf_timeout_));
       *pose = poseFromTransform(t.transform);
       laser_poses_[frame] = *pose;
       return true;
@@ -124,10 +149,72 @@ class GridSlamNode {
     }
   }
 
-  void onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
-    if (have_seq_ && msg->header.seq > last_seq_ + 1) dropped_scans_ += msg->header.seq - last_seq_ - 1;
-    last_seq_ = msg->header.seq;
+  void countSeqGap(const sensor_msgs::LaserScan& msg) {
+    if (have_seq_ && msg.header.seq > last_seq_ + 1) dropped_scans_ += msg.header.seq - last_seq_ - 1;
+    last_seq_ = msg.header.seq;
     have_seq_ = true;
+  }
+
+  void onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
+    countSeqGap(*msg);
+    processScan(msg);
+  }
+
+  // Lockstep: keep the scan for the step with its stamp (onStep).
+  void onLockstepScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(scans_mutex_);
+    countSeqGap(*msg);
+    scans_[msg->header.stamp] = msg;
+    scans_cv_.notify_all();
+  }
+
+  // One step of the simulator (README "Lockstep"): its scan integrated (or skipped by the motion
+  // gate), /map when due, map -> odom at the step's stamp (what the planner and the navigator look
+  // up at that stamp), then the answer with the newest map's stamp and the scans lost so far.
+  void onStep(const explore_msgs::LockstepStep& step) {
+    const ros::Time t = step.stamp;
+    if (!lockstep_consumer::waitForClock(t, lockstep_input_timeout_))
+      ROS_ERROR("grid_slam: /clock did not reach the step at %.3f s within %.0f s", t.toSec(), lockstep_input_timeout_);
+    if (step.scan) {
+      sensor_msgs::LaserScan::ConstPtr scan;
+      {
+        std::unique_lock<std::mutex> lock(scans_mutex_);
+        scans_cv_.wait_for(lock, std::chrono::duration<double>(lockstep_input_timeout_),
+                           [&] { return scans_.count(t) > 0 || !ros::ok(); });
+        const auto it = scans_.find(t);
+        if (it != scans_.end()) scan = it->second;
+        scans_.erase(scans_.begin(), scans_.upper_bound(t));
+      }
+      if (scan) {
+        processScan(scan);
+      } else {
+        std::lock_guard<std::mutex> lock(mutex_);
+        ++dropped_scans_;
+        ROS_ERROR("grid_slam: the scan of the step at %.3f s did not arrive within %.0f s (%lld dropped)", t.toSec(),
+                  lockstep_input_timeout_, dropped_scans_.load());
+      }
+    }
+    std::uint64_t map_stamp = 0;
+    long long dropped = 0;
+    stage_like_sim::Pose2D m2o;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (map_schedule_->due(static_cast<stage_like_sim::lockstep::Stamp>(t.toNSec())) &&
+          slam_->mapVersion() != published_version_ && first_map_published_)
+        publishMapLocked();
+      if (t >= next_summary_) {  // once a simulated minute: what SLAM costs so far
+        if (!next_summary_.isZero()) logSummaryLocked();
+        next_summary_ = t + ros::Duration(60.0);
+      }
+      map_stamp = last_map_stamp_.toNSec();
+      dropped = dropped_scans_;
+      m2o = slam_->mapToOdom();
+    }
+    publishMapToOdom(m2o, t);
+    consumer_->done(t, {{"map_stamp", map_stamp}, {"scans_dropped", static_cast<std::uint64_t>(dropped)}});
+  }
+
+  void processScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
     if (msg->ranges.empty() || !(msg->range_max > 0.0f) || !std::isfinite(msg->angle_increment)) {
       ROS_WARN_THROTTLE(5.0, "grid_slam: ignoring a malformed scan (%zu ranges, range_max %f)",
                         msg->ranges.size(), msg->range_max);
@@ -137,7 +224,10 @@ class GridSlamNode {
     if (!laserPose(msg->header.frame_id, &laser)) return;
     geometry_msgs::TransformStamped odom_tf;
     try {
-      odom_tf = tf_buffer_.lookupTransform(odom_frame_, base_frame_, msg->header.stamp, ros::Duration(tf_timeout_));
+      if (lockstep_)
+        lockstep_consumer::waitForTransform(tf_buffer_, odom_frame_, base_frame_, msg->header.stamp, tf_timeout_, nullptr);
+      odom_tf = tf_buffer_.lookupTransform(odom_frame_, base_frame_, msg->header.stamp,
+                                           ros::Duration(lockstep_ ? 0.0 : tf_timeout_));
     } catch (const tf2::TransformException& e) {
       ROS_WARN_THROTTLE(5.0, "grid_slam: no odometry %s -> %s at the scan time (%s); dropping the scan",
                         odom_frame_.c_str(), base_frame_.c_str(), e.what());
@@ -166,9 +256,13 @@ class GridSlamNode {
       std::lock_guard<std::mutex> lock(mutex_);
       m2o = slam_->mapToOdom();
     }
-    geometry_msgs::TransformStamped t;
     // Future-dated by one period, as gmapping does, so lookups at "now" never need to extrapolate.
-    t.header.stamp = ros::Time::now() + ros::Duration(transform_publish_period_);
+    publishMapToOdom(m2o, ros::Time::now() + ros::Duration(transform_publish_period_));
+  }
+
+  void publishMapToOdom(const stage_like_sim::Pose2D& m2o, const ros::Time& stamp) {
+    geometry_msgs::TransformStamped t;
+    t.header.stamp = stamp;
     // Under a fast /clock two timer events can see the same time; tf2 rejects repeated stamps.
     if (t.header.stamp <= last_tf_stamp_) return;
     last_tf_stamp_ = t.header.stamp;
@@ -213,6 +307,7 @@ class GridSlamNode {
     nav_msgs::OccupancyGrid msg;
     fillMapLocked(&msg);
     published_version_ = slam_->mapVersion();
+    last_map_stamp_ = msg.header.stamp;
     map_pub_.publish(msg);
     metadata_pub_.publish(msg.info);
   }
@@ -247,7 +342,17 @@ class GridSlamNode {
   bool first_map_published_ = false;
   bool have_seq_ = false;
   std::uint32_t last_seq_ = 0;
-  long long dropped_scans_ = 0;
+  std::atomic<long long> dropped_scans_{0};  // the scan callback and the step handler both count
+  ros::Time last_map_stamp_;
+
+  // Lockstep (README "Lockstep").
+  bool lockstep_ = false;
+  double lockstep_input_timeout_ = 10.0;
+  std::unique_ptr<stage_like_sim::lockstep::PeriodicSchedule> map_schedule_;
+  std::mutex scans_mutex_;
+  std::condition_variable scans_cv_;
+  std::map<ros::Time, sensor_msgs::LaserScan::ConstPtr> scans_;
+  std::unique_ptr<lockstep_consumer::LockstepConsumer> consumer_;  // last: its thread stops first
 };
 
 }  // namespace

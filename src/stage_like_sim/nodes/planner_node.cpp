@@ -1,6 +1,9 @@
 // move_base stand-in (thesis §5.2.1): a thin ROS adapter around planning::NavigationExecutive.
 // /map -> costmap (inflation), tf map->base_link -> robot pose, move_base action goals -> executive,
 // executive outputs -> /cmd_vel, /move_base/plan and the action result (with the abort reason).
+// With ~lockstep (sync:=true, SPEC §8) the control cycle runs on the simulator's steps instead of a
+// timer (README "Lockstep"): the newest /map grid_slam announced for the step, the pose at the step's
+// stamp, one command per cycle, counted in the answer so the simulator waits for it.
 #include <actionlib/server/simple_action_server.h>
 #include <geometry_msgs/Twist.h>
 #include <move_base_msgs/MoveBaseAction.h>
@@ -15,8 +18,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <string>
+
+#include "lockstep_consumer.h"
+#include "stage_like_sim/lockstep/lockstep_barrier.h"
 
 #include "stage_like_sim/planning/costmap_inflation.h"
 #include "stage_like_sim/planning/navigation_executive.h"
@@ -80,7 +88,21 @@ class PlannerNode {
     server_.registerGoalCallback([this] { onGoal(); });
     server_.registerPreemptCallback([this] { onPreempt(); });
     server_.start();
-    timer_ = nh_.createTimer(ros::Duration(1.0 / controller_frequency_), &PlannerNode::onTimer, this);
+    pnh_.param("lockstep", lockstep_, false);
+    pnh_.param("lockstep_input_timeout", lockstep_input_timeout_, 10.0);
+    if (lockstep_) {
+      control_schedule_.reset(new stage_like_sim::lockstep::PeriodicSchedule(1.0 / controller_frequency_));
+      const std::string name = pnh_.param<std::string>("lockstep_name", ros::this_node::getName().substr(1));
+      consumer_.reset(new lockstep_consumer::LockstepConsumer(
+          nh_, name, [this](const explore_msgs::LockstepStep& s) { onStep(s); }));
+      // /map from grid_slam in, /cmd_vel to the simulator out (it counts them).
+      consumer_->joinWhenConnected(nh_, static_cast<unsigned>(pnh_.param("lockstep_tf_publishers", 2)), [this] {
+        return map_sub_.getNumPublishers() >= 1 && cmd_pub_.getNumSubscribers() >= 1;
+      }, 60.0);
+      ROS_INFO("move_base stand-in: lockstep consumer '%s'", name.c_str());
+    } else {
+      timer_ = nh_.createTimer(ros::Duration(1.0 / controller_frequency_), &PlannerNode::onTimer, this);
+    }
     ROS_INFO("move_base stand-in ready: robot radius %.2f m, inflation radius %.2f m, frames %s -> %s",
              inflation_.robot_radius, inflation_.inflation_radius, global_frame_.c_str(), base_frame_.c_str());
   }
@@ -95,6 +117,16 @@ class PlannerNode {
 
  private:
   void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+    if (lockstep_) {  // used at the step whose answers announce it (onStep), not on arrival
+      std::lock_guard<std::mutex> lock(maps_mutex_);
+      buffered_maps_[msg->header.stamp] = msg;
+      while (buffered_maps_.size() > 4) buffered_maps_.erase(buffered_maps_.begin());
+      return;
+    }
+    applyMap(msg);
+  }
+
+  void applyMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
     if (!msg->header.frame_id.empty() && msg->header.frame_id != global_frame_) {
       ROS_ERROR_THROTTLE(10.0, "ignoring /map in frame '%s': the planner works in '%s'", msg->header.frame_id.c_str(),
                          global_frame_.c_str());
@@ -128,9 +160,13 @@ class PlannerNode {
     }
   }
 
-  bool robotPose(stage_like_sim::Pose2D& pose) {
+  // The newest pose, or in lockstep the pose at `stamp` exactly (grid_slam's map -> odom and the
+  // simulator's odom -> base_link of that step), waited for in wall time.
+  bool robotPose(stage_like_sim::Pose2D& pose, const ros::Time& stamp = ros::Time(0)) {
     try {
-      const geometry_msgs::TransformStamped t = tf_buffer_.lookupTransform(global_frame_, base_frame_, ros::Time(0));
+      if (!stamp.isZero())
+        lockstep_consumer::waitForTransform(tf_buffer_, global_frame_, base_frame_, stamp, lockstep_input_timeout_, nullptr);
+      const geometry_msgs::TransformStamped t = tf_buffer_.lookupTransform(global_frame_, base_frame_, stamp);
       pose = {t.transform.translation.x, t.transform.translation.y, tf2::getYaw(t.transform.rotation)};
       last_tf_ok_ = ros::WallTime::now();
       return true;
@@ -169,7 +205,9 @@ class PlannerNode {
   }
 
   void onGoal() {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
     const move_base_msgs::MoveBaseGoal::ConstPtr goal = server_.acceptNewGoal();  // preempts an active goal
+    ++goals_received_;
     stage_like_sim::Pose2D g;
     bool has_heading = false;
     std::string error;
@@ -190,6 +228,7 @@ class PlannerNode {
   }
 
   void onPreempt() {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
     if (server_.isNewGoalAvailable()) return;  // onGoal() follows and preempts the old goal
     executive_->cancel();
     stop();
@@ -197,10 +236,53 @@ class PlannerNode {
     ROS_INFO("goal cancelled");
   }
 
-  void onTimer(const ros::TimerEvent&) {
+  void onTimer(const ros::TimerEvent&) { controlCycle(ros::Time::now()); }
+
+  // One step of the simulator (README "Lockstep"): the map grid_slam announced for this step, a
+  // pending stop, the control cycle when due, then the answer with the commands published so far
+  // (the simulator waits for all of them) and the goals received / finished (the navigator reads them).
+  void onStep(const explore_msgs::LockstepStep& step) {
+    const ros::Time t = step.stamp;
+    if (!lockstep_consumer::waitForClock(t, lockstep_input_timeout_))
+      ROS_ERROR("move_base: /clock did not reach the step at %.3f s within %.0f s", t.toSec(), lockstep_input_timeout_);
+    std::uint64_t map_ns = 0, v = 0;
+    for (const auto& d : step.done)
+      if (lockstep_consumer::announced(step, d.consumer, "map_stamp", &v)) map_ns = std::max(map_ns, v);
+    if (map_ns != 0 && map_ns != applied_map_ns_) {
+      ros::Time want;
+      want.fromNSec(map_ns);
+      nav_msgs::OccupancyGrid::ConstPtr map;
+      lockstep_consumer::waitFor(
+          [&] {
+            std::lock_guard<std::mutex> lock(maps_mutex_);
+            const auto it = buffered_maps_.find(want);
+            if (it != buffered_maps_.end()) map = it->second;
+            return map != nullptr;
+          },
+          lockstep_input_timeout_);
+      if (map) {
+        std::lock_guard<std::recursive_mutex> lock(mutex_);
+        applyMap(map);
+      } else {
+        ROS_ERROR("move_base: the /map stamped %.3f s did not arrive within %.0f s", want.toSec(), lockstep_input_timeout_);
+      }
+      applied_map_ns_ = map_ns;
+    }
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    in_step_ = true;
+    if (stop_pending_) stop();
+    if (control_schedule_->due(static_cast<stage_like_sim::lockstep::Stamp>(t.toNSec()))) controlCycle(t);
+    in_step_ = false;
+    consumer_->done(t, {{"cmd_vel", cmd_count_},
+                        {"goals_received", goals_received_},
+                        {"goals_finished", goals_received_ - (server_.isActive() ? 1 : 0)}});
+  }
+
+  void controlCycle(const ros::Time& now) {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
     if (!server_.isActive() || executive_->state() != sp::GoalState::kActive) return;
     stage_like_sim::Pose2D robot;
-    if (!robotPose(robot)) {
+    if (!robotPose(robot, lockstep_ ? now : ros::Time(0))) {
       stop();
       // Wall time: with a fast simulator a few simulated seconds of tf lag are only milliseconds.
       if ((ros::WallTime::now() - std::max(last_tf_ok_, goal_accepted_)).toSec() > transform_patience_)
@@ -208,7 +290,7 @@ class PlannerNode {
       return;
     }
     const ros::WallTime t0 = ros::WallTime::now();
-    const sp::ExecutiveOutput out = executive_->step(robot, ros::Time::now().toSec());
+    const sp::ExecutiveOutput out = executive_->step(robot, now.toSec());
     const double dt = (ros::WallTime::now() - t0).toSec();
     step_seconds_ += dt;
     step_max_ = std::max(step_max_, dt);
@@ -223,7 +305,7 @@ class PlannerNode {
     geometry_msgs::Twist cmd;
     cmd.linear.x = out.cmd.v;
     cmd.angular.z = out.cmd.w;
-    cmd_pub_.publish(cmd);
+    publishCmd(cmd);
     move_base_msgs::MoveBaseFeedback fb;
     fb.base_position.header.frame_id = global_frame_;
     fb.base_position.header.stamp = ros::Time::now();
@@ -248,7 +330,21 @@ class PlannerNode {
     }
   }
 
-  void stop() { cmd_pub_.publish(geometry_msgs::Twist()); }
+  // In lockstep a command is sent only while handling a step, so the simulator (which counts them)
+  // has every one before it moves on; a stop from a callback in between goes out with the next step.
+  void stop() {
+    if (lockstep_ && !in_step_) {
+      stop_pending_ = true;
+      return;
+    }
+    stop_pending_ = false;
+    publishCmd(geometry_msgs::Twist());
+  }
+
+  void publishCmd(const geometry_msgs::Twist& cmd) {
+    cmd_pub_.publish(cmd);
+    ++cmd_count_;
+  }
 
   nav_msgs::Path toPath(const std::vector<stage_like_sim::Point2D>& points, const double* final_yaw) const {
     nav_msgs::Path path;
@@ -320,6 +416,16 @@ class PlannerNode {
   ros::WallTime last_tf_ok_, goal_accepted_;
   sp::InflationParams inflation_;
   std::unique_ptr<sp::NavigationExecutive> executive_;
+  // Goal callbacks, the control cycle and the step handler (its own thread in lockstep) share the executive.
+  std::recursive_mutex mutex_;
+  // Lockstep (README "Lockstep").
+  bool lockstep_ = false, in_step_ = false, stop_pending_ = false;
+  double lockstep_input_timeout_ = 10.0;
+  std::uint64_t cmd_count_ = 0, goals_received_ = 0, applied_map_ns_ = 0;
+  std::unique_ptr<stage_like_sim::lockstep::PeriodicSchedule> control_schedule_;
+  std::mutex maps_mutex_;
+  std::map<ros::Time, nav_msgs::OccupancyGrid::ConstPtr> buffered_maps_;
+  std::unique_ptr<lockstep_consumer::LockstepConsumer> consumer_;  // last: its thread stops first
   long steps_ = 0, maps_ = 0;  // timing figures, logged at shutdown
   double step_seconds_ = 0.0, step_max_ = 0.0, map_seconds_ = 0.0;
 };
