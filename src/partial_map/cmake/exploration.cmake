@@ -10,6 +10,7 @@ add_library(${PROJECT_NAME}_exploration
   src/goal_clearance.cpp
   src/grid_map.cpp
   src/localization_error.cpp
+  src/lockstep_view.cpp
   src/map_alignment.cpp
   src/next_goal_selection.cpp
   src/path_distance.cpp
@@ -43,7 +44,7 @@ install(TARGETS exploration_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTIN
 if(CATKIN_ENABLE_TESTING)
   foreach(t test_frontier_detection test_candidate_location test_utility test_visible_area_gain
             test_goal_blacklist test_goal_clearance test_path_distance test_strategies test_exploration_metrics
-            test_localization_error test_map_alignment test_repeated_goal_detector)
+            test_localization_error test_map_alignment test_repeated_goal_detector test_lockstep_view)
     catkin_add_gtest(${t} test/${t}.cpp)
     target_link_libraries(${t} ${PROJECT_NAME}_exploration gtest_main)
   endforeach()

@@ -140,6 +140,11 @@ std::string summaryJson(const RunSummary& s, const ExplorationRecord& record) {
   } else {
     o << "null";
   }
+  o << ",\n  \"lockstep\": ";
+  if (s.lockstep)
+    o << "{\"scans_dropped\": " << s.scans_dropped << ", \"watchdog_timeouts\": " << s.lockstep_timeouts << "}";
+  else
+    o << "null";
   o << ",\n  \"localization\": ";
   if (s.localization) {
     const LocalizationErrorSummary& l = *s.localization;

@@ -119,12 +119,23 @@ TEST(ExplorationRecord, GoalOutcomeCountsAndFirstLayoutEarlyStop) {
   std::size_t last = 0;
   for (const char* key : {"\"world\"", "\"termination\"", "\"goals_failed\"", "\"fallbacks\"", "\"wall_time_s\"",
                           "\"goals_repeated\"", "\"goals_preempted\"", "\"goals_succeeded\"",
-                          "\"layout_early_stop_first\"", "\"localization\"", "\"map_alignment\""}) {
+                          "\"layout_early_stop_first\"", "\"lockstep\"", "\"localization\"", "\"map_alignment\""}) {
     const std::size_t at = json.find(key);
     ASSERT_NE(at, std::string::npos) << key;
     EXPECT_GT(at, last) << key;
     last = at;
   }
+}
+
+TEST(ExplorationRecord, LockstepIsNullWithoutItAndCountsDropsAndTimeoutsWithIt) {
+  ExplorationRecord r;
+  RunSummary s;
+  EXPECT_NE(summaryJson(s, r).find("\"lockstep\": null,\n"), std::string::npos);
+  s.lockstep = true;
+  s.scans_dropped = 2;
+  s.lockstep_timeouts = 1;
+  EXPECT_NE(summaryJson(s, r).find("\"lockstep\": {\"scans_dropped\": 2, \"watchdog_timeouts\": 1},\n"),
+            std::string::npos);
 }
 
 TEST(ExplorationRecord, LocalizationIsNullWithoutGroundTruthAndAnObjectWithIt) {

@@ -99,10 +99,16 @@ struct RunSummary {
   std::optional<LocalizationErrorSummary> localization;
   // The final map's walls against the true walls (extension key "map_alignment").
   std::optional<MapAlignment> map_alignment;
+  // Lockstep (sync:=true, SPEC §8; extension key "lockstep", null without it): scans the simulator
+  // published that grid_slam never got, and watchdog expiries; with either above 0 the run is not
+  // reproducible.
+  bool lockstep = false;
+  long long scans_dropped = 0;
+  unsigned lockstep_timeouts = 0;
 };
 
 // summary.json with the SPEC §7 keys plus "goals_repeated", "goals_preempted", "goals_succeeded",
-// "layout_early_stop_first", "localization" and "map_alignment"; goals.csv beside it lists every goal, its
+// "layout_early_stop_first", "lockstep", "localization" and "map_alignment"; goals.csv beside it lists every goal, its
 // outcome and, for failures, the reason.
 std::string summaryJson(const RunSummary& s, const ExplorationRecord& record);
 bool writeSummaryJson(const std::string& path, const RunSummary& s, const ExplorationRecord& record);
