@@ -2,6 +2,9 @@
 // drives (asynchronous requests), sends them to move_base, stores a goal that arrives early until
 // the current one is finished, counts failures and blacklists them, ends on NO_FRONTIERS /
 // EARLY_STOP / time limit, and records the measurements of SPEC §5 (library: exploration_metrics).
+// With ~lockstep (sync:=true, SPEC §8) it is the last stage of the simulator's steps (stage_like_sim
+// README "Lockstep"): everything it does happens at a step, after grid_slam and the planner have
+// handled it, with the inputs they announced for it (lockstep_view.h), so a run is the same on any load.
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -12,7 +15,14 @@
 #include <sys/stat.h>
 
 #include <actionlib/client/simple_action_client.h>
+#include <condition_variable>
+#include <deque>
+#include <thread>
 #include <explore_msgs/ExplorationStatus.h>
+#include <explore_msgs/LockstepDone.h>
+#include <explore_msgs/LockstepStep.h>
+#include <rosgraph_msgs/Clock.h>
+#include <tf2_msgs/TFMessage.h>
 #include <explore_msgs/GetGroundTruth.h>
 #include <explore_msgs/GetNextGoal.h>
 #include <move_base_msgs/MoveBaseAction.h>
@@ -23,6 +33,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include "partial_map/exploration_metrics.h"
+#include "partial_map/lockstep_view.h"
 #include "partial_map/repeated_goal_detector.h"
 #include "partial_map/strategies/strategy_factory.h"
 #include "ros_conversions.h"
@@ -37,6 +48,20 @@ double yawOf(const geometry_msgs::Quaternion& q) {
   return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
 }
 double dist(const geometry_msgs::Point& a, const geometry_msgs::Point& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+// A subscription only there to count a topic's publishers (it shares the node's connection).
+template <class M>
+void ignoreMessage(const boost::shared_ptr<const M>&) {}
+
+// Polls `ready` for at most `seconds` of wall time (simulated time stands still in lockstep until
+// the navigator answers, so ros::Duration waits would never end).
+bool waitWall(const std::function<bool()>& ready, double seconds) {
+  const double deadline = wallNow() + seconds;
+  while (!ready()) {
+    if (!ros::ok() || wallNow() > deadline) return ready();
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  return true;
+}
 bool makeDirs(const std::string& path) {
   for (std::size_t pos = 1; pos != std::string::npos;) {
     pos = path.find('/', pos + 1);
@@ -54,7 +79,8 @@ struct GoalRequestResult {
 
 class NavigatorNode {
  public:
-  NavigatorNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh), tf_listener_(tf_buffer_), move_base_("move_base", true) {
+  NavigatorNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
+      : nh_(nh), tf_listener_(tf_buffer_), move_base_("move_base", true), step_filter_("navigator") {
     pnh.param<std::string>("strategy", summary_.strategy, "layout");
     pnh.param("alpha", summary_.alpha, 0.5);
     pnh.param<std::string>("world", summary_.world, "");
@@ -93,9 +119,20 @@ class NavigatorNode {
         nh_.serviceClient<explore_msgs::GetNextGoal>(next_goal_service_, true));
     pause_ = nh_.serviceClient<std_srvs::Empty>("/simulator/pause", true);
     resume_ = nh_.serviceClient<std_srvs::Empty>("/simulator/resume", true);
+    pnh.param("lockstep", lockstep_, false);
+    pnh.param("lockstep_input_timeout", lockstep_input_timeout_, 10.0);
+    if (lockstep_) {
+      step_filter_ = LockstepStepFilter(pnh.param<std::string>("lockstep_name", ros::this_node::getName().substr(1)));
+      done_pub_ = nh_.advertise<explore_msgs::LockstepDone>("/simulator/step_done", 10, true);
+      step_sub_ = nh_.subscribe("/simulator/step", 10, &NavigatorNode::onStep, this);
+    }
   }
 
   void run() {
+    if (lockstep_) {
+      runLockstep();
+      return;
+    }
     // Wall rate: simulated time stops while paused in sync mode, and runs many times faster than
     // real time otherwise, so a finished goal is noticed within a few simulated milliseconds.
     ros::WallRate rate(200.0);
@@ -111,6 +148,87 @@ class NavigatorNode {
   }
 
  private:
+  // Lockstep (stage_like_sim README "Lockstep"): the steps addressed to the navigator, handled on
+  // the main thread one at a time, each answered when everything due at it is done (goal requests
+  // included: the clock cannot move meanwhile). After the run it keeps answering, so a stack left
+  // running (launch required:=false) goes on.
+  void onStep(const explore_msgs::LockstepStep::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(steps_mutex_);
+    steps_.push_back(m);
+    steps_cv_.notify_all();
+  }
+
+  void runLockstep() {
+    // Join (the answer for stamp 0) once what needs no simulated time is up (the planner's action
+    // server, the ground truth, the layout service; each with its wall limit) and the inputs are
+    // connected (/clock, /tf from the simulator and grid_slam, /map, the ground-truth pose): the
+    // simulator starts the clock only then, so the run starts at the same step however long they took.
+    {
+      ros::Subscriber clock = nh_.subscribe("/clock", 1, &ignoreMessage<rosgraph_msgs::Clock>);
+      ros::Subscriber tf = nh_.subscribe("/tf", 1, &ignoreMessage<tf2_msgs::TFMessage>);
+      while (ros::ok() && !externalPrerequisites()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      if (!waitWall([&] {
+            const bool ok = clock.getNumPublishers() >= 1 && tf.getNumPublishers() >= 2 &&
+                            map_sub_.getNumPublishers() >= 1 && gt_sub_.getNumPublishers() >= 1 &&
+                            step_sub_.getNumPublishers() >= 1;
+            if (!ok)
+              waiting("/clock, /tf (" + std::to_string(tf.getNumPublishers()) + " of 2 publishers), /map, " +
+                      "/base_pose_ground_truth and /simulator/step to connect");
+            return ok;
+          }, 60.0))
+        ROS_ERROR("navigator: lockstep: inputs still not connected after 60 s; joining anyway");
+      explore_msgs::LockstepDone hello;
+      hello.consumer = step_filter_.name();
+      done_pub_.publish(hello);
+    }
+    while (ros::ok() && !(finished_ && shutdown_when_done_)) {
+      explore_msgs::LockstepStep::ConstPtr m;
+      {
+        std::unique_lock<std::mutex> lock(steps_mutex_);
+        steps_cv_.wait_for(lock, std::chrono::milliseconds(100), [&] { return !steps_.empty(); });
+        if (steps_.empty()) continue;
+        m = steps_.front();
+        steps_.pop_front();
+      }
+      const std::int64_t k = static_cast<std::int64_t>(m->stamp.toNSec());
+      if (!step_filter_.accept(k, m->consumers)) continue;
+      if (!finished_) handleLockstepStep(*m);
+      explore_msgs::LockstepDone d;
+      d.consumer = step_filter_.name();
+      d.stamp = m->stamp;
+      done_pub_.publish(d);
+      step_filter_.answered(k);
+    }
+  }
+
+  void handleLockstepStep(const explore_msgs::LockstepStep& m) {
+    step_time_ = m.stamp;
+    lockstep_timeouts_ = m.timeouts;
+    LockstepView view;
+    for (const auto& d : m.done) view.add(d.consumer, d.keys, d.values);
+    view_ = view;
+    if (!waitWall([&] { return ros::Time::now() >= m.stamp; }, lockstep_input_timeout_))
+      ROS_ERROR("navigator: /clock did not reach the step at %.3f s", m.stamp.toSec());
+    // What the simulator and grid_slam published with this step must be in before anything is measured.
+    if (m.odom && !waitWall([&] {
+          std::lock_guard<std::mutex> lock(data_mutex_);
+          return last_truth_ && last_truth_->header.stamp >= m.stamp;
+        }, lockstep_input_timeout_))
+      ROS_ERROR("navigator: /base_pose_ground_truth of the step at %.3f s did not arrive", m.stamp.toSec());
+    const std::uint64_t map_ns = view.max("map_stamp");
+    if (map_ns > 0 && !waitWall([&] {
+          std::lock_guard<std::mutex> lock(data_mutex_);
+          return map_ && map_->header.stamp.toNSec() >= map_ns;
+        }, lockstep_input_timeout_))
+      ROS_ERROR("navigator: the /map announced by grid_slam for the step at %.3f s did not arrive", m.stamp.toSec());
+    if (!started_ && !initialize()) return;  // the first step with a map
+    step();
+  }
+
+  // Simulated time now: the step being handled in lockstep (ros::Time::now() equals it, but the
+  // step is what the run is measured in).
+  ros::Time simNow() const { return lockstep_ ? step_time_ : ros::Time::now(); }
+
   void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(data_mutex_);
     map_ = msg;
@@ -130,6 +248,8 @@ class NavigatorNode {
       truth = last_truth_;
     }
     if (!start_in_world_ || !truth || truth->header.stamp == last_truth_stamp_) return;
+    if (lockstep_) waitWall([&] { return tf_buffer_.canTransform(map_frame_, robot_frame_, truth->header.stamp); },
+                            lockstep_input_timeout_);
     try {
       const auto t = tf_buffer_.lookupTransform(map_frame_, robot_frame_, truth->header.stamp);
       const auto& p = truth->pose.pose;
@@ -160,7 +280,11 @@ class NavigatorNode {
 
   bool robotPose(geometry_msgs::PoseStamped* pose) {
     try {
-      const auto t = tf_buffer_.lookupTransform(map_frame_, robot_frame_, ros::Time(0));
+      // In lockstep the pose at the step exactly (grid_slam's map -> odom of this step, the simulator's odometry).
+      const ros::Time at = lockstep_ ? step_time_ : ros::Time(0);
+      if (lockstep_)
+        waitWall([&] { return tf_buffer_.canTransform(map_frame_, robot_frame_, at); }, lockstep_input_timeout_);
+      const auto t = tf_buffer_.lookupTransform(map_frame_, robot_frame_, at);
       pose->header.frame_id = map_frame_;
       pose->header.stamp = t.header.stamp;
       pose->pose.position.x = t.transform.translation.x;
@@ -184,8 +308,29 @@ class NavigatorNode {
     }
     geometry_msgs::PoseStamped pose;
     if (!robotPose(&pose)) return false;
+    if (!externalPrerequisites()) return false;
+    start_time_ = simNow();
+    start_wall_ = wallNow();
+    started_ = true;
+    ROS_INFO("navigator: exploring with strategy %s (sync %s%s, time limit %.0f s)", summary_.strategy.c_str(),
+             sync_ ? "on" : "off", lockstep_ ? ", lockstep" : "", time_limit_);
+    return true;
+  }
+
+  // Logged at most every 5 wall s: ROS_INFO_THROTTLE counts in simulated time, which stands still
+  // (lockstep before the start, sync pauses).
+  void waiting(const std::string& what) {
+    if (wallNow() - last_wait_log_ < 5.0) return;
+    last_wait_log_ = wallNow();
+    ROS_INFO("navigator: waiting for %s", what.c_str());
+  }
+
+  // The nodes the run needs that do not depend on simulated time: move_base's action server, the
+  // simulator's ground truth, the layout service (each with its wall-clock limit).
+  bool externalPrerequisites() {
+    if (init_wall_ < 0) init_wall_ = wallNow();
     if (!move_base_.isServerConnected()) {
-      ROS_INFO_THROTTLE(5.0, "navigator: waiting for the move_base action server");
+      waiting("the move_base action server");
       return false;
     }
     if (!meter_) {
@@ -206,7 +351,7 @@ class NavigatorNode {
       }
       if (!meter_) {
         if (wallNow() - init_wall_ < ground_truth_wait_) {
-          ROS_INFO_THROTTLE(5.0, "navigator: waiting for %s", ground_truth_service_.c_str());
+          waiting(ground_truth_service_);
           return false;
         }
         ROS_WARN_ONCE("navigator: no ground truth (%s); explored_pct will stay 0", ground_truth_service_.c_str());
@@ -216,22 +361,17 @@ class NavigatorNode {
     // imports take seconds), so wait for it, up to ~layout_service_wait.
     if (strategyUsesLayout(summary_.strategy) && !ros::service::exists(layout_service_, false)) {
       if (wallNow() - init_wall_ < layout_service_wait_) {
-        ROS_INFO_THROTTLE(5.0, "navigator: waiting for %s", layout_service_.c_str());
+        waiting(layout_service_);
         return false;
       }
       ROS_WARN_ONCE("navigator: %s is not up after %.0f s; starting anyway (nbv fallbacks)", layout_service_.c_str(),
                     layout_service_wait_);
     }
-    start_time_ = ros::Time::now();
-    start_wall_ = wallNow();
-    started_ = true;
-    ROS_INFO("navigator: exploring with strategy %s (sync %s, time limit %.0f s)", summary_.strategy.c_str(),
-             sync_ ? "on" : "off", time_limit_);
     return true;
   }
 
   // Simulated seconds since the start; frozen once the run is over (finish() may wait for a call).
-  double simElapsed() const { return end_elapsed_ >= 0.0 ? end_elapsed_ : (ros::Time::now() - start_time_).toSec(); }
+  double simElapsed() const { return end_elapsed_ >= 0.0 ? end_elapsed_ : (simNow() - start_time_).toSec(); }
 
   // Simulated time, distance and explored % now (the explored % of the newest /map).
   RunMoment measureNow() {
@@ -264,7 +404,7 @@ class NavigatorNode {
     record_.addSample({t, d, pct, summary_.goals_selected, summary_.goals_failed});
     last_sample_ = t;
     explore_msgs::ExplorationStatus s;
-    s.header.stamp = ros::Time::now();
+    s.header.stamp = simNow();
     s.state = state;
     s.strategy = summary_.strategy;
     s.explored_pct = pct;
@@ -317,8 +457,15 @@ class NavigatorNode {
   void sendGoal(const geometry_msgs::PoseStamped& goal) {
     move_base_msgs::MoveBaseGoal g;
     g.target_pose = goal;
-    g.target_pose.header.stamp = ros::Time::now();
+    g.target_pose.header.stamp = simNow();
     move_base_.sendGoal(g);
+    ++goals_sent_;
+    // Lockstep: the planner is idle during the navigator's stage; once it has accepted the goal it
+    // works on it from the next step, in every run.
+    if (lockstep_ && !waitWall([&] { return move_base_.getState() != actionlib::SimpleClientGoalState::PENDING; },
+                               lockstep_input_timeout_))
+      ROS_ERROR("navigator: move_base did not accept goal %llu within %.0f s",
+                static_cast<unsigned long long>(goals_sent_), lockstep_input_timeout_);
     current_goal_ = goal;
     goal_sent_sim_ = simElapsed();
     ++summary_.goals_selected;
@@ -341,6 +488,7 @@ class NavigatorNode {
       ++request_failures_;
       ROS_WARN("navigator: %s call failed (%d in a row)", next_goal_service_.c_str(), request_failures_);
       retry_after_wall_ = wallNow() + 1.0;
+      retry_after_sim_ = simElapsed() + 1.0;
       if (request_failures_ >= max_request_failures_) finish("crashed");
       return;
     }
@@ -389,7 +537,7 @@ class NavigatorNode {
 
   // Cancels the current goal (recorded as preempted) and forgets the pending one.
   void preemptCurrentGoal() {
-    move_base_.cancelGoal();
+    cancelAndWait();
     record_.addGoal({simElapsed(), current_goal_->pose.position.x, current_goal_->pose.position.y, "preempted"});
     current_goal_.reset();
     pending_goal_.reset();
@@ -417,14 +565,34 @@ class NavigatorNode {
     if (sync_) callSim(resume_);
   }
 
+  // Lockstep: the cancel is handled by the planner at once (it is idle during the navigator's stage),
+  // so its effect is in before the next step; elsewhere a plain cancel.
+  void cancelAndWait() {
+    move_base_.cancelGoal();
+    if (lockstep_ && !waitWall([&] { return move_base_.getState().isDone(); }, lockstep_input_timeout_))
+      ROS_ERROR("navigator: move_base did not confirm the cancel within %.0f s", lockstep_input_timeout_);
+  }
+
+  // Done = done at the planner: in lockstep its answer for this step says so (then the result is
+  // waited for), not the arrival time of the result.
+  bool currentGoalDone() {
+    if (!lockstep_) return move_base_.getState().isDone();
+    if (!view_.goalFinished(goals_sent_)) return false;
+    if (!waitWall([&] { return move_base_.getState().isDone(); }, lockstep_input_timeout_))
+      ROS_ERROR("navigator: the planner finished goal %llu but its result did not arrive",
+                static_cast<unsigned long long>(goals_sent_));
+    return true;
+  }
+
   void checkCurrentGoal() {
     if (!current_goal_) return;
+    const bool done = currentGoalDone();
     const auto state = move_base_.getState();
     const bool timed_out = simElapsed() - goal_sent_sim_ > goal_timeout_;
-    if (!state.isDone() && !timed_out) return;
+    if (!done && !timed_out) return;
     std::string outcome = "succeeded", reason;
-    if (timed_out && !state.isDone()) {
-      move_base_.cancelGoal();
+    if (timed_out && !done) {
+      cancelAndWait();
       outcome = "failed";
       reason = "navigator: not reached within the goal timeout";
       ROS_WARN("navigator: goal not reached within %.0f s, counted as a failure", goal_timeout_);
@@ -473,12 +641,29 @@ class NavigatorNode {
       move_base_lost_wall_ = -1;
     }
     checkCurrentGoal();
+    if (lockstep_) {
+      // Every request due at this step is made and answered before the step is: the clock cannot
+      // move meanwhile, so goals never depend on how long they took to compute.
+      for (int n = 0; n < 8 && !finished_; ++n) {
+        if (!request_.valid()) {
+          if (simElapsed() < retry_after_sim_) return;
+          startNextRequest();
+          if (!request_.valid()) return;
+        }
+        handleResponse(request_.get());
+      }
+      return;
+    }
     if (request_.valid()) {
       if (request_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
       handleResponse(request_.get());
       if (finished_ || request_.valid()) return;  // a frontier check may have started the next request
     }
     if (wallNow() < retry_after_wall_) return;
+    startNextRequest();
+  }
+
+  void startNextRequest() {
     const bool idle = !current_goal_ && !pending_goal_;
     // While driving, keep one fresh goal in reserve (asynchronous request, thesis §5.3), or, with
     // ~precompute_next_goal off, only check that the current goal's frontier is still there.
@@ -494,6 +679,9 @@ class NavigatorNode {
     if (request_.valid()) {
       request_.wait_for(std::chrono::seconds(5));
     }
+    summary_.lockstep = lockstep_;
+    summary_.scans_dropped = static_cast<long long>(view_.scansDropped());
+    summary_.lockstep_timeouts = lockstep_timeouts_;
     if (sync_) callSim(resume_);
     if (current_goal_) {
       move_base_.cancelAllGoals();
@@ -567,6 +755,22 @@ class NavigatorNode {
   std::vector<geometry_msgs::Point> blacklist_;
   RunSummary summary_;
   ExplorationRecord record_;
+
+  // Lockstep (stage_like_sim README "Lockstep").
+  bool lockstep_ = false;
+  double lockstep_input_timeout_ = 10.0;
+  LockstepStepFilter step_filter_;
+  LockstepView view_;            // what grid_slam and the planner announced for the current step
+  ros::Time step_time_;
+  unsigned lockstep_timeouts_ = 0;
+  std::uint64_t goals_sent_ = 0;
+  double retry_after_sim_ = 0;
+  double last_wait_log_ = -1e9;
+  ros::Publisher done_pub_;
+  ros::Subscriber step_sub_;
+  std::mutex steps_mutex_;
+  std::condition_variable steps_cv_;
+  std::deque<explore_msgs::LockstepStep::ConstPtr> steps_;
 };
 
 }  // namespace partial_map
