@@ -12,20 +12,22 @@
   <arg name="es_open_frontier_length" default="0" doc="m: layout_es / nbv_es do not stop while a frontier this long is tied to no partial room; 0 = SPEC §4 item 5 as written"/>
   <arg name="seed" default="0" doc="simulator noise seed"/>
   <arg name="loop_closure" default="true" doc="grid_slam closes loops (pose graph + re-render); false = scan matching only"/>
-  <arg name="sync" default="true" doc="pause simulated time while a goal / layout is computed"/>
+  <arg name="sync" default="true" doc="lockstep (SPEC §8): the clock advances a step only when grid_slam, the planner and the navigator are done with the previous one, and stands still while a goal / layout is computed; false = free-running (interactive)"/>
   <arg name="rviz" default="false"/>
   <arg name="record" default="false" doc="rosbag of map, tf, scan, plans, markers, status into results_dir (not /clock: rosbag play --clock regenerates it)"/>
   <arg name="results_dir" default="" doc="summary.json, timeseries.csv, goals.csv (and the bag) go here"/>
   <arg name="time_limit" default="0" doc="simulated seconds, 0 = none"/>
   <arg name="start" default="" doc="X,Y,YAW start pose in the world frame (empty: the world file's pose)"/>
-  <arg name="real_time_factor" default="10" doc="simulator speed-up, 0 = as fast as possible"/>
-  <arg name="layout_timeout" default="10.0" doc="wall seconds before the layout call falls back to nbv"/>
+  <arg name="real_time_factor" default="10" doc="simulator speed-up, 0 = as fast as possible (with sync: as fast as the slowest node allows)"/>
+  <arg name="layout_timeout" default="" doc="wall seconds before the layout call falls back to nbv; empty = 10, or 60 with sync (a timeout that fires under load would change the run)"/>
   <arg name="required" default="true" doc="end the launch when the navigator finishes"/>
 
   <arg name="world_path" value="$(eval arg('world') if ('/' in arg('world') or arg('world').endswith(('.world', '.yaml'))) else dirname() + '/../worlds/' + arg('world') + '/' + arg('world') + '.world')"/>
   <arg name="world_name" value="$(eval arg('world').split('/')[-1].rsplit('.', 1)[0])"/>
   <arg name="bag_path" value="$(eval (arg('results_dir') or '.') + '/explore.bag')"/>
   <arg name="uses_layout" value="$(eval arg('strategy') in ('layout', 'layout_es', 'nbv_es'))"/>
+  <arg name="lockstep" value="$(eval str(arg('sync')).lower() in ('true', '1'))"/>
+  <arg name="layout_timeout_s" value="$(eval arg('layout_timeout') or ('60' if arg('lockstep') == 'True' else '10'))"/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -35,6 +37,8 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="start_pose" value="$(arg start)"/>
     <arg name="loop_closure" value="$(arg loop_closure)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="lockstep_consumers" value="{grid_slam: 0, move_base: 1, navigator: 2}"/>
   </include>
 
   <include if="$(arg uses_layout)" file="$(find map_analyzer)/launch/layout_service.launch"/>
@@ -42,7 +46,7 @@
   <include file="$(find partial_map)/launch/exploration.launch">
     <arg name="strategy" value="$(arg strategy)"/>
     <arg name="alpha" value="$(arg alpha)"/>
-    <arg name="layout_timeout" value="$(arg layout_timeout)"/>
+    <arg name="layout_timeout" value="$(arg layout_timeout_s)"/>
     <arg name="distance_metric" value="$(arg distance_metric)"/>
     <arg name="goal_clearance" value="$(arg goal_clearance)"/>
     <arg name="es_open_frontier_length" value="$(arg es_open_frontier_length)"/>
@@ -57,6 +61,7 @@
     <arg name="time_limit" value="$(arg time_limit)"/>
     <arg name="results_dir" value="$(arg results_dir)"/>
     <arg name="required" value="$(arg required)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
   </include>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/rviz/explore.rviz"/>

@@ -8,6 +8,7 @@
   <arg name="time_limit" default="0" doc="simulated seconds, 0 = none"/>
   <arg name="results_dir" default="" doc="where summary.json / timeseries.csv go; empty = nowhere"/>
   <arg name="required" default="true" doc="end the whole launch when the navigator finishes"/>
+  <arg name="lockstep" default="false" doc="the last stage of the simulator's lockstep steps (stage_like_sim README 'Lockstep')"/>
   <node pkg="partial_map" type="navigator" name="navigator" output="screen" required="$(arg required)">
     <rosparam command="load" file="$(find partial_map)/config/navigator.yaml"/>
     <param name="strategy" value="$(arg strategy)"/>
@@ -18,5 +19,6 @@
     <param name="time_limit" value="$(arg time_limit)"/>
     <param name="results_dir" value="$(arg results_dir)"/>
     <param name="shutdown_when_done" value="$(arg required)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
   </node>
 </launch>

@@ -7,6 +7,7 @@
   <arg name="linear_update" default="0.2" doc="process a scan after this much travel [m]"/>
   <arg name="angular_update" default="0.2" doc="process a scan after this much rotation [rad]"/>
   <arg name="loop_closure" default="true" doc="close loops (pose graph + re-render); false = the scan-matching front end only"/>
+  <arg name="lockstep" default="false" doc="a lockstep consumer of the simulator (README 'Lockstep')"/>
   <arg name="output" default="screen"/>
 
   <node pkg="stage_like_sim" type="grid_slam" name="grid_slam" output="$(arg output)">
@@ -15,5 +16,6 @@
     <param name="linear_update" value="$(arg linear_update)"/>
     <param name="angular_update" value="$(arg angular_update)"/>
     <param name="loop_closure" value="$(arg loop_closure)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
   </node>
 </launch>

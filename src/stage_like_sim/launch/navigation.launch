@@ -1,5 +1,5 @@
 <!-- Simulator + grid_slam + planner: the stand-in for a Stage + gmapping + move_base bring-up (SPEC §7).
-       roslaunch stage_like_sim navigation.launch world:=PATH [real_time_factor:=F] [seed:=N]
+       roslaunch stage_like_sim navigation.launch world:=PATH [real_time_factor:=F] [seed:=N] [lockstep:=true]
      Ready for move_base goals (move_base_msgs/MoveBaseAction on /move_base) in the map frame.
      Parameters: doc/simulator.md, doc/grid_slam.md, doc/planner.md. -->
 <launch>
@@ -14,6 +14,8 @@
   <arg name="slam" default="true" doc="false = start no grid_slam (bring your own /map and map->odom)"/>
   <arg name="loop_closure" default="true" doc="grid_slam closes loops (pose graph + re-render); false = scan matching only"/>
   <arg name="rviz" default="false" doc="true = rviz with map, costmap, scan, plan and tf (2D Nav Goal sends goals)"/>
+  <arg name="lockstep" default="false" doc="the clock waits at every step for grid_slam and the planner (README 'Lockstep'); real_time_factor:=0 then runs as fast as they allow"/>
+  <arg name="lockstep_consumers" default="{grid_slam: 0, move_base: 1}" doc="lockstep consumers: {node name: stage}; explore.launch adds the navigator"/>
   <arg name="output" default="screen"/>
 
   <include file="$(find stage_like_sim)/launch/simulator.launch">
@@ -22,6 +24,8 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="robot_radius" value="$(arg robot_radius)"/>
     <arg name="start_pose" value="$(arg start_pose)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="lockstep_consumers" value="$(arg lockstep_consumers)"/>
     <arg name="output" value="$(arg output)"/>
   </include>
 
@@ -29,12 +33,14 @@
     <arg name="resolution" value="$(arg resolution)"/>
     <arg name="map_update_interval" value="$(arg map_update_interval)"/>
     <arg name="loop_closure" value="$(arg loop_closure)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="output" value="$(arg output)"/>
   </include>
 
   <node pkg="stage_like_sim" type="planner" name="move_base" output="$(arg output)">
     <param name="robot_radius" value="$(arg robot_radius)"/>
     <param name="inflation_radius" value="$(arg inflation_radius)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find stage_like_sim)/config/navigation.rviz"/>
