@@ -136,7 +136,8 @@ class GridSlamNode {
     }
     try {
       // tf2's timeout sleeps in simulated time, which stands still in lockstep until we answer.
-      if (lockstep_) lockstep_consumer::waitForTransform(tf_buffer_, base_frame_, frame, ros::Time(0), tf_timeout_, nullptr);
+      if (lockstep_)
+        lockstep_consumer::waitForTransform(tf_buffer_, base_frame_, frame, ros::Time(0), lockstep_input_timeout_, nullptr);
       const auto t = tf_buffer_.lookupTransform(base_frame_, frame, ros::Time(0),
                                                 ros::Duration(lockstep_ ? 0.0 : tf_timeout_));
       *pose = poseFromTransform(t.transform);
@@ -160,10 +161,10 @@ class GridSlamNode {
     processScan(msg);
   }
 
-  // Lockstep: keep the scan for the step with its stamp (onStep).
+  // Lockstep: keep the scan for the step with its stamp (onStep, which counts the ones that never
+  // come, so the /scan sequence is not counted as well).
   void onLockstepScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(scans_mutex_);
-    countSeqGap(*msg);
     scans_[msg->header.stamp] = msg;
     scans_cv_.notify_all();
   }
@@ -218,17 +219,25 @@ class GridSlamNode {
     if (msg->ranges.empty() || !(msg->range_max > 0.0f) || !std::isfinite(msg->angle_increment)) {
       ROS_WARN_THROTTLE(5.0, "grid_slam: ignoring a malformed scan (%zu ranges, range_max %f)",
                         msg->ranges.size(), msg->range_max);
+      if (lockstep_) ++dropped_scans_;
       return;
     }
     stage_like_sim::Pose2D laser;
-    if (!laserPose(msg->header.frame_id, &laser)) return;
+    if (!laserPose(msg->header.frame_id, &laser)) {
+      if (lockstep_) ++dropped_scans_;
+      return;
+    }
     geometry_msgs::TransformStamped odom_tf;
     try {
+      // Lockstep: the simulator's odometry of this very step is on its way; waiting only tf_timeout for
+      // it would drop the scan on a loaded machine.
       if (lockstep_)
-        lockstep_consumer::waitForTransform(tf_buffer_, odom_frame_, base_frame_, msg->header.stamp, tf_timeout_, nullptr);
+        lockstep_consumer::waitForTransform(tf_buffer_, odom_frame_, base_frame_, msg->header.stamp,
+                                            lockstep_input_timeout_, nullptr);
       odom_tf = tf_buffer_.lookupTransform(odom_frame_, base_frame_, msg->header.stamp,
                                            ros::Duration(lockstep_ ? 0.0 : tf_timeout_));
     } catch (const tf2::TransformException& e) {
+      if (lockstep_) ++dropped_scans_;  // announced by the simulator, never integrated
       ROS_WARN_THROTTLE(5.0, "grid_slam: no odometry %s -> %s at the scan time (%s); dropping the scan",
                         odom_frame_.c_str(), base_frame_.c_str(), e.what());
       return;

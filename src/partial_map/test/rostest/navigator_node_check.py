@@ -25,8 +25,8 @@ SPEC_KEYS = {"world", "strategy", "alpha", "seed", "termination", "sim_time_s", 
              "goals_selected", "goals_failed", "goal_failure_ratio", "time_to_pct", "layout_calls",
              "layout_latency_ms", "fallbacks", "wall_time_s"}
 # Documented extensions (package README); the SPEC keys keep their names and meaning.
-EXTENSION_KEYS = {"goals_repeated", "goals_preempted", "goals_succeeded", "layout_early_stop_first", "localization",
-                  "map_alignment"}
+EXTENSION_KEYS = {"goals_repeated", "goals_preempted", "goals_succeeded", "layout_early_stop_first", "lockstep",
+                  "localization", "map_alignment"}
 
 
 class NavigatorTest(unittest.TestCase):
@@ -105,6 +105,7 @@ class NavigatorTest(unittest.TestCase):
         # No ground-truth pose topic and no wall in the fake map: nothing to measure.
         self.assertIsNone(summary["localization"])
         self.assertIsNone(summary["map_alignment"])
+        self.assertIsNone(summary["lockstep"])  # sync pauses without lockstep (fake simulator)
         self.assertEqual(summary["goals_repeated"], 0)
         self.assertEqual(summary["termination"], "no_frontiers")
         self.assertEqual(summary["world"], "fake")
