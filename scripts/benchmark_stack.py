@@ -1,13 +1,16 @@
 #!/usr/bin/env python3
-"""Whole-stack real-time factor (issue 6): runs launch/explore.launch headless in sync mode with the
-simulator capped at --real-time-factor (at 0, "as fast as possible", grid_slam cannot keep up), for each strategy on a world (default: the largest bundled one), and
-prints the achieved real-time factor (simulated s per wall s), where the wall time went (simulating vs
-paused in goal requests, split into layout service and exploration from the exploration node's log lines)
-and the CPU time per node (simulator, grid_slam, planner, exploration, map_analyzer, navigator), read from
-/proc while it runs.
+"""Whole-stack real-time factor: runs launch/explore.launch headless in sync mode (lockstep, SPEC §8:
+the clock waits for grid_slam, the planner and the navigator at every step) with the simulator capped at
+--real-time-factor (0 = as fast as the slowest node allows), for each strategy on a world (default: the
+largest bundled one), and prints the achieved real-time factor (simulated s per wall s), where the wall
+time went (simulating vs paused in goal requests, split into layout service and exploration from the
+exploration node's log lines), the CPU time per node (simulator, grid_slam, planner, exploration,
+map_analyzer, navigator; read from /proc while it runs) in total and per simulated second, and the
+scans grid_slam never got (its own count of gaps in the /scan sequence, and in lockstep the scans
+announced by the simulator that did not arrive, summary.json "lockstep").
 
   source env.sh && python3 scripts/benchmark_stack.py [--world NAME] [--strategies layout_es,nbv]
-                                                      [--time-limit SIM_S] [--real-time-factor CAP] [--out DIR]
+      [--time-limit SIM_S] [--real-time-factor CAP] [--sync true|false] [--out DIR] [--json FILE]
 """
 import argparse
 import json
@@ -75,7 +78,24 @@ def paused_wall_seconds(log_path):
     return n, total, layout
 
 
-def run(world, strategy, time_limit, rtf_cap, out):
+SLAM_LOG = re.compile(r"\[[\d.]+, ([\d.]+)\]: grid_slam: (\d+) scans received, (\d+) dropped before reaching the node, "
+                      r"(\d+) processed")
+
+
+def slam_scan_counts(log_path):
+    """grid_slam's newest "N scans received, M dropped ..." line (logged once a simulated minute, the
+    simulated time in its prefix): (sim_time_s, received, lost in the /scan sequence, processed), or None.
+    The simulated time counts from the simulator's start, before the navigator's run begins."""
+    last = None
+    with open(log_path, errors="replace") as f:
+        for line in f:
+            m = SLAM_LOG.search(line)
+            if m:
+                last = (float(m.group(1)),) + tuple(int(v) for v in m.groups()[1:])
+    return last
+
+
+def run(world, strategy, time_limit, rtf_cap, out, sync=True):
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(out)
     s = socket.socket()
@@ -86,7 +106,8 @@ def run(world, strategy, time_limit, rtf_cap, out):
     env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port, ROS_HOSTNAME="localhost", BENCHMARK_TOKEN=token,
                ROS_HOME=os.path.join(out, "ros_home"))
     cmd = ["roslaunch", "-p", str(port), os.path.join(WS, "launch", "explore.launch"), "world:=" + world,
-           "strategy:=" + strategy, "sync:=true", "real_time_factor:=%g" % rtf_cap, "results_dir:=" + out,
+           "strategy:=" + strategy, "sync:=" + ("true" if sync else "false"), "real_time_factor:=%g" % rtf_cap,
+           "results_dir:=" + out,
            "time_limit:=%g" % time_limit]
     cpu = {}
     t0 = time.monotonic()
@@ -114,15 +135,26 @@ def main():
     ap.add_argument("--world", default=None, help="bundled world name (default: the largest)")
     ap.add_argument("--strategies", default="layout_es,nbv")
     ap.add_argument("--time-limit", type=float, default=900.0, help="simulated seconds per run")
-    ap.add_argument("--real-time-factor", type=float, default=50.0, help="simulator cap")
+    ap.add_argument("--real-time-factor", type=float, default=50.0,
+                    help="simulator cap; 0 = as fast as possible (in sync mode: as fast as the slowest node allows)")
+    ap.add_argument("--sync", default="true", choices=("true", "false"),
+                    help="explore.launch sync: true = lockstep (the default of experiments), false = free-running")
     ap.add_argument("--out", default=os.path.join(WS, "results", "benchmark"))
+    ap.add_argument("--json", default=None, help="also write the figures of every run to this file")
     a = ap.parse_args()
+    if a.real_time_factor < 0:
+        ap.error("--real-time-factor must be >= 0")
     world = a.world or largest_world()
     load = os.getloadavg()[0]
     print("benchmark: load average %.1f at the start (other jobs on the machine slow the stack down)" % load)
-    print("benchmark: world %s, %d cores, sync mode, simulator capped at %gx" % (world, os.cpu_count(), a.real_time_factor))
+    print("benchmark: world %s, %d cores, %s, simulator %s" % (
+        world, os.cpu_count(), "sync mode (lockstep)" if a.sync == "true" else "free-running (sync:=false)",
+        "as fast as possible" if a.real_time_factor == 0 else "capped at %gx" % a.real_time_factor))
+    figures = []
     for strategy in a.strategies.split(","):
-        s, cpu, wall = run(world, strategy, a.time_limit, a.real_time_factor, os.path.join(a.out, strategy))
+        load_start = os.getloadavg()[0]
+        s, cpu, wall = run(world, strategy, a.time_limit, a.real_time_factor, os.path.join(a.out, strategy),
+                           sync=a.sync == "true")
         rtf = s["sim_time_s"] / s["wall_time_s"] if s["wall_time_s"] > 0 else float("nan")
         print("\n%s: %s after %.0f simulated s, %.1f %% explored" % (strategy, s["termination"], s["sim_time_s"],
                                                                      s["explored_pct"]))
@@ -136,14 +168,36 @@ def main():
               % (running, s["sim_time_s"] / running if running > 0 else float("nan"), paused, n, layout,
                  paused - layout))
         total = sum(cpu.values()) or 1.0
-        print("  CPU time per node (of %.1f s):" % total)
+        sim_s = s["sim_time_s"] or float("nan")
+        print("  CPU time per node (of %.1f s; CPU s per simulated s):" % total)
         for name in NODES:
             if name in cpu:
-                print("    %-13s %7.1f s  %5.1f %%" % (name, cpu[name], 100.0 * cpu[name] / total))
+                print("    %-13s %7.1f s  %5.1f %%  %.4f" % (name, cpu[name], 100.0 * cpu[name] / total, cpu[name] / sim_s))
+        print("    %-13s %7.1f s          %.4f" % ("all", total, total / sim_s))
         lat = s["layout_latency_ms"]
         if s["layout_calls"]:
             print("  layout service: %d calls, p50 %.0f ms, p95 %.0f ms, max %.0f ms"
                   % (s["layout_calls"], lat["p50"], lat["p95"], lat["max"]))
+        counts = slam_scan_counts(os.path.join(a.out, strategy, "launch.log"))
+        lock = s.get("lockstep")
+        if counts:
+            print("  grid_slam at %.0f simulated s (its last minutely log line): %d scans received, %d lost in the /scan "
+                  "sequence, %d processed" % counts)
+        if lock:
+            print("  lockstep: %d scans announced but never received by grid_slam, %d watchdog expiries"
+                  % (lock["scans_dropped"], lock["watchdog_timeouts"]))
+        figures.append({
+            "strategy": strategy, "world": world, "sync": a.sync == "true", "real_time_factor_cap": a.real_time_factor,
+            "termination": s["termination"], "sim_time_s": s["sim_time_s"], "explored_pct": s["explored_pct"],
+            "wall_time_s": s["wall_time_s"], "wall_with_startup_s": wall, "achieved_factor": rtf,
+            "load_average_start": load_start, "load_average_end": os.getloadavg()[0],
+            "cpu_s": cpu, "cpu_s_per_sim_s": {k: v / sim_s for k, v in cpu.items()},
+            "slam_scans": dict(zip(("at_sim_time_s", "received", "lost_in_sequence", "processed"), counts))
+            if counts else None,
+            "lockstep": lock, "goals_selected": s["goals_selected"], "layout_calls": s["layout_calls"]})
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump(figures, f, indent=1)
 
 
 if __name__ == "__main__":
