@@ -196,6 +196,11 @@ class NavigatorNode {
       explore_msgs::LockstepDone d;
       d.consumer = step_filter_.name();
       d.stamp = m->stamp;
+      std::uint64_t next = 0;
+      if (nextStepNeeded(&next)) {
+        d.keys.push_back("next_step");
+        d.values.push_back(next);
+      }
       done_pub_.publish(d);
       step_filter_.answered(k);
     }
@@ -223,6 +228,29 @@ class NavigatorNode {
       ROS_ERROR("navigator: the /map announced by grid_slam for the step at %.3f s did not arrive", m.stamp.toSec());
     if (!started_ && !initialize()) return;  // the first step with a map
     step();
+  }
+
+  // The earliest step the navigator needs next (stamp in ns), so the simulator can pass the others:
+  // its next sample, the time limit, the current goal's timeout and frontier check, a retry. A goal
+  // finishing needs no wish (the planner's control cycles are released anyway). False before the
+  // start: every step. 1 us early, so float rounding never skips the step the check would fire at.
+  bool nextStepNeeded(std::uint64_t* stamp_ns) const {
+    if (finished_) {
+      *stamp_ns = ~std::uint64_t{0};
+      return true;
+    }
+    if (!started_) return false;
+    double next = last_sample_ + sample_period_;
+    if (time_limit_ > 0.0) next = std::min(next, time_limit_);
+    if (current_goal_) {
+      next = std::min(next, goal_sent_sim_ + goal_timeout_);
+      next = std::min(next, std::max(last_response_sim_, goal_sent_sim_) + replan_period_);
+    } else if (!pending_goal_) {
+      next = std::min(next, retry_after_sim_);  // idle: the next request
+    }
+    const ros::Time at = start_time_ + ros::Duration(std::max(0.0, next - 1e-6));
+    *stamp_ns = at.toNSec();
+    return true;
   }
 
   // Simulated time now: the step being handled in lockstep (ros::Time::now() equals it, but the

@@ -212,7 +212,10 @@ class GridSlamNode {
       m2o = slam_->mapToOdom();
     }
     publishMapToOdom(m2o, t);
-    consumer_->done(t, {{"map_stamp", map_stamp}, {"scans_dropped", static_cast<std::uint64_t>(dropped)}});
+    // Needs only the steps with a scan (always released), so it asks for no other.
+    consumer_->done(t, {{"map_stamp", map_stamp},
+                        {"scans_dropped", static_cast<std::uint64_t>(dropped)},
+                        {stage_like_sim::lockstep::LockstepBarrier::kNextKey, ~std::uint64_t{0}}});
   }
 
   void processScan(const sensor_msgs::LaserScan::ConstPtr& msg) {

@@ -273,9 +273,12 @@ class PlannerNode {
     if (stop_pending_) stop();
     if (control_schedule_->due(static_cast<stage_like_sim::lockstep::Stamp>(t.toNSec()))) controlCycle(t);
     in_step_ = false;
+    // The next control cycle is the next step it needs (a goal sent meanwhile waits for it too).
     consumer_->done(t, {{"cmd_vel", cmd_count_},
                         {"goals_received", goals_received_},
-                        {"goals_finished", goals_received_ - (server_.isActive() ? 1 : 0)}});
+                        {"goals_finished", goals_received_ - (server_.isActive() ? 1 : 0)},
+                        {stage_like_sim::lockstep::LockstepBarrier::kNextKey,
+                         static_cast<std::uint64_t>(control_schedule_->next())}});
   }
 
   void controlCycle(const ros::Time& now) {

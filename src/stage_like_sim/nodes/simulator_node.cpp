@@ -485,8 +485,8 @@ int main(int argc, char** argv) {
   }
 
   // Lockstep (README "Lockstep"): run physics to the next step that publishes something (odometry
-  // or a scan), release the consumers stage by stage, wait for all their answers and for every
-  // /cmd_vel they announced, then go on. Joining waits ~lockstep_start_timeout for the consumers to
+  // or a scan) and some consumer needs (a scan, or the next step one of them announced), release the
+  // consumers stage by stage, wait for all their answers and for every /cmd_vel they announced, then go on. Joining waits ~lockstep_start_timeout for the consumers to
   // come up; a step ~lockstep_timeout, after which the missing consumers are marked lost (logged
   // loudly, counted in every step message) and the simulation goes on.
   const std::vector<int>& stages = barrier.stages();
@@ -604,13 +604,16 @@ int main(int argc, char** argv) {
       continue;
     }
     std::lock_guard<std::mutex> l(lock_mtx);
+    // A step no consumer needs (no scan, before everyone's announced next step) is published and
+    // passed: they read its messages with the next release.
+    if (!barrier.needsRelease(static_cast<sls::lockstep::Stamp>(ros::Time(o.t).toNSec()), o.ev.scan)) continue;
     step_stamp = ros::Time(o.t);
     step_ev = o.ev;
     waiting = true;
     ++steps;
     release(0);
   }
-  ROS_INFO("simulator: lockstep: %lld steps, %u watchdog expiries", steps, timeouts);
+  ROS_INFO("simulator: lockstep: %lld steps released, %u watchdog expiries", steps, timeouts);
   spinner.stop();
   return 0;
 }

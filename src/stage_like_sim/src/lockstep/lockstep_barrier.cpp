@@ -91,6 +91,17 @@ std::vector<ConsumerAnswer> LockstepBarrier::answers() const {
   return out;
 }
 
+bool LockstepBarrier::needsRelease(Stamp stamp, bool scan) const {
+  if (scan) return true;
+  for (const auto& c : consumers_) {
+    const ConsumerAnswer& a = c.second.answer;
+    if (a.lost) continue;
+    const auto it = a.counters.find(kNextKey);
+    if (it == a.counters.end() || it->second <= static_cast<std::uint64_t>(std::max<Stamp>(stamp, 0))) return true;
+  }
+  return false;
+}
+
 void StepWatchdog::arm(double now) {
   start_ = now;
   suspended_total_ = 0.0;
@@ -121,13 +132,9 @@ PeriodicSchedule::PeriodicSchedule(double period_s) {
 }
 
 bool PeriodicSchedule::due(Stamp t) {
-  if (!started_) {
-    started_ = true;
-    next_ = t + period_;
-    return true;
-  }
-  if (t < next_) return false;
-  while (next_ <= t) next_ += period_;  // a long gap is one due step, not a burst
+  if (started_ && t < next_) return false;
+  started_ = true;
+  next_ = (t / period_ + 1) * period_;  // a long gap is one due step, not a burst
   return true;
 }
 

@@ -150,12 +150,14 @@ TEST(StepWatchdog, NonPositiveTimeoutNeverExpires) {
   EXPECT_FALSE(w.expired(1e9));
 }
 
-TEST(PeriodicSchedule, DueAtTheFirstStepThenAtOrAfterEachPeriod) {
+TEST(PeriodicSchedule, DueAtTheFirstStepThenAtOrAfterEachMultipleOfThePeriod) {
   PeriodicSchedule s(0.1);
   std::vector<Stamp> due;
   for (Stamp t = 50 * kMs; t <= 500 * kMs; t += 50 * kMs)
     if (s.due(t)) due.push_back(t / kMs);
-  EXPECT_EQ(due, (std::vector<Stamp>{50, 150, 250, 350, 450}));
+  // On the multiples of 0.1 s after the first step: the scan steps of a 10 Hz laser.
+  EXPECT_EQ(due, (std::vector<Stamp>{50, 100, 200, 300, 400, 500}));
+  EXPECT_EQ(s.next(), 600 * kMs);
 }
 
 TEST(PeriodicSchedule, GapIsOneDueStepAndNoDrift) {
@@ -165,6 +167,26 @@ TEST(PeriodicSchedule, GapIsOneDueStepAndNoDrift) {
   EXPECT_TRUE(s.due(3500 * kMs));  // the steps in between never came (a pause with no steps)
   EXPECT_EQ(s.next(), 4000 * kMs);
   EXPECT_FALSE(s.due(3950 * kMs));
-  EXPECT_TRUE(s.due(4000 * kMs));
+  EXPECT_TRUE(s.due(4070 * kMs));  // the first step at or after 4 s, and the next multiple after it
+  EXPECT_EQ(s.next(), 5000 * kMs);
   EXPECT_THROW(PeriodicSchedule(0.0), std::invalid_argument);
+}
+
+TEST(LockstepBarrier, ReleasesScanStepsAndTheStepsSomeConsumerNeeds) {
+  LockstepBarrier b = stack();
+  const Stamp k = 100 * kMs;
+  // Nobody has said what it needs: every step.
+  EXPECT_TRUE(b.needsRelease(k + 50 * kMs, false));
+  b.done("grid_slam", k, {{LockstepBarrier::kNextKey, ~0ull}});      // scans only
+  b.done("move_base", k, {{LockstepBarrier::kNextKey, 200 * kMs}});  // its next control cycle
+  EXPECT_TRUE(b.needsRelease(k + 50 * kMs, false));                   // the navigator still says nothing
+  b.done("navigator", k, {{LockstepBarrier::kNextKey, 1100 * kMs}});  // its next sample
+  EXPECT_FALSE(b.needsRelease(150 * kMs, false));
+  EXPECT_TRUE(b.needsRelease(150 * kMs, true));  // a scan step
+  EXPECT_TRUE(b.needsRelease(200 * kMs, false));
+  EXPECT_TRUE(b.needsRelease(250 * kMs, false));  // at or after: a step that only comes later still does
+  // A lost consumer's wish no longer counts.
+  b.markLost({"move_base"}, k);
+  EXPECT_FALSE(b.needsRelease(250 * kMs, false));
+  EXPECT_TRUE(b.needsRelease(1100 * kMs, false));
 }

@@ -65,6 +65,14 @@ class LockstepBarrier {
   // Every consumer's newest answer (the simulator passes them on with the next release).
   std::vector<ConsumerAnswer> answers() const;
 
+  // Is the step at `stamp` one the consumers must handle? A consumer announces under kNextKey the
+  // earliest step it needs next (its control cycle, its next sample, ...); one that announces
+  // nothing needs every step. Steps with a scan always count (grid_slam integrates every one). The
+  // other steps' messages go out without a release: the consumers read them at the next one (same
+  // topic, same order), and the clock only stands still where someone has work.
+  bool needsRelease(Stamp stamp, bool scan) const;
+  static constexpr const char* kNextKey = "next_step";
+
  private:
   struct State {
     ConsumerAnswer answer;
@@ -99,9 +107,10 @@ class StepWatchdog {
 };
 
 // The steps at which something periodic is due (the planner's control cycle, grid_slam's /map), decided
-// from the step stamps alone: due at the first step, then at the first step at or after each further
-// period, without drift. Deterministic for a given sequence of steps, whatever the wall clock does.
-// Integer nanoseconds, so "at or after" is exact.
+// from the step stamps alone: due at the first step, then at the first step at or after each multiple
+// of the period (counted from time 0, so cycles of equal period fall on the same steps), without drift.
+// Deterministic for a given sequence of steps, whatever the wall clock does. Integer nanoseconds, so
+// "at or after" is exact.
 class PeriodicSchedule {
  public:
   // Throws std::invalid_argument unless period_s > 0.
