@@ -486,9 +486,10 @@ int main(int argc, char** argv) {
 
   // Lockstep (README "Lockstep"): run physics to the next step that publishes something (odometry
   // or a scan) and some consumer needs (a scan, or the next step one of them announced), release the
-  // consumers stage by stage, wait for all their answers and for every /cmd_vel they announced, then go on. Joining waits ~lockstep_start_timeout for the consumers to
-  // come up; a step ~lockstep_timeout, after which the missing consumers are marked lost (logged
-  // loudly, counted in every step message) and the simulation goes on.
+  // consumers stage by stage, wait for all their answers and for every /cmd_vel they announced, then
+  // go on. Joining waits ~lockstep_start_timeout for the consumers to come up; a stage
+  // ~lockstep_timeout, after which the missing consumers are marked lost (logged loudly, counted in
+  // every step message) and the simulation goes on.
   const std::vector<int>& stages = barrier.stages();
   ROS_INFO("simulator: lockstep with %zu consumer(s) in %zu stage(s), watchdog %.0f s (%.0f s to join)",
            consumers.size(), stages.size(), lockstep_timeout, lockstep_start_timeout);
