@@ -69,16 +69,28 @@ def classify(gray: np.ndarray, negate: int, occupied_thresh: float, free_thresh:
     return out
 
 
-def load_gray(path: str) -> np.ndarray:
+def load_gray(path: str, alpha_over: Optional[float] = None) -> np.ndarray:
+    """8-bit grey of an image file: colour channels averaged, 16 bits scaled to 8.
+
+    Alpha is ignored, as map_server does, unless ``alpha_over`` is given: then the grey is
+    composited over that background value (a floor plan's transparent outside, SPEC §8).
+    """
+    # Checked first: OpenCV prints its own warning for a missing file, we want one line.
+    if not os.path.isfile(path):
+        raise MapImportError("cannot read map image %s: no such file" % path)
     img = cv2.imread(path, cv2.IMREAD_UNCHANGED)
-    if img is None:
+    if img is None or img.size == 0:
         raise MapImportError("cannot read map image %s" % path)
-    if img.ndim == 3:
-        # map_server averages the colour channels (alpha ignored).
-        img = img[:, :, :3].mean(axis=2)
+    v = np.asarray(img, dtype=np.float64)
     if img.dtype == np.uint16:
-        img = img / 257.0
-    return np.asarray(img, dtype=np.float64).round().astype(np.uint8)
+        v = v / 257.0
+    if v.ndim == 3:
+        alpha = v[:, :, 3] / 255.0 if (alpha_over is not None and v.shape[2] == 4) else None
+        # map_server averages the colour channels.
+        v = v[:, :, :3].mean(axis=2)
+        if alpha is not None:
+            v = alpha * v + (1.0 - alpha) * float(alpha_over)
+    return v.round().astype(np.uint8)
 
 
 def import_map(yaml_path: str, name: str, start: Optional[Tuple[float, float, float]] = None,
