@@ -5,13 +5,14 @@ find_package(catkin REQUIRED)
 
 catkin_python_setup()
 
-# Pure Python package: the module under src/world_generator/ and three command-line scripts.
+# Pure Python package: the module under src/world_generator/ and four command-line scripts.
 catkin_package()
 
 catkin_install_python(PROGRAMS
   scripts/generate
   scripts/import_map
   scripts/import_houseexpo
+  scripts/import_floorplan
   test/simulator_loads_worlds.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 

@@ -5,7 +5,7 @@
   <description>
     Seeded floor-plan generator of office/school buildings (thesis §6.1.1 environment classes) with
     ground-truth room segmentation, writers for Stage 4 worlds and map_server maps, and importers from
-    map_server maps and HouseExpo floor plans. The bundled worlds live in the workspace's worlds/ folder.
+    map_server maps, HouseExpo floor plans and floor-plan images with a ground-truth segmentation. The bundled worlds live in the workspace's worlds/ folder.
   </description>
   <maintainer email="dev@example.com">Exploration team</maintainer>
   <license>BSD</license>
