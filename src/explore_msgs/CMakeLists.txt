@@ -7,6 +7,7 @@ add_message_files(FILES
   ExplorationStatus.msg
   Frontier.msg
   FrontierGain.msg
+  FrontierProperties.msg
   Room.msg
 )
 add_service_files(FILES

@@ -4,8 +4,10 @@
 # gain, utility, strategies, next-goal selection (Alg. 1), blacklist, and the run metrics.
 add_library(${PROJECT_NAME}_exploration
   src/candidate_location.cpp
+  src/decision_log.cpp
   src/exploration_metrics.cpp
   src/frontier_detection.cpp
+  src/frontier_properties.cpp
   src/goal_blacklist.cpp
   src/goal_clearance.cpp
   src/grid_map.cpp
@@ -43,7 +45,7 @@ install(TARGETS exploration_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTIN
 if(CATKIN_ENABLE_TESTING)
   foreach(t test_frontier_detection test_candidate_location test_utility test_visible_area_gain
             test_goal_blacklist test_goal_clearance test_path_distance test_strategies test_exploration_metrics
-            test_localization_error test_map_alignment test_repeated_goal_detector)
+            test_localization_error test_map_alignment test_repeated_goal_detector test_frontier_properties)
     catkin_add_gtest(${t} test/${t}.cpp)
     target_link_libraries(${t} ${PROJECT_NAME}_exploration gtest_main)
   endforeach()

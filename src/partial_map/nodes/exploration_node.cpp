@@ -97,6 +97,7 @@ class ExplorationNode {
     res.status = static_cast<uint8_t>(result.status);
     res.chosen_frontier_id = result.chosen_frontier_id;
     for (const Frontier& f : result.frontiers) res.frontiers.push_back(toFrontierMsg(grid, f));
+    for (const FrontierProperties& p : result.properties) res.properties.push_back(toPropertiesMsg(p));
     for (const FrontierEvaluation& e : result.strategy.evaluations) {
       explore_msgs::FrontierGain g;
       g.frontier_id = e.frontier_id;

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <future>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -22,6 +23,7 @@
 #include <std_srvs/Empty.h>
 #include <tf2_ros/transform_listener.h>
 
+#include "partial_map/decision_log.h"
 #include "partial_map/exploration_metrics.h"
 #include "partial_map/repeated_goal_detector.h"
 #include "partial_map/strategies/strategy_factory.h"
@@ -86,6 +88,7 @@ class NavigatorNode {
     pnh.param("ground_truth_wait", ground_truth_wait_, 20.0);
     pnh.param<std::string>("layout_service", layout_service_, "/map_analyzer/predict_layout");
     pnh.param("layout_service_wait", layout_service_wait_, 60.0);
+    pnh.param("decision_log", decision_log_, true);
     map_sub_ = nh_.subscribe("map", 1, &NavigatorNode::onMap, this);
     gt_sub_ = nh_.subscribe("base_pose_ground_truth", 10, &NavigatorNode::onGroundTruthPose, this);
     status_pub_ = nh_.advertise<explore_msgs::ExplorationStatus>("/exploration/status", 10, true);
@@ -314,12 +317,13 @@ class NavigatorNode {
     });
   }
 
-  void sendGoal(const geometry_msgs::PoseStamped& goal) {
+  void sendGoal(const geometry_msgs::PoseStamped& goal, const std::optional<GoalChoice>& choice) {
     move_base_msgs::MoveBaseGoal g;
     g.target_pose = goal;
     g.target_pose.header.stamp = ros::Time::now();
     move_base_.sendGoal(g);
     current_goal_ = goal;
+    current_choice_ = choice;
     goal_sent_sim_ = simElapsed();
     ++summary_.goals_selected;
     ROS_INFO("navigator: goal %u -> (%.2f, %.2f)", summary_.goals_selected, goal.pose.position.x, goal.pose.position.y);
@@ -360,46 +364,140 @@ class NavigatorNode {
     }
     last_response_sim_ = simElapsed();
     if (res.status == explore_msgs::GetNextGoal::Response::EARLY_STOP) {
+      logGoalRequest(job, choiceOf(job), "finished");
       finish("early_stop");
       return;
     }
     if (res.status == explore_msgs::GetNextGoal::Response::NO_FRONTIERS) {
       if (current_goal_) {
         // The map seen while driving has no frontier left: stop and ask once more from where we are.
+        logGoalRequest(job, choiceOf(job), "preempted_current");
         preemptCurrentGoal();
         return;
       }
+      logGoalRequest(job, choiceOf(job), "finished");
       finish("no_frontiers");
       return;
     }
     const geometry_msgs::PoseStamped& goal = res.goal;
+    const GoalChoice choice = choiceOf(job);
     if (!current_goal_) {
-      sendGoal(goal);
+      logGoalRequest(job, choice, "sent");
+      sendGoal(goal, choice);
       return;
     }
-    if (dist(goal.pose.position, current_goal_->pose.position) < same_goal_radius_) return;  // same target
+    if (dist(goal.pose.position, current_goal_->pose.position) < same_goal_radius_) {
+      logGoalRequest(job, choice, "same_target");
+      return;
+    }
     if (preempt_explored_goals_ && !currentGoalStillFrontier(res.frontiers)) {
       ROS_INFO("navigator: the current goal's frontier is explored; switching goal");
+      logGoalRequest(job, choice, "preempted_current_and_sent");
       preemptCurrentGoal();
-      sendGoal(goal);
+      sendGoal(goal, choice);
       return;
     }
+    logGoalRequest(job, choice, "pending");
     pending_goal_ = goal;  // thesis §5.3: stored until the current goal is finished
+    pending_choice_ = choice;
+  }
+
+  // How the response's goal was chosen (goals.csv's GoalChoice columns): now, and its frontier's
+  // properties when the exploration node measured them.
+  GoalChoice choiceOf(const GoalRequestResult& job) {
+    const auto& res = job.srv.response;
+    const RunMoment now = measureNow();
+    GoalChoice c;
+    c.sim_time_s = now.sim_time_s;
+    c.explored_pct = now.explored_pct;
+    c.straight_distance_m = dist(res.goal.pose.position, job.srv.request.robot_pose.pose.position);
+    for (std::size_t k = 0; k < res.frontiers.size(); ++k) {
+      if (static_cast<int>(res.frontiers[k].id) != res.chosen_frontier_id) continue;
+      c.frontier_cells = static_cast<int>(res.frontiers[k].cells.size());
+      c.frontier_size_m = c.frontier_cells * job.srv.request.map.info.resolution;
+      if (k < res.gains.size()) c.gain = res.gains[k].gain;
+      if (k < res.properties.size()) {
+        const auto& p = res.properties[k];
+        c.straight_distance_m = p.straight_distance_m;
+        c.path_distance_m = p.path_distance_m;
+        c.unknown_cells = static_cast<int>(p.unknown_cells);
+        c.unknown_pocket_cells = static_cast<int>(p.unknown_pocket_cells);
+        c.clearance_m = p.clearance_m;
+        c.footprint_reachable = p.footprint_reachable ? 1 : 0;
+        c.visible_unknown_m2 = p.visible_unknown_m2;
+      }
+    }
+    return c;
+  }
+
+  // decisions.jsonl: the request's frontiers and what became of its answer, with a map crop around the goal.
+  void logGoalRequest(const GoalRequestResult& job, const GoalChoice& choice, const std::string& action) {
+    if (!decision_log_) return;
+    const auto& req = job.srv.request;
+    const auto& res = job.srv.response;
+    GoalRequestEntry e;
+    e.sim_time_s = choice.sim_time_s;
+    e.explored_pct = choice.explored_pct;
+    e.robot = {req.robot_pose.pose.position.x, req.robot_pose.pose.position.y};
+    e.status = res.status == explore_msgs::GetNextGoal::Response::GOAL
+                   ? "GOAL"
+                   : (res.status == explore_msgs::GetNextGoal::Response::EARLY_STOP ? "EARLY_STOP" : "NO_FRONTIERS");
+    e.action = action;
+    e.chosen_frontier_id = res.chosen_frontier_id;
+    e.goal = {res.goal.pose.position.x, res.goal.pose.position.y};
+    for (std::size_t k = 0; k < res.frontiers.size(); ++k) {
+      LoggedFrontier f;
+      if (k < res.properties.size()) {
+        f.properties = fromPropertiesMsg(res.properties[k]);
+        f.dropped_reason = res.properties[k].dropped_reason;
+      } else {
+        f.properties.frontier_id = static_cast<int>(res.frontiers[k].id);
+        f.properties.cells = static_cast<int>(res.frontiers[k].cells.size());
+      }
+      f.candidate = {res.frontiers[k].candidate.x, res.frontiers[k].candidate.y};
+      if (k < res.gains.size()) {
+        f.gain = res.gains[k].gain;
+        f.utility = res.gains[k].utility;
+        f.evaluated = res.gains[k].evaluated;
+      }
+      e.frontiers.push_back(f);
+    }
+    GridMap grid;
+    std::string error;
+    Cell centre;
+    if (res.status == explore_msgs::GetNextGoal::Response::GOAL && toGridMap(req.map, &grid, &error) &&
+        grid.worldToCell(e.goal.x, e.goal.y, &centre)) {
+      std::vector<std::pair<Cell, char>> marks;
+      Cell c;
+      for (const auto& f : res.frontiers)
+        for (const auto& p : f.cells)
+          if (grid.worldToCell(p.x, p.y, &c)) marks.push_back({c, static_cast<int>(f.id) == res.chosen_frontier_id ? 'F' : 'f'});
+      if (grid.worldToCell(e.robot.x, e.robot.y, &c)) marks.push_back({c, 'R'});
+      marks.push_back({centre, 'G'});
+      e.crop = asciiCrop(grid, centre, 20, marks);
+    }
+    decisions_.add(e);
   }
 
   // Cancels the current goal (recorded as preempted) and forgets the pending one.
   void preemptCurrentGoal() {
     move_base_.cancelGoal();
-    record_.addGoal({simElapsed(), current_goal_->pose.position.x, current_goal_->pose.position.y, "preempted"});
+    record_.addGoal({simElapsed(), current_goal_->pose.position.x, current_goal_->pose.position.y, "preempted", "",
+                     current_choice_});
     current_goal_.reset();
     pending_goal_.reset();
   }
 
   bool currentGoalStillFrontier(const std::vector<explore_msgs::Frontier>& frontiers) const {
+    return goalToNearestFrontier(frontiers) < same_goal_radius_;
+  }
+
+  // Current goal to the nearest frontier cell [m]; infinity when there is none.
+  double goalToNearestFrontier(const std::vector<explore_msgs::Frontier>& frontiers) const {
+    double best = std::numeric_limits<double>::infinity();
     for (const auto& f : frontiers)
-      for (const auto& c : f.cells)
-        if (dist(c, current_goal_->pose.position) < same_goal_radius_) return true;
-    return false;
+      for (const auto& c : f.cells) best = std::min(best, dist(c, current_goal_->pose.position));
+    return best;
   }
 
   // The answer to a frontiers-only request: when the current goal's frontier is gone (seen while
@@ -408,7 +506,19 @@ class NavigatorNode {
     request_failures_ = 0;
     last_response_sim_ = simElapsed();
     const bool none = res.status == explore_msgs::GetNextGoal::Response::NO_FRONTIERS;
-    if (current_goal_ && (none || (preempt_explored_goals_ && !currentGoalStillFrontier(res.frontiers)))) {
+    const bool preempt = current_goal_ && (none || (preempt_explored_goals_ && !currentGoalStillFrontier(res.frontiers)));
+    if (decision_log_ && current_goal_) {
+      FrontierCheckEntry e;
+      const RunMoment now = measureNow();
+      e.sim_time_s = now.sim_time_s;
+      e.explored_pct = now.explored_pct;
+      e.frontiers = static_cast<int>(res.frontiers.size());
+      const double d = goalToNearestFrontier(res.frontiers);
+      e.goal_to_frontier_m = std::isfinite(d) ? d : -1.0;
+      e.action = preempt ? "preempted" : "kept";
+      decisions_.add(e);
+    }
+    if (preempt) {
       ROS_INFO("navigator: the current goal's frontier is explored; choosing the next goal");
       preemptCurrentGoal();
       startRequest(false);
@@ -444,13 +554,15 @@ class NavigatorNode {
       ROS_WARN("navigator: goal (%.2f, %.2f) reached again without its frontier going away; not chosen again",
                current_goal_->pose.position.x, current_goal_->pose.position.y);
     }
-    record_.addGoal({simElapsed(), current_goal_->pose.position.x, current_goal_->pose.position.y, outcome, reason});
+    record_.addGoal({simElapsed(), current_goal_->pose.position.x, current_goal_->pose.position.y, outcome, reason,
+                     current_choice_});
     const geometry_msgs::Point finished = current_goal_->pose.position;
     current_goal_.reset();
     if (pending_goal_) {
       const auto next = *pending_goal_;
       pending_goal_.reset();
-      if (dist(next.pose.position, finished) >= same_goal_radius_ && !isBlacklisted(next.pose.position)) sendGoal(next);
+      if (dist(next.pose.position, finished) >= same_goal_radius_ && !isBlacklisted(next.pose.position))
+        sendGoal(next, pending_choice_);
     }
   }
 
@@ -497,7 +609,8 @@ class NavigatorNode {
     if (sync_) callSim(resume_);
     if (current_goal_) {
       move_base_.cancelAllGoals();
-      record_.addGoal({simElapsed(), current_goal_->pose.position.x, current_goal_->pose.position.y, "preempted"});
+      record_.addGoal({simElapsed(), current_goal_->pose.position.x, current_goal_->pose.position.y, "preempted", "",
+                       current_choice_});
       current_goal_.reset();
     }
     summary_.termination = reason;
@@ -514,7 +627,8 @@ class NavigatorNode {
     if (!results_dir_.empty()) {
       if (!makeDirs(results_dir_) || !writeSummaryJson(results_dir_ + "/summary.json", summary_, record_) ||
           !record_.writeTimeseriesCsv(results_dir_ + "/timeseries.csv") ||
-          !writeGoalsCsv(results_dir_ + "/goals.csv", record_))
+          !writeGoalsCsv(results_dir_ + "/goals.csv", record_) ||
+          (decision_log_ && !decisions_.write(results_dir_ + "/decisions.jsonl")))
         ROS_ERROR("navigator: could not write the results to %s", results_dir_.c_str());
       else
         ROS_INFO("navigator: results written to %s", results_dir_.c_str());
@@ -564,6 +678,9 @@ class NavigatorNode {
   double end_elapsed_ = -1, last_response_sim_ = 0, goal_sent_sim_ = 0, retry_after_wall_ = 0;
   int request_failures_ = 0;
   std::optional<geometry_msgs::PoseStamped> current_goal_, pending_goal_;
+  std::optional<GoalChoice> current_choice_, pending_choice_;
+  bool decision_log_ = true;
+  DecisionLog decisions_;
   std::vector<geometry_msgs::Point> blacklist_;
   RunSummary summary_;
   ExplorationRecord record_;

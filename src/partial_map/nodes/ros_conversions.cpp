@@ -46,4 +46,35 @@ explore_msgs::Frontier toFrontierMsg(const GridMap& grid, const Frontier& f) {
   return m;
 }
 
+explore_msgs::FrontierProperties toPropertiesMsg(const FrontierProperties& p, const std::string& dropped_reason) {
+  explore_msgs::FrontierProperties m;
+  m.frontier_id = p.frontier_id;
+  m.cells = p.cells;
+  m.size_m = p.size_m;
+  m.straight_distance_m = p.straight_distance_m;
+  m.path_distance_m = p.path_distance_m;
+  m.unknown_cells = p.unknown_cells;
+  m.unknown_pocket_cells = p.unknown_pocket_cells;
+  m.clearance_m = p.clearance_m;
+  m.footprint_reachable = p.footprint_reachable;
+  m.visible_unknown_m2 = p.visible_unknown_m2;
+  m.dropped_reason = dropped_reason;
+  return m;
+}
+
+FrontierProperties fromPropertiesMsg(const explore_msgs::FrontierProperties& m) {
+  FrontierProperties p;
+  p.frontier_id = static_cast<int>(m.frontier_id);
+  p.cells = static_cast<int>(m.cells);
+  p.size_m = m.size_m;
+  p.straight_distance_m = m.straight_distance_m;
+  p.path_distance_m = m.path_distance_m;
+  p.unknown_cells = static_cast<int>(m.unknown_cells);
+  p.unknown_pocket_cells = static_cast<int>(m.unknown_pocket_cells);
+  p.clearance_m = m.clearance_m;
+  p.footprint_reachable = m.footprint_reachable;
+  p.visible_unknown_m2 = m.visible_unknown_m2;
+  return p;
+}
+
 }  // namespace partial_map

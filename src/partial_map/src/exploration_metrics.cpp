@@ -169,12 +169,34 @@ bool writeSummaryJson(const std::string& path, const RunSummary& s, const Explor
   return static_cast<bool>(f);
 }
 
+const char* const kGoalsCsvHeader =
+    "sim_time_s,x,y,outcome,reason,chosen_sim_time_s,chosen_explored_pct,frontier_cells,frontier_size_m,"
+    "straight_distance_m,path_distance_m,gain,unknown_cells,unknown_pocket_cells,frontier_clearance_m,"
+    "footprint_reachable,visible_unknown_m2";
+
+namespace {
+// Empty for "not known" (-1), so a reader tells a measured 0 from a missing value.
+std::string csvNumber(double v, int precision) {
+  if (v < 0 || !std::isfinite(v)) return "";
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(precision) << v;
+  return o.str();
+}
+}  // namespace
+
 bool writeGoalsCsv(const std::string& path, const ExplorationRecord& record) {
   std::ofstream f(path);
   if (!f) return false;
-  f << "sim_time_s,x,y,outcome,reason\n" << std::fixed << std::setprecision(3);
-  for (const GoalRecord& g : record.goals())
-    f << g.sim_time_s << ',' << g.x << ',' << g.y << ',' << g.outcome << ',' << csvQuoted(g.reason) << '\n';
+  f << kGoalsCsvHeader << '\n' << std::fixed << std::setprecision(3);
+  for (const GoalRecord& g : record.goals()) {
+    f << g.sim_time_s << ',' << g.x << ',' << g.y << ',' << g.outcome << ',' << csvQuoted(g.reason);
+    const GoalChoice c = g.choice.value_or(GoalChoice{});
+    f << ',' << csvNumber(c.sim_time_s, 3) << ',' << csvNumber(c.explored_pct, 4) << ',' << csvNumber(c.frontier_cells, 0)
+      << ',' << csvNumber(c.frontier_size_m, 2) << ',' << csvNumber(c.straight_distance_m, 3) << ','
+      << csvNumber(c.path_distance_m, 3) << ',' << csvNumber(c.gain, 3) << ',' << csvNumber(c.unknown_cells, 0) << ','
+      << csvNumber(c.unknown_pocket_cells, 0) << ',' << csvNumber(c.clearance_m, 3) << ','
+      << csvNumber(c.footprint_reachable, 0) << ',' << csvNumber(c.visible_unknown_m2, 2) << '\n';
+  }
   return static_cast<bool>(f);
 }
 

@@ -48,6 +48,10 @@ NextGoalResult selectNextGoal(const GridMap& grid, const Cell& robot, Exploratio
       return out;
     }
   }
+  if (params.describe_frontiers) {
+    const FootprintReach reach(grid, distances, start, params.costmap.robot_radius);
+    out.properties = describeFrontiers(grid, start, out.frontiers, distances, reach, true, params.describe_range);
+  }
   const StrategyContext ctx{grid, start, out.frontiers, distances, params.distance_metric};
   out.strategy = strategy.evaluate(ctx);
   if (out.strategy.early_stop) {

@@ -47,7 +47,7 @@ std::vector<double> obstacleDistance(const GridMap& grid, double cap) {
 }
 
 PathDistanceField::PathDistanceField(const GridMap& grid, const Cell& start, const CostmapParams& p)
-    : width_(grid.width()), height_(grid.height()), dist_(grid.size(), kUnreachable) {
+    : width_(grid.width()), height_(grid.height()), dist_(grid.size(), kUnreachable), length_(grid.size(), kUnreachable) {
   obstacle_ = obstacleDistance(grid, p.inflation_radius + grid.resolution());
   if (!grid.isFree(start)) return;
   const std::vector<double>& obstacle = obstacle_;
@@ -62,6 +62,7 @@ PathDistanceField::PathDistanceField(const GridMap& grid, const Cell& start, con
   const double res = grid.resolution();
   MinQueue queue;
   dist_[grid.index(start)] = 0.0;
+  length_[grid.index(start)] = 0.0;
   queue.push({0.0, grid.index(start)});
   while (!queue.empty()) {
     const auto [di, i] = queue.top();
@@ -76,9 +77,11 @@ PathDistanceField::PathDistanceField(const GridMap& grid, const Cell& start, con
         // No corner cutting between two non-free cells.
         if (dx != 0 && dy != 0 && (!grid.isFree(Cell{c.x + dx, c.y}) || !grid.isFree(Cell{c.x, c.y + dy}))) continue;
         const std::size_t j = grid.index(n);
-        const double nd = di + res * ((dx != 0 && dy != 0) ? kDiag : 1.0) * factor(j);
+        const double step = res * ((dx != 0 && dy != 0) ? kDiag : 1.0);
+        const double nd = di + step * factor(j);
         if (nd < dist_[j]) {
           dist_[j] = nd;
+          length_[j] = length_[i] + step;
           queue.push({nd, j});
         }
       }
@@ -88,6 +91,11 @@ PathDistanceField::PathDistanceField(const GridMap& grid, const Cell& start, con
 double PathDistanceField::distanceTo(const Cell& c) const {
   if (c.x < 0 || c.y < 0 || c.x >= width_ || c.y >= height_) return kUnreachable;
   return dist_[static_cast<std::size_t>(c.y) * width_ + c.x];
+}
+
+double PathDistanceField::lengthTo(const Cell& c) const {
+  if (c.x < 0 || c.y < 0 || c.x >= width_ || c.y >= height_) return kUnreachable;
+  return length_[static_cast<std::size_t>(c.y) * width_ + c.x];
 }
 
 double PathDistanceField::clearanceAt(const Cell& c) const {

@@ -154,7 +154,34 @@ TEST(ExplorationRecord, GoalsCsvQuotesTheFailureReason) {
   std::getline(f, header);
   std::getline(f, a);
   std::getline(f, b);
-  EXPECT_EQ(header, "sim_time_s,x,y,outcome,reason");
-  EXPECT_EQ(a, "1.500,2.000,3.000,succeeded,");
-  EXPECT_EQ(b, "4.000,-1.000,0.500,failed,\"goal (-1.00, 0.50) is \"\"inside\"\" a known obstacle\"");
+  // The SPEC columns first, in their order (users parse them); the choice columns after them.
+  EXPECT_EQ(header.rfind("sim_time_s,x,y,outcome,reason,", 0), 0u) << header;
+  EXPECT_EQ(a, "1.500,2.000,3.000,succeeded,,,,,,,,,,,,,");
+  EXPECT_EQ(b, "4.000,-1.000,0.500,failed,\"goal (-1.00, 0.50) is \"\"inside\"\" a known obstacle\",,,,,,,,,,,,");
+}
+
+TEST(ExplorationRecord, GoalsCsvAppendsHowTheGoalWasChosen) {
+  ExplorationRecord r;
+  GoalChoice c;
+  c.sim_time_s = 100.5;
+  c.explored_pct = 99.25;
+  c.frontier_cells = 4;
+  c.frontier_size_m = 0.4;
+  c.straight_distance_m = 12.0;
+  c.path_distance_m = 15.5;
+  c.gain = 0.0;  // a measured zero stays a zero; only unknown (-1) is left empty
+  c.footprint_reachable = 0;
+  r.addGoal({120, 1, 2, "preempted", "", c});
+  const std::string path = ::testing::TempDir() + "goals_choice.csv";
+  ASSERT_TRUE(writeGoalsCsv(path, r));
+  std::ifstream f(path);
+  std::string header, row;
+  std::getline(f, header);
+  std::getline(f, row);
+  EXPECT_EQ(header, std::string(kGoalsCsvHeader));
+  EXPECT_EQ(header,
+            "sim_time_s,x,y,outcome,reason,chosen_sim_time_s,chosen_explored_pct,frontier_cells,frontier_size_m,"
+            "straight_distance_m,path_distance_m,gain,unknown_cells,unknown_pocket_cells,frontier_clearance_m,"
+            "footprint_reachable,visible_unknown_m2");
+  EXPECT_EQ(row, "120.000,1.000,2.000,preempted,,100.500,99.2500,4,0.40,12.000,15.500,0.000,,,,0,");
 }

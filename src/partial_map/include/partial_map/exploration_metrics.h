@@ -41,12 +41,28 @@ struct TimeseriesSample {
   unsigned goals_selected, goals_failed;
 };
 
+// How a goal was chosen: the moment and its frontier (goals.csv columns after the SPEC ones; -1 /
+// empty when the response carried no frontier properties).
+struct GoalChoice {
+  double sim_time_s = -1, explored_pct = -1;
+  int frontier_cells = -1;
+  double frontier_size_m = -1, straight_distance_m = -1, path_distance_m = -1, gain = -1;
+  int unknown_cells = -1, unknown_pocket_cells = -1;
+  double clearance_m = -1;
+  int footprint_reachable = -1;  // 1 / 0, -1 unknown
+  double visible_unknown_m2 = -1;
+};
+
 struct GoalRecord {
   double sim_time_s;
   double x, y;
   std::string outcome;  // succeeded | failed | preempted
   std::string reason = "";  // why a goal failed: the planner's status text, or the navigator's timeout
+  std::optional<GoalChoice> choice = std::nullopt;
 };
+
+// goals.csv header: the SPEC columns users parse, then the GoalChoice columns.
+extern const char* const kGoalsCsvHeader;
 
 // Where a run stood at one moment (simulated s, ground-truth path length, explored %).
 struct RunMoment {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "partial_map/frontier_detection.h"
+#include "partial_map/frontier_properties.h"
 #include "partial_map/goal_blacklist.h"
 #include "partial_map/goal_clearance.h"
 #include "partial_map/path_distance.h"
@@ -20,11 +21,16 @@ struct NextGoalParams {
   int robot_search_radius_cells = 5;  // the robot's cell may read occupied through SLAM noise
   DistanceMetric distance_metric = DistanceMetric::kPath;  // d of Eq. 4.1 (thesis: Euclidean)
   GoalClearanceParams goal_clearance;  // candidates moved off walls before they are scored
+  // Properties of every frontier for the decision log (frontier_properties.h); the visible unknown
+  // area is one ray-cast view per candidate at this range.
+  bool describe_frontiers = true;
+  double describe_range = 10.0;
 };
 
 struct NextGoalResult {
   GoalStatus status = GoalStatus::kNoFrontiers;
   std::vector<Frontier> frontiers;
+  std::vector<FrontierProperties> properties;  // one per frontier when params.describe_frontiers
   StrategyResult strategy;
   int chosen_frontier_id = -1;
   Cell goal;

@@ -27,6 +27,8 @@ class PathDistanceField {
   PathDistanceField(const GridMap& grid, const Cell& start, const CostmapParams& params);
   // Cost-weighted path length [m], or kUnreachable.
   double distanceTo(const Cell& c) const;
+  // Geometric length [m] of that cheapest path (what the robot drives), or kUnreachable.
+  double lengthTo(const Cell& c) const;
   // Distance [m] from `c` to the nearest occupied cell, capped at inflation_radius + one cell
   // (the obstacleDistance the costmap multiplier was built from); 0 outside the grid.
   double clearanceAt(const Cell& c) const;
@@ -35,6 +37,7 @@ class PathDistanceField {
   int width_ = 0;
   int height_ = 0;
   std::vector<double> dist_;
+  std::vector<double> length_;
   std::vector<double> obstacle_;
 };
 
