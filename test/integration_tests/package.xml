@@ -20,4 +20,7 @@
   <test_depend>rosunit</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>python3-numpy</test_depend>
+  <test_depend>python3-opencv</test_depend>
+  <test_depend>partial_map</test_depend>
+  <test_depend>world_generator</test_depend>
 </package>
