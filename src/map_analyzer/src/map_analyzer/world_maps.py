@@ -1,13 +1,16 @@
-"""Maps of a bundled world with its ground truth, as the evaluation and the benchmark need:
-the map_server map and `<name>_rooms.png` labels, optionally resampled, rotated, made noisy
-(gmapping-like) and partially explored. Only free cells reachable from the start are known
-(as after a real exploration), so an unreachable white area outside the building is not."""
+"""Maps of a world with its ground truth, as the evaluation and the benchmark need: a bundled
+world (`worlds/<name>/`) or a folder holding `<name>.yaml` and `<name>_rooms.png` (a floor
+plan imported by world_generator's import_floorplan), optionally resampled, rotated, made noisy
+(gmapping-like) and partially explored, breadth-first from the start (`explored`) or by a
+simulated laser along a greedy frontier tour (`laser_explored`, see laser_exploration). Only
+free cells reachable from the start are known (as after a real exploration), so an unreachable
+white area outside the building is not."""
 import os
 
 import cv2
 import numpy as np
 
-from . import map_transforms, synthetic_maps
+from . import laser_exploration, map_transforms, synthetic_maps
 from .grid_map import GridMap, MapError
 from .map_io import load_map
 
@@ -23,8 +26,10 @@ class WorldMaps:
         factor = 1 if resolution is None else max(1, int(round(resolution / g.resolution)))
         data, labels = map_transforms.downsample(g.data, labels, factor)
         self.resolution = g.resolution * factor
-        if start is not None:  # world metres -> cell before rotation
-            start = (int(start[1] / self.resolution), int(start[0] / self.resolution))
+        self.name = os.path.basename(yaml_path)[:-len(".yaml")]
+        if start is not None:  # world (map-frame) metres -> cell before rotation
+            start = (int((start[1] - g.origin[1]) / self.resolution),
+                     int((start[0] - g.origin[0]) / self.resolution))
         data, labels = self._rotate_with_start(data, labels, rotate, start)
         if noise_seed is not None:
             data = synthetic_maps.add_gmapping_noise(data, np.random.default_rng(noise_seed))
@@ -40,6 +45,8 @@ class WorldMaps:
         if os.path.isdir(world):
             name = os.path.basename(os.path.normpath(world))
             base = os.path.join(world, name)
+        elif world.endswith((".yaml", ".world")) and os.path.isfile(world):
+            base = world.rsplit(".", 1)[0]  # <name>.yaml or <name>.world beside <name>_rooms.png
         else:
             here = os.path.dirname(os.path.abspath(__file__))
             for root in (os.environ.get("EXPLORE_WS", ""), os.path.join(here, "..", "..", "..", ".."), "."):
@@ -79,3 +86,13 @@ class WorldMaps:
             self._order = synthetic_maps.bfs_order(self.data, self.start)
         return GridMap(synthetic_maps.explore_mask(self.data, self.start, fraction, order=self._order),
                        self.resolution)
+
+    def laser_explored(self, fractions, **tour_args):
+        """{fraction: (grid, observed fraction)} from one greedy frontier tour with a simulated
+        laser (laser_exploration.greedy_frontier_tour; keyword arguments go to it). A fraction
+        the tour never reaches is missing from the result."""
+        tour = laser_exploration.greedy_frontier_tour(self.data, self.start, self.resolution,
+                                                      fractions=fractions, **tour_args)
+        self.tour = tour
+        return {f: (GridMap(laser_exploration.known_grid(self.data, tour.known[f]), self.resolution),
+                    tour.observed[f]) for f in fractions if f in tour.known}
