@@ -10,6 +10,8 @@
   <arg name="distance_metric" default="path" doc="d of Eq. 4.1: path | euclidean (thesis §4.2.4)"/>
   <arg name="goal_clearance" default="0.3" doc="m: candidates closer to a wall move to the nearest cell this far from one; 0 = Algorithm 3's middle cell"/>
   <arg name="es_open_frontier_length" default="0" doc="m: layout_es / nbv_es do not stop while a frontier this long is tied to no partial room; 0 = SPEC §4 item 5 as written"/>
+  <arg name="profile" default="default"
+       doc="default: frontier rules and goal handling of doc/exploration_tail.md (small / unreachable / explored frontiers dropped, preemption confirmed on a second map, progress timeout); thesis: every frontier is a goal, goals preempted at once and failed after 180 s (config/profiles/PROFILE/)"/>
   <arg name="seed" default="0" doc="simulator noise seed"/>
   <arg name="loop_closure" default="true" doc="grid_slam closes loops (pose graph + re-render); false = scan matching only"/>
   <arg name="sync" default="true" doc="pause simulated time while a goal / layout is computed"/>
@@ -46,6 +48,7 @@
     <arg name="distance_metric" value="$(arg distance_metric)"/>
     <arg name="goal_clearance" value="$(arg goal_clearance)"/>
     <arg name="es_open_frontier_length" value="$(arg es_open_frontier_length)"/>
+    <arg name="profile" value="$(arg profile)"/>
   </include>
 
   <include file="$(find partial_map)/launch/navigator.launch">
@@ -57,6 +60,7 @@
     <arg name="time_limit" value="$(arg time_limit)"/>
     <arg name="results_dir" value="$(arg results_dir)"/>
     <arg name="required" value="$(arg required)"/>
+    <arg name="profile" value="$(arg profile)"/>
   </include>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/rviz/explore.rviz"/>

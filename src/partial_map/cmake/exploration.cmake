@@ -8,8 +8,10 @@ add_library(${PROJECT_NAME}_exploration
   src/exploration_metrics.cpp
   src/frontier_detection.cpp
   src/frontier_properties.cpp
+  src/frontier_rules.cpp
   src/goal_blacklist.cpp
   src/goal_clearance.cpp
+  src/goal_monitor.cpp
   src/grid_map.cpp
   src/localization_error.cpp
   src/map_alignment.cpp
@@ -45,7 +47,8 @@ install(TARGETS exploration_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTIN
 if(CATKIN_ENABLE_TESTING)
   foreach(t test_frontier_detection test_candidate_location test_utility test_visible_area_gain
             test_goal_blacklist test_goal_clearance test_path_distance test_strategies test_exploration_metrics
-            test_localization_error test_map_alignment test_repeated_goal_detector test_frontier_properties)
+            test_localization_error test_map_alignment test_repeated_goal_detector test_frontier_properties
+            test_frontier_rules)
     catkin_add_gtest(${t} test/${t}.cpp)
     target_link_libraries(${t} ${PROJECT_NAME}_exploration gtest_main)
   endforeach()

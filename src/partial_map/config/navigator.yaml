@@ -1,7 +1,6 @@
 # navigator node defaults. Every key is documented in the package README.
 sample_period: 1.0           # s (sim) between timeseries rows / status messages
 replan_period: 5.0           # s (sim) between asynchronous goal requests while driving
-goal_timeout: 180.0          # s (sim); a goal not reached by then counts as failed
 same_goal_radius: 0.5        # m; a new goal this close to the current one is the same target
 max_goal_repeats: 2          # a goal reached this often within same_goal_radius is blacklisted (0 = never)
 preempt_explored_goals: true # switch goal when the current goal's frontier vanished while driving

@@ -8,8 +8,10 @@
   <arg name="time_limit" default="0" doc="simulated seconds, 0 = none"/>
   <arg name="results_dir" default="" doc="where summary.json / timeseries.csv go; empty = nowhere"/>
   <arg name="required" default="true" doc="end the whole launch when the navigator finishes"/>
+  <arg name="profile" default="default" doc="default | thesis goal handling: config/profiles/PROFILE/navigator.yaml"/>
   <node pkg="partial_map" type="navigator" name="navigator" output="screen" required="$(arg required)">
     <rosparam command="load" file="$(find partial_map)/config/navigator.yaml"/>
+    <rosparam command="load" file="$(find partial_map)/config/profiles/$(arg profile)/navigator.yaml"/>
     <param name="strategy" value="$(arg strategy)"/>
     <param name="alpha" value="$(arg alpha)"/>
     <param name="world" value="$(arg world)"/>

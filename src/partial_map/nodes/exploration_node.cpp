@@ -27,6 +27,11 @@ class ExplorationNode {
     pnh.param("nbv_rays", strategy_params_.view.num_rays, 0);
     pnh.param("nbv_threads", strategy_params_.view.num_threads, 2);
     pnh.param("frontier_min_size", goal_params_.frontier.min_size, 3);
+    // Frontier rules (frontier_rules.h, doc/exploration_tail.md); each is off at 0 / false, which
+    // is the thesis's behaviour (config/profiles/thesis).
+    pnh.param("min_frontier_size", goal_params_.rules.min_size_m, 0.3);
+    pnh.param("drop_unreachable_frontiers", goal_params_.rules.drop_unreachable, true);
+    pnh.param("min_visible_unknown", goal_params_.rules.min_visible_unknown_m2, 0.5);
     pnh.param("es_open_frontier_length", strategy_params_.es_open_frontier_length, 0.0);
     pnh.param("robot_radius", goal_params_.costmap.robot_radius, 0.2);
     pnh.param("inflation_radius", goal_params_.costmap.inflation_radius, 0.4);
@@ -34,6 +39,9 @@ class ExplorationNode {
     pnh.param("goal_clearance", goal_params_.goal_clearance.clearance, 0.3);
     pnh.param("goal_search_radius", goal_params_.goal_clearance.search_radius, 1.0);
     pnh.param("goal_unknown_clearance", goal_params_.goal_clearance.unknown_clearance, 0.3);
+    goal_params_.rules.robot_radius = goal_params_.costmap.robot_radius;
+    goal_params_.rules.laser_range = strategy_params_.view.range;
+    goal_params_.describe_range = strategy_params_.view.range;
     if (goal_params_.goal_clearance.clearance > goal_params_.costmap.inflation_radius) {
       // clearanceAt is capped just above the inflation radius.
       ROS_WARN("exploration: ~goal_clearance %.2f m exceeds ~inflation_radius %.2f m, using the latter",
@@ -98,6 +106,7 @@ class ExplorationNode {
     res.chosen_frontier_id = result.chosen_frontier_id;
     for (const Frontier& f : result.frontiers) res.frontiers.push_back(toFrontierMsg(grid, f));
     for (const FrontierProperties& p : result.properties) res.properties.push_back(toPropertiesMsg(p));
+    addDropped(grid, result.dropped, &res);
     for (const FrontierEvaluation& e : result.strategy.evaluations) {
       explore_msgs::FrontierGain g;
       g.frontier_id = e.frontier_id;
@@ -130,8 +139,8 @@ class ExplorationNode {
     // scripts/benchmark_stack.py sums these lines ("N ms", "layout M ms") to split the paused wall time.
     char layout_ms[32] = "";
     if (res.layout_latency_s >= 0.0) std::snprintf(layout_ms, sizeof layout_ms, " (layout %.0f ms)", 1000.0 * res.layout_latency_s);
-    ROS_INFO("exploration [%s]: %zu frontiers (%d candidates moved off walls), status %s%s, %.0f ms%s", name.c_str(),
-             result.frontiers.size(), result.candidates_moved,
+    ROS_INFO("exploration [%s]: %zu frontiers (%zu dropped, %d candidates moved off walls), status %s%s, %.0f ms%s",
+             name.c_str(), result.frontiers.size(), result.dropped.size(), result.candidates_moved,
              result.status == GoalStatus::kGoal ? "GOAL" : (result.status == GoalStatus::kEarlyStop ? "EARLY_STOP" : "NO_FRONTIERS"),
              result.message.empty() ? "" : (" (" + result.message + ")").c_str(), 1000.0 * res.compute_time_s, layout_ms);
     publishMarkers(grid, req, res);
@@ -158,8 +167,17 @@ class ExplorationNode {
     Cell robot, start;
     if (!robotCell(req, grid, &robot)) return false;
     std::string message;
-    const std::vector<Frontier> frontiers =
-        detectReachableFrontiers(grid, robot, blacklistOf(req), goal_params_, &start, &message);
+    std::vector<Frontier> frontiers;
+    if (goal_params_.rules.any()) {
+      // The same frontiers a goal request would choose from (candidates placed, rules applied), so a
+      // goal is preempted when its frontier no longer deserves one.
+      ExplorableFrontiers set = explorableFrontiers(grid, robot, blacklistOf(req), goal_params_);
+      frontiers = std::move(set.frontiers);
+      message = set.message;
+      addDropped(grid, set.dropped, &res);
+    } else {
+      frontiers = detectReachableFrontiers(grid, robot, blacklistOf(req), goal_params_, &start, &message);
+    }
     res.status = frontiers.empty() ? explore_msgs::GetNextGoal::Response::NO_FRONTIERS
                                    : explore_msgs::GetNextGoal::Response::GOAL;
     res.chosen_frontier_id = -1;
@@ -173,6 +191,14 @@ class ExplorationNode {
     ROS_INFO("exploration [frontiers_only]: %zu frontiers%s, %.0f ms", frontiers.size(),
              message.empty() ? "" : (" (" + message + ")").c_str(), 1000.0 * res.compute_time_s);
     return true;
+  }
+
+  static void addDropped(const GridMap& grid, const std::vector<DroppedFrontier>& dropped,
+                         explore_msgs::GetNextGoal::Response* res) {
+    for (const DroppedFrontier& d : dropped) {
+      res->dropped_frontiers.push_back(toFrontierMsg(grid, d.frontier));
+      res->dropped_properties.push_back(toPropertiesMsg(d.properties, d.reason));
+    }
   }
 
   void publishMarkers(const GridMap& grid, const explore_msgs::GetNextGoal::Request& req,

@@ -17,6 +17,7 @@
 #include <explore_msgs/GetGroundTruth.h>
 #include <explore_msgs/GetNextGoal.h>
 #include <move_base_msgs/MoveBaseAction.h>
+#include <nav_msgs/Path.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
@@ -25,6 +26,7 @@
 
 #include "partial_map/decision_log.h"
 #include "partial_map/exploration_metrics.h"
+#include "partial_map/goal_monitor.h"
 #include "partial_map/repeated_goal_detector.h"
 #include "partial_map/strategies/strategy_factory.h"
 #include "ros_conversions.h"
@@ -51,6 +53,7 @@ bool makeDirs(const std::string& path) {
 
 struct GoalRequestResult {
   bool ok = false;
+  unsigned long map_count = 0;  // the navigator's /map count when the request was made
   explore_msgs::GetNextGoal srv;
 };
 
@@ -72,8 +75,19 @@ class NavigatorNode {
     // time gains no simulated time over one computed on arrival (from a fresher map); the
     // periodic request then only checks that the goal's frontier is still there.
     pnh.param("precompute_next_goal", precompute_next_goal_, !sync_);
-    pnh.param("goal_timeout", goal_timeout_, 180.0);
+    // 0 = none: ~progress_timeout decides when a goal the robot does not get closer to has failed,
+    // so a far goal the robot keeps driving to is not failed (and blacklisted) after a fixed time.
+    pnh.param("goal_timeout", goal_timeout_, 0.0);
+    pnh.param("progress_timeout", progress_timeout_, 30.0);
+    pnh.param("progress_distance", progress_distance_, 0.5);
+    pnh.param<std::string>("plan_topic", plan_topic_, "move_base/plan");
     pnh.param("same_goal_radius", same_goal_radius_, 0.5);
+    int confirmations = 2;
+    pnh.param("preempt_confirmations", confirmations, 2);
+    double slack = 0.1;
+    pnh.param("goal_frontier_slack", slack, 0.1);
+    watch_ = GoalFrontierWatch(same_goal_radius_, confirmations, slack);
+    progress_ = GoalProgressMonitor(progress_timeout_, progress_distance_);
     int max_goal_repeats = 2;
     pnh.param("max_goal_repeats", max_goal_repeats, 2);
     repeated_goals_ = RepeatedGoalDetector(same_goal_radius_, max_goal_repeats);
@@ -90,6 +104,7 @@ class NavigatorNode {
     pnh.param("layout_service_wait", layout_service_wait_, 60.0);
     pnh.param("decision_log", decision_log_, true);
     map_sub_ = nh_.subscribe("map", 1, &NavigatorNode::onMap, this);
+    if (progress_timeout_ > 0.0) plan_sub_ = nh_.subscribe(plan_topic_, 1, &NavigatorNode::onPlan, this);
     gt_sub_ = nh_.subscribe("base_pose_ground_truth", 10, &NavigatorNode::onGroundTruthPose, this);
     status_pub_ = nh_.advertise<explore_msgs::ExplorationStatus>("/exploration/status", 10, true);
     next_goal_client_ = std::make_shared<ros::ServiceClient>(
@@ -117,6 +132,18 @@ class NavigatorNode {
   void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(data_mutex_);
     map_ = msg;
+    ++map_count_;
+  }
+  // The planner's newest global path: its length is the distance still to drive (progress_timeout).
+  void onPlan(const nav_msgs::Path::ConstPtr& msg) {
+    double length = 0.0;
+    for (std::size_t k = 1; k < msg->poses.size(); ++k)
+      length += dist(msg->poses[k - 1].pose.position, msg->poses[k].pose.position);
+    std::lock_guard<std::mutex> lock(data_mutex_);
+    plan_length_ = length;
+    plan_stamp_ = msg->header.stamp;
+    plan_end_.reset();
+    if (!msg->poses.empty()) plan_end_ = msg->poses.back().pose.position;
   }
   void onGroundTruthPose(const nav_msgs::Odometry::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(data_mutex_);
@@ -296,6 +323,7 @@ class NavigatorNode {
     {
       std::lock_guard<std::mutex> lock(data_mutex_);
       job.srv.request.map = *map_;
+      job.map_count = map_count_;
     }
     if (!robotPose(&job.srv.request.robot_pose)) return;
     job.srv.request.blacklist = blacklist_;
@@ -317,14 +345,20 @@ class NavigatorNode {
     });
   }
 
-  void sendGoal(const geometry_msgs::PoseStamped& goal, const std::optional<GoalChoice>& choice) {
+  void sendGoal(const geometry_msgs::PoseStamped& goal, const std::optional<GoalChoice>& choice,
+                double frontier_distance = -1.0) {
     move_base_msgs::MoveBaseGoal g;
     g.target_pose = goal;
     g.target_pose.header.stamp = ros::Time::now();
     move_base_.sendGoal(g);
+    sent_stamp_ = g.target_pose.header.stamp;
     current_goal_ = goal;
     current_choice_ = choice;
     goal_sent_sim_ = simElapsed();
+    watch_.reset(frontier_distance);
+    no_progress_ = false;
+    progress_on_plan_ = false;
+    progress_.start(goal_sent_sim_, std::numeric_limits<double>::infinity());
     ++summary_.goals_selected;
     ROS_INFO("navigator: goal %u -> (%.2f, %.2f)", summary_.goals_selected, goal.pose.position.x, goal.pose.position.y);
   }
@@ -336,6 +370,7 @@ class NavigatorNode {
   }
 
   void handleResponse(GoalRequestResult job) {
+    looked_map_count_ = job.map_count;
     if (job.ok && job.srv.request.frontiers_only) {
       handleFrontierCheck(job.srv.response);
       return;
@@ -350,6 +385,8 @@ class NavigatorNode {
     }
     request_failures_ = 0;
     const auto& res = job.srv.response;
+    // summary.json frontiers_dropped: the frontier rules' drops, summed over the goal requests.
+    for (const auto& p : res.dropped_properties) ++summary_.frontiers_dropped[p.dropped_reason];
     if (res.layout_latency_s >= 0.0) {
       ++summary_.layout_calls;
       record_.addLayoutLatency(res.layout_latency_s);
@@ -381,25 +418,40 @@ class NavigatorNode {
     }
     const geometry_msgs::PoseStamped& goal = res.goal;
     const GoalChoice choice = choiceOf(job);
+    const double frontier_distance = chosenFrontierDistance(res);
     if (!current_goal_) {
       logGoalRequest(job, choice, "sent");
-      sendGoal(goal, choice);
+      sendGoal(goal, choice, frontier_distance);
       return;
     }
     if (dist(goal.pose.position, current_goal_->pose.position) < same_goal_radius_) {
       logGoalRequest(job, choice, "same_target");
       return;
     }
-    if (preempt_explored_goals_ && !currentGoalStillFrontier(res.frontiers)) {
+    if (preempt_explored_goals_ && currentGoalFrontierGone(res.frontiers)) {
       ROS_INFO("navigator: the current goal's frontier is explored; switching goal");
       logGoalRequest(job, choice, "preempted_current_and_sent");
       preemptCurrentGoal();
-      sendGoal(goal, choice);
+      sendGoal(goal, choice, frontier_distance);
       return;
     }
     logGoalRequest(job, choice, "pending");
     pending_goal_ = goal;  // thesis §5.3: stored until the current goal is finished
     pending_choice_ = choice;
+    pending_frontier_distance_ = frontier_distance;
+  }
+
+  // The goal's distance to the nearest cell of the frontier it was chosen for (GoalFrontierWatch).
+  static double chosenFrontierDistance(const explore_msgs::GetNextGoal::Response& res) {
+    double best = -1.0;
+    for (const auto& f : res.frontiers) {
+      if (static_cast<int>(f.id) != res.chosen_frontier_id) continue;
+      for (const auto& c : f.cells) {
+        const double d = dist(c, res.goal.pose.position);
+        if (best < 0.0 || d < best) best = d;
+      }
+    }
+    return best;
   }
 
   // How the response's goal was chosen (goals.csv's GoalChoice columns): now, and its frontier's
@@ -462,6 +514,13 @@ class NavigatorNode {
       }
       e.frontiers.push_back(f);
     }
+    for (std::size_t k = 0; k < res.dropped_frontiers.size() && k < res.dropped_properties.size(); ++k) {
+      LoggedFrontier f;
+      f.properties = fromPropertiesMsg(res.dropped_properties[k]);
+      f.dropped_reason = res.dropped_properties[k].dropped_reason;
+      f.candidate = {res.dropped_frontiers[k].candidate.x, res.dropped_frontiers[k].candidate.y};
+      e.frontiers.push_back(f);
+    }
     GridMap grid;
     std::string error;
     Cell centre;
@@ -472,6 +531,9 @@ class NavigatorNode {
       for (const auto& f : res.frontiers)
         for (const auto& p : f.cells)
           if (grid.worldToCell(p.x, p.y, &c)) marks.push_back({c, static_cast<int>(f.id) == res.chosen_frontier_id ? 'F' : 'f'});
+      for (const auto& f : res.dropped_frontiers)
+        for (const auto& p : f.cells)
+          if (grid.worldToCell(p.x, p.y, &c)) marks.push_back({c, 'd'});
       if (grid.worldToCell(e.robot.x, e.robot.y, &c)) marks.push_back({c, 'R'});
       marks.push_back({centre, 'G'});
       e.crop = asciiCrop(grid, centre, 20, marks);
@@ -488,8 +550,11 @@ class NavigatorNode {
     pending_goal_.reset();
   }
 
-  bool currentGoalStillFrontier(const std::vector<explore_msgs::Frontier>& frontiers) const {
-    return goalToNearestFrontier(frontiers) < same_goal_radius_;
+  // One look at the current goal's frontier (GoalFrontierWatch): true once it counts as gone.
+  // Every look counts: a check runs either after ~replan_period or on a new /map.
+  bool currentGoalFrontierGone(const std::vector<explore_msgs::Frontier>& frontiers) {
+    last_look_map_count_ = looked_map_count_;
+    return watch_.gone(++looks_, goalToNearestFrontier(frontiers));
   }
 
   // Current goal to the nearest frontier cell [m]; infinity when there is none.
@@ -506,7 +571,8 @@ class NavigatorNode {
     request_failures_ = 0;
     last_response_sim_ = simElapsed();
     const bool none = res.status == explore_msgs::GetNextGoal::Response::NO_FRONTIERS;
-    const bool preempt = current_goal_ && (none || (preempt_explored_goals_ && !currentGoalStillFrontier(res.frontiers)));
+    // With no frontier left anywhere the goal is gone too (after the same confirmations).
+    const bool preempt = current_goal_ && (preempt_explored_goals_ || none) && currentGoalFrontierGone(res.frontiers);
     if (decision_log_ && current_goal_) {
       FrontierCheckEntry e;
       const RunMoment now = measureNow();
@@ -515,7 +581,7 @@ class NavigatorNode {
       e.frontiers = static_cast<int>(res.frontiers.size());
       const double d = goalToNearestFrontier(res.frontiers);
       e.goal_to_frontier_m = std::isfinite(d) ? d : -1.0;
-      e.action = preempt ? "preempted" : "kept";
+      e.action = preempt ? "preempted" : (watch_.misses() > 0 ? "missing" : "kept");
       decisions_.add(e);
     }
     if (preempt) {
@@ -530,14 +596,20 @@ class NavigatorNode {
   void checkCurrentGoal() {
     if (!current_goal_) return;
     const auto state = move_base_.getState();
-    const bool timed_out = simElapsed() - goal_sent_sim_ > goal_timeout_;
-    if (!state.isDone() && !timed_out) return;
+    const bool timed_out = goal_timeout_ > 0.0 && simElapsed() - goal_sent_sim_ > goal_timeout_;
+    if (!state.isDone() && !timed_out && !no_progress_) return;
     std::string outcome = "succeeded", reason;
     if (timed_out && !state.isDone()) {
       move_base_.cancelGoal();
       outcome = "failed";
       reason = "navigator: not reached within the goal timeout";
       ROS_WARN("navigator: goal not reached within %.0f s, counted as a failure", goal_timeout_);
+    } else if (no_progress_ && !state.isDone()) {
+      move_base_.cancelGoal();
+      outcome = "failed";
+      reason = "navigator: no progress towards the goal within the progress timeout";
+      ROS_WARN("navigator: no progress towards goal (%.2f, %.2f) for %.0f s, counted as a failure",
+               current_goal_->pose.position.x, current_goal_->pose.position.y, progress_timeout_);
     } else if (state != actionlib::SimpleClientGoalState::SUCCEEDED) {
       outcome = "failed";  // ABORTED (no path / no progress), REJECTED or LOST (SPEC §4 item 6)
       reason = state.toString() + ": " + state.getText();
@@ -562,7 +634,7 @@ class NavigatorNode {
       const auto next = *pending_goal_;
       pending_goal_.reset();
       if (dist(next.pose.position, finished) >= same_goal_radius_ && !isBlacklisted(next.pose.position))
-        sendGoal(next, pending_choice_);
+        sendGoal(next, pending_choice_, pending_frontier_distance_);
     }
   }
 
@@ -584,6 +656,7 @@ class NavigatorNode {
     } else {
       move_base_lost_wall_ = -1;
     }
+    if (current_goal_ && progress_.enabled() && simElapsed() - last_progress_check_ >= sample_period_) checkProgress();
     checkCurrentGoal();
     if (request_.valid()) {
       if (request_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
@@ -595,8 +668,37 @@ class NavigatorNode {
     // While driving, keep one fresh goal in reserve (asynchronous request, thesis §5.3), or, with
     // ~precompute_next_goal off, only check that the current goal's frontier is still there.
     const bool refresh = current_goal_ && simElapsed() - std::max(last_response_sim_, goal_sent_sim_) >= replan_period_;
+    // The goal's frontier was missing at the last look: look again at the next map rather than
+    // after a whole ~replan_period, so confirming it is gone costs about one map update.
+    bool recheck = false;
+    if (current_goal_ && watch_.misses() > 0) {
+      std::lock_guard<std::mutex> lock(data_mutex_);
+      recheck = map_count_ != last_look_map_count_;
+    }
     if (idle) startRequest(false);
-    else if (refresh) startRequest(!precompute_next_goal_);
+    else if (refresh || recheck) startRequest(!precompute_next_goal_);
+  }
+
+  // ~progress_timeout: the distance still to drive is the planner's newest path to this goal when
+  // there is one (its end near the goal, planned after the goal was sent), else the straight line.
+  void checkProgress() {
+    last_progress_check_ = simElapsed();
+    double remaining = -1.0;
+    {
+      std::lock_guard<std::mutex> lock(data_mutex_);
+      if (plan_end_ && plan_stamp_ >= sent_stamp_ && dist(*plan_end_, current_goal_->pose.position) < 0.5)
+        remaining = plan_length_;
+    }
+    if (remaining >= 0.0 && !progress_on_plan_) {
+      progress_on_plan_ = true;  // from the straight line to the path: a new baseline, not a stall
+      progress_.start(simElapsed(), remaining);
+    }
+    if (remaining < 0.0) {
+      geometry_msgs::PoseStamped pose;
+      if (!robotPose(&pose)) return;
+      remaining = dist(pose.pose.position, current_goal_->pose.position);
+    }
+    if (progress_.stalled(simElapsed(), remaining)) no_progress_ = true;
   }
 
   void finish(const std::string& reason) {
@@ -679,6 +781,17 @@ class NavigatorNode {
   int request_failures_ = 0;
   std::optional<geometry_msgs::PoseStamped> current_goal_, pending_goal_;
   std::optional<GoalChoice> current_choice_, pending_choice_;
+  double pending_frontier_distance_ = -1.0;
+  GoalFrontierWatch watch_;
+  unsigned long looks_ = 0, map_count_ = 0, looked_map_count_ = 0, last_look_map_count_ = 0;
+  GoalProgressMonitor progress_;
+  bool no_progress_ = false, progress_on_plan_ = false;
+  double progress_timeout_ = 30, progress_distance_ = 0.5, last_progress_check_ = -1e9;
+  std::string plan_topic_;
+  ros::Subscriber plan_sub_;
+  double plan_length_ = 0;
+  ros::Time plan_stamp_, sent_stamp_;
+  std::optional<geometry_msgs::Point> plan_end_;
   bool decision_log_ = true;
   DecisionLog decisions_;
   std::vector<geometry_msgs::Point> blacklist_;

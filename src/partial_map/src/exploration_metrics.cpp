@@ -158,7 +158,13 @@ std::string summaryJson(const RunSummary& s, const ExplorationRecord& record) {
   } else {
     o << "null";
   }
-  o << "\n}\n";
+  o << ",\n  \"frontiers_dropped\": {";
+  bool first = true;
+  for (const auto& [reason, count] : s.frontiers_dropped) {
+    o << (first ? "" : ", ") << jsonString(reason) << ": " << count;
+    first = false;
+  }
+  o << "}\n}\n";
   return o.str();
 }
 

@@ -14,18 +14,38 @@ const int kDx4[4] = {1, -1, 0, 0};
 const int kDy4[4] = {0, 0, 1, -1};
 }  // namespace
 
-FootprintReach::FootprintReach(const GridMap& grid, const PathDistanceField& distances, const Cell& start,
-                               double robot_radius, double escape_radius)
+FootprintReach::FootprintReach(const GridMap& grid, const Cell& start, double robot_radius, double escape_radius)
     : width_(grid.width()), height_(grid.height()), centre_(grid.size(), 0), edge_(grid.size(), 0) {
   if (!grid.isFree(start)) return;
   const double res = grid.resolution();
   const Point2 s = grid.cellCenter(start);
-  // clearanceAt is centre to centre; the planner measures to the obstacle cell's edge.
+  // The planner's inscribed test: no occupied cell's square within robot_radius of the centre.
+  // Offsets (in cells) of the squares that close, scanned per cell: cheaper than a distance
+  // transform of the whole grid, since only the free cells the search visits are asked.
+  std::vector<Cell> disc;
+  const int k = static_cast<int>(std::ceil(robot_radius / res)) + 1;
+  for (int dy = -k; dy <= k; ++dy)
+    for (int dx = -k; dx <= k; ++dx) {
+      const double ex = std::max(0.0, std::abs(dx) - 0.5), ey = std::max(0.0, std::abs(dy) - 0.5);
+      if (std::hypot(ex, ey) * res <= robot_radius) disc.push_back({dx, dy});
+    }
+  std::vector<int8_t> memo(grid.size(), -1);
   auto passable = [&](const Cell& c) {
     if (!grid.isFree(c)) return false;
-    if (distances.clearanceAt(c) - 0.5 * res > robot_radius) return true;
-    const Point2 p = grid.cellCenter(c);
-    return std::hypot(p.x - s.x, p.y - s.y) <= escape_radius;
+    int8_t& m = memo[grid.index(c)];
+    if (m < 0) {
+      m = 1;
+      for (const Cell& o : disc) {
+        const int x = c.x + o.x, y = c.y + o.y;
+        if (grid.inBounds(x, y) && grid.isOccupied(x, y)) {
+          m = 0;
+          break;
+        }
+      }
+      const Point2 p = grid.cellCenter(c);
+      if (!m && std::hypot(p.x - s.x, p.y - s.y) <= escape_radius) m = 1;
+    }
+    return m == 1;
   };
   std::deque<Cell> queue{start};
   centre_[grid.index(start)] = 1;
@@ -45,7 +65,7 @@ FootprintReach::FootprintReach(const GridMap& grid, const PathDistanceField& dis
   // The disc itself: free cells whose centre lies within robot_radius + half a cell of a centre it
   // can stand on. Stamped from the border of the standable set only (inner cells add nothing).
   const double cover = robot_radius + 0.5 * res;
-  const int k = static_cast<int>(std::floor(cover / res + 1e-9));
+  const int kc = static_cast<int>(std::floor(cover / res + 1e-9));
   for (int y = 0; y < height_; ++y)
     for (int x = 0; x < width_; ++x) {
       const std::size_t i = grid.index(x, y);
@@ -57,8 +77,8 @@ FootprintReach::FootprintReach(const GridMap& grid, const PathDistanceField& dis
         border = !grid.inBounds(n) || !centre_[grid.index(n)];
       }
       if (!border) continue;
-      for (int dy = -k; dy <= k; ++dy)
-        for (int dx = -k; dx <= k; ++dx) {
+      for (int dy = -kc; dy <= kc; ++dy)
+        for (int dx = -kc; dx <= kc; ++dx) {
           if (std::hypot(dx, dy) * res > cover + 1e-9) continue;
           const Cell n{x + dx, y + dy};
           if (grid.isFree(n)) edge_[grid.index(n)] = 1;

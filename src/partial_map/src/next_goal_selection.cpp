@@ -27,15 +27,13 @@ std::vector<Frontier> detectReachableFrontiers(const GridMap& grid, const Cell& 
   return frontiers;
 }
 
-// Thesis §4.2, Algorithm 1.
-NextGoalResult selectNextGoal(const GridMap& grid, const Cell& robot, ExplorationStrategy& strategy,
-                              const GoalBlacklist& blacklist, const NextGoalParams& params) {
-  NextGoalResult out;
-  Cell start;
-  out.frontiers = detectReachableFrontiers(grid, robot, blacklist, params, &start, &out.message);
+ExplorableFrontiers explorableFrontiers(const GridMap& grid, const Cell& robot, const GoalBlacklist& blacklist,
+                                        const NextGoalParams& params) {
+  ExplorableFrontiers out;
+  out.frontiers = detectReachableFrontiers(grid, robot, blacklist, params, &out.start, &out.message);
   if (out.frontiers.empty()) return out;
-  const PathDistanceField distances(grid, start, params.costmap);
-  out.candidates_moved = moveCandidatesToClearance(grid, distances, params.goal_clearance, &out.frontiers);
+  out.distances = std::make_unique<PathDistanceField>(grid, out.start, params.costmap);
+  out.candidates_moved = moveCandidatesToClearance(grid, *out.distances, params.goal_clearance, &out.frontiers);
   // A moved candidate can lie farther than the blacklist radius from every cell of its frontier,
   // so the blacklist applies to the candidates too: a goal that failed, or was reached without its
   // frontier going away, is not handed out again.
@@ -48,8 +46,25 @@ NextGoalResult selectNextGoal(const GridMap& grid, const Cell& robot, Exploratio
       return out;
     }
   }
+  applyFrontierRules(grid, out.start, params.rules, &out.frontiers, &out.dropped);
+  if (out.frontiers.empty()) out.message = "no frontier left to explore (" + std::to_string(out.dropped.size()) + " dropped by the frontier rules)";
+  return out;
+}
+
+// Thesis §4.2, Algorithm 1.
+NextGoalResult selectNextGoal(const GridMap& grid, const Cell& robot, ExplorationStrategy& strategy,
+                              const GoalBlacklist& blacklist, const NextGoalParams& params) {
+  NextGoalResult out;
+  ExplorableFrontiers set = explorableFrontiers(grid, robot, blacklist, params);
+  out.frontiers = std::move(set.frontiers);
+  out.dropped = std::move(set.dropped);
+  out.candidates_moved = set.candidates_moved;
+  out.message = set.message;
+  if (out.frontiers.empty()) return out;
+  const Cell start = set.start;
+  const PathDistanceField& distances = *set.distances;
   if (params.describe_frontiers) {
-    const FootprintReach reach(grid, distances, start, params.costmap.robot_radius);
+    const FootprintReach reach(grid, start, params.costmap.robot_radius);
     out.properties = describeFrontiers(grid, start, out.frontiers, distances, reach, true, params.describe_range);
   }
   const StrategyContext ctx{grid, start, out.frontiers, distances, params.distance_metric};

@@ -130,7 +130,7 @@ TEST(ExplorationRecord, GoalOutcomeCountsAndFirstLayoutEarlyStop) {
 TEST(ExplorationRecord, LocalizationIsNullWithoutGroundTruthAndAnObjectWithIt) {
   ExplorationRecord r;
   RunSummary s;
-  EXPECT_NE(summaryJson(s, r).find("\"localization\": null,\n  \"map_alignment\": null\n}"), std::string::npos);
+  EXPECT_NE(summaryJson(s, r).find("\"localization\": null,\n  \"map_alignment\": null,\n"), std::string::npos);
   LocalizationErrorStats stats;
   stats.add({0, 0, 0}, {0.3, 0.4, 0});
   s.localization = stats.summary();
@@ -139,8 +139,20 @@ TEST(ExplorationRecord, LocalizationIsNullWithoutGroundTruthAndAnObjectWithIt) {
   EXPECT_NE(json.find("\"max_error_m\": 0.5"), std::string::npos) << json;
   s.map_alignment = MapAlignment{200, 0.95, 0.99};
   EXPECT_NE(summaryJson(s, r).find("\"map_alignment\": {\"occupied_cells\": 200, \"within_1_cell\": 0.95, "
-                                   "\"within_2_cells\": 0.99}\n}"),
+                                   "\"within_2_cells\": 0.99},\n"),
             std::string::npos);
+}
+
+// frontiers_dropped: the frontier rules' drops by reason, the last key (an empty object without any).
+TEST(ExplorationRecord, FrontiersDroppedByReason) {
+  ExplorationRecord r;
+  RunSummary s;
+  EXPECT_NE(summaryJson(s, r).find("\"frontiers_dropped\": {}\n}\n"), std::string::npos) << summaryJson(s, r);
+  s.frontiers_dropped["little_unknown"] = 12;
+  s.frontiers_dropped["too_small"] = 3;
+  EXPECT_NE(summaryJson(s, r).find("\"frontiers_dropped\": {\"little_unknown\": 12, \"too_small\": 3}\n}\n"),
+            std::string::npos)
+      << summaryJson(s, r);
 }
 
 TEST(ExplorationRecord, GoalsCsvQuotesTheFailureReason) {

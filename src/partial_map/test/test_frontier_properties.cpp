@@ -10,7 +10,7 @@ using namespace partial_map;
 namespace {
 std::vector<FrontierProperties> describe(const GridMap& g, const Cell& robot, const std::vector<Frontier>& fs) {
   const PathDistanceField d(g, robot, CostmapParams{});
-  const FootprintReach reach(g, d, robot, 0.2);
+  const FootprintReach reach(g, robot, 0.2);
   return describeFrontiers(g, robot, fs, d, reach, true, 10.0);
 }
 }  // namespace

@@ -115,10 +115,13 @@ struct RunSummary {
   std::optional<LocalizationErrorSummary> localization;
   // The final map's walls against the true walls (extension key "map_alignment").
   std::optional<MapAlignment> map_alignment;
+  // Frontiers the exploration node's frontier rules dropped, by reason, summed over the goal
+  // requests (extension key "frontiers_dropped"; a frontier dropped at five requests counts five).
+  std::map<std::string, unsigned> frontiers_dropped;
 };
 
 // summary.json with the SPEC §7 keys plus "goals_repeated", "goals_preempted", "goals_succeeded",
-// "layout_early_stop_first", "localization" and "map_alignment"; goals.csv beside it lists every goal, its
+// "layout_early_stop_first", "localization", "map_alignment" and "frontiers_dropped"; goals.csv beside it lists every goal, its
 // outcome and, for failures, the reason.
 std::string summaryJson(const RunSummary& s, const ExplorationRecord& record);
 bool writeSummaryJson(const std::string& path, const RunSummary& s, const ExplorationRecord& record);

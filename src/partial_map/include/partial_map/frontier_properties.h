@@ -36,8 +36,7 @@ constexpr int kPocketCap = 400;  // cells (4 m^2 at 0.1 m): larger pockets are a
 // seen through a gap narrower than the disc is not touched, even right behind a thin wall.
 class FootprintReach {
  public:
-  FootprintReach(const GridMap& grid, const PathDistanceField& distances, const Cell& start, double robot_radius,
-                 double escape_radius = 0.3);
+  FootprintReach(const GridMap& grid, const Cell& start, double robot_radius, double escape_radius = 0.3);
   bool standable(const Cell& c) const;  // the disc's centre can get to c
   bool touches(const Cell& c) const;    // the disc covers c
 

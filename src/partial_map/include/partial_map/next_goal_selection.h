@@ -1,11 +1,13 @@
 // Algorithm 1 of thesis §4.2 (SELECTNEXTTARGETLOCATION): frontiers, candidates, evaluation by a
 // strategy, and the argmax of Algorithm 4.
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "partial_map/frontier_detection.h"
 #include "partial_map/frontier_properties.h"
+#include "partial_map/frontier_rules.h"
 #include "partial_map/goal_blacklist.h"
 #include "partial_map/goal_clearance.h"
 #include "partial_map/path_distance.h"
@@ -21,6 +23,7 @@ struct NextGoalParams {
   int robot_search_radius_cells = 5;  // the robot's cell may read occupied through SLAM noise
   DistanceMetric distance_metric = DistanceMetric::kPath;  // d of Eq. 4.1 (thesis: Euclidean)
   GoalClearanceParams goal_clearance;  // candidates moved off walls before they are scored
+  FrontierRules rules;                  // frontiers not worth a goal, dropped with a reason
   // Properties of every frontier for the decision log (frontier_properties.h); the visible unknown
   // area is one ray-cast view per candidate at this range.
   bool describe_frontiers = true;
@@ -31,6 +34,7 @@ struct NextGoalResult {
   GoalStatus status = GoalStatus::kNoFrontiers;
   std::vector<Frontier> frontiers;
   std::vector<FrontierProperties> properties;  // one per frontier when params.describe_frontiers
+  std::vector<DroppedFrontier> dropped;        // frontiers a rule dropped (not in `frontiers`)
   StrategyResult strategy;
   int chosen_frontier_id = -1;
   Cell goal;
@@ -43,6 +47,21 @@ struct NextGoalResult {
 // started from; an empty result has its reason in *message.
 std::vector<Frontier> detectReachableFrontiers(const GridMap& grid, const Cell& robot, const GoalBlacklist& blacklist,
                                                const NextGoalParams& params, Cell* start, std::string* message);
+
+// The frontiers a goal may be chosen from (Algorithm 1 before the strategy): the reachable ones
+// (detectReachableFrontiers), their candidates moved to the goal clearance, the blacklist applied to
+// the candidates too, then the frontier rules. The navigator's check while driving and the goal
+// request both use it, so the check never drops a frontier the request would choose.
+struct ExplorableFrontiers {
+  Cell start;                                // where the search started (the robot's free cell)
+  std::vector<Frontier> frontiers;
+  std::vector<DroppedFrontier> dropped;
+  std::unique_ptr<PathDistanceField> distances;  // null when the robot has no free cell
+  int candidates_moved = 0;
+  std::string message;                       // why there is none, for the log
+};
+ExplorableFrontiers explorableFrontiers(const GridMap& grid, const Cell& robot, const GoalBlacklist& blacklist,
+                                        const NextGoalParams& params);
 
 // Index of the evaluated entry with the largest utility (Algorithm 4), -1 when none is evaluated.
 int selectBestLocation(const std::vector<FrontierEvaluation>& evaluations);

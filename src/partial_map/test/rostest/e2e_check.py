@@ -53,6 +53,16 @@ class EndToEnd(unittest.TestCase):
         self.assertTrue(os.path.isfile(os.path.join(results_dir, "timeseries.csv")))
         self.check_goal_counts(summary, results_dir)
         self.check_layout_early_stop_first(summary)
+        self.check_frontiers_dropped(summary)
+
+    def check_frontiers_dropped(self, summary):
+        """frontiers_dropped: the frontier rules' drops by reason (an object, possibly empty)."""
+        dropped = summary["frontiers_dropped"]
+        self.assertIsInstance(dropped, dict)
+        for reason, count in dropped.items():
+            self.assertIn(reason, ("too_small", "unreachable", "little_unknown"))
+            self.assertIsInstance(count, int)
+            self.assertGreater(count, 0)
 
     def check_goal_counts(self, summary, results_dir):
         """goals_succeeded / goals_preempted are goals.csv's outcomes; every selected goal has one."""

@@ -167,6 +167,25 @@ class ExplorationNodeTest(unittest.TestCase):
         req.blacklist = [Point(x=f.candidate.x, y=f.candidate.y) for f in res.frontiers]
         self.assertEqual(self.next_goal(req).status, GetNextGoalResponse.NO_FRONTIERS)
 
+    def test_frontier_rules_drop_the_opening_with_a_reason(self):
+        """With the default rules the 2-cell floor opening is too small (0.2 m < 0.3 m): dropped, with its
+        reason and properties, by goal requests and frontier checks alike; the open end stays a goal."""
+        rospy.wait_for_service("/exploration_rules/next_goal", timeout=30)
+        rules = rospy.ServiceProxy("/exploration_rules/next_goal", GetNextGoal)
+        for only in (False, True):
+            res = rules(GetNextGoalRequest(map=corridor_map(), robot_pose=robot_at(2.0, 0.5), frontiers_only=only))
+            self.assertEqual(res.status, GetNextGoalResponse.GOAL)
+            self.assertEqual(len(res.frontiers), 1, only)
+            self.assertGreater(res.frontiers[0].candidate.x, 3.5)
+            self.assertEqual(len(res.dropped_frontiers), 1)
+            self.assertEqual(len(res.dropped_properties), 1)
+            self.assertEqual(res.dropped_properties[0].dropped_reason, "too_small")
+            self.assertEqual(res.dropped_properties[0].cells, 2)
+            self.assertLess(res.dropped_frontiers[0].candidate.x, 1.0)
+            if not only:
+                self.assertEqual(len(res.properties), 1)
+                self.assertGreater(res.goal.pose.position.x, 3.5)
+
     def test_blacklisted_goal_is_not_chosen_again(self):
         first = self.request("nbv")
         failed = Point(x=first.goal.pose.position.x, y=first.goal.pose.position.y)

@@ -1,0 +1,4 @@
+# profile:=thesis: every frontier of Algorithm 2 (thesis §4.2.1) above frontier_min_size is a goal.
+min_frontier_size: 0.0
+drop_unreachable_frontiers: false
+min_visible_unknown: 0.0
