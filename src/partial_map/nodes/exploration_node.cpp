@@ -171,7 +171,7 @@ class ExplorationNode {
     if (goal_params_.rules.any()) {
       // The same frontiers a goal request would choose from (candidates placed, rules applied), so a
       // goal is preempted when its frontier no longer deserves one.
-      ExplorableFrontiers set = explorableFrontiers(grid, robot, blacklistOf(req), goal_params_);
+      ExplorableFrontiers set = explorableFrontiers(grid, robot, blacklistOf(req), goal_params_, false);
       frontiers = std::move(set.frontiers);
       message = set.message;
       addDropped(grid, set.dropped, &res);

@@ -28,11 +28,12 @@ std::vector<Frontier> detectReachableFrontiers(const GridMap& grid, const Cell& 
 }
 
 ExplorableFrontiers explorableFrontiers(const GridMap& grid, const Cell& robot, const GoalBlacklist& blacklist,
-                                        const NextGoalParams& params) {
+                                        const NextGoalParams& params, bool path_lengths) {
   ExplorableFrontiers out;
   out.frontiers = detectReachableFrontiers(grid, robot, blacklist, params, &out.start, &out.message);
   if (out.frontiers.empty()) return out;
-  out.distances = std::make_unique<PathDistanceField>(grid, out.start, params.costmap);
+  out.distances = path_lengths ? std::make_unique<PathDistanceField>(grid, out.start, params.costmap)
+                               : std::make_unique<PathDistanceField>(PathDistanceField::reachOnly(grid, out.start, params.costmap));
   out.candidates_moved = moveCandidatesToClearance(grid, *out.distances, params.goal_clearance, &out.frontiers);
   // A moved candidate can lie farther than the blacklist radius from every cell of its frontier,
   // so the blacklist applies to the candidates too: a goal that failed, or was reached without its

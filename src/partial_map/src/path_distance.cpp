@@ -14,36 +14,63 @@ using MinQueue = std::priority_queue<QueueItem, std::vector<QueueItem>, std::gre
 const double kDiag = std::sqrt(2.0);
 }  // namespace
 
+// Two raster passes of the 3x3 chamfer mask: the exact shortest distance in the 8-connected graph
+// with steps of 1 and sqrt(2) cells (what a Dijkstra from every occupied cell gives), in linear time.
 std::vector<double> obstacleDistance(const GridMap& grid, double cap) {
+  const int w = grid.width(), h = grid.height();
+  const double res = grid.resolution(), diag = res * kDiag;
   std::vector<double> d(grid.size(), cap);
-  MinQueue queue;
   for (std::size_t i = 0; i < grid.size(); ++i) {
     const Cell c = grid.cellOf(i);
-    if (grid.isOccupied(c.x, c.y)) {
-      d[i] = 0.0;
-      queue.push({0.0, i});
+    if (grid.isOccupied(c.x, c.y)) d[i] = 0.0;
+  }
+  auto relax = [&](std::size_t i, int x, int y, double step) {
+    if (x < 0 || y < 0 || x >= w || y >= h) return;
+    const double v = d[static_cast<std::size_t>(y) * w + x] + step;
+    if (v < d[i]) d[i] = v;
+  };
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * w + x;
+      relax(i, x - 1, y, res);
+      relax(i, x - 1, y - 1, diag);
+      relax(i, x, y - 1, res);
+      relax(i, x + 1, y - 1, diag);
+    }
+  for (int y = h - 1; y >= 0; --y)
+    for (int x = w - 1; x >= 0; --x) {
+      const std::size_t i = static_cast<std::size_t>(y) * w + x;
+      relax(i, x + 1, y, res);
+      relax(i, x + 1, y + 1, diag);
+      relax(i, x, y + 1, res);
+      relax(i, x - 1, y + 1, diag);
+    }
+  return d;
+}
+
+PathDistanceField PathDistanceField::reachOnly(const GridMap& grid, const Cell& start, const CostmapParams& p) {
+  PathDistanceField f;
+  f.width_ = grid.width();
+  f.height_ = grid.height();
+  f.obstacle_ = obstacleDistance(grid, p.inflation_radius + grid.resolution());
+  f.dist_.assign(grid.size(), kUnreachable);
+  if (grid.isFree(start)) {
+    std::vector<std::size_t> stack{grid.index(start)};
+    f.dist_[grid.index(start)] = 0.0;
+    const int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
+    while (!stack.empty()) {
+      const Cell c = grid.cellOf(stack.back());
+      stack.pop_back();
+      for (int k = 0; k < 4; ++k) {
+        const Cell n{c.x + dx[k], c.y + dy[k]};
+        if (!grid.isFree(n) || f.dist_[grid.index(n)] == 0.0) continue;
+        f.dist_[grid.index(n)] = 0.0;
+        stack.push_back(grid.index(n));
+      }
     }
   }
-  const double res = grid.resolution();
-  while (!queue.empty()) {
-    const auto [di, i] = queue.top();
-    queue.pop();
-    if (di > d[i]) continue;
-    const Cell c = grid.cellOf(i);
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (dx == 0 && dy == 0) continue;
-        const Cell n{c.x + dx, c.y + dy};
-        if (!grid.inBounds(n)) continue;
-        const double nd = di + res * ((dx != 0 && dy != 0) ? kDiag : 1.0);
-        const std::size_t j = grid.index(n);
-        if (nd < d[j]) {
-          d[j] = nd;
-          queue.push({nd, j});
-        }
-      }
-  }
-  return d;
+  f.length_ = f.dist_;
+  return f;
 }
 
 PathDistanceField::PathDistanceField(const GridMap& grid, const Cell& start, const CostmapParams& p)

@@ -126,6 +126,28 @@ TEST(FrontierRules, GapTheRobotCannotPassIsUnreachable) {
   for (const DroppedFrontier& d : open.dropped) EXPECT_NE(d.reason, kDropUnreachable);
 }
 
+// The check's cheaper field (reachability and clearance only) places the same candidates and keeps
+// the same frontiers as a goal request.
+TEST(FrontierRules, CheckWithoutPathLengthsKeepsTheSameFrontiers) {
+  for (const auto* rows : {&kSpeck, &kGap}) {
+    const GridMap g = asciiGrid(*rows);
+    const Cell robot = at(*rows, 5, 2);
+    NextGoalParams p = withRules();
+    p.rules.min_size_m = 0.0;
+    p.rules.min_visible_unknown_m2 = 0.0;
+    p.rules.drop_unreachable = false;
+    const ExplorableFrontiers full = explorableFrontiers(g, robot, GoalBlacklist{}, p, true);
+    const ExplorableFrontiers check = explorableFrontiers(g, robot, GoalBlacklist{}, p, false);
+    ASSERT_EQ(full.frontiers.size(), check.frontiers.size());
+    for (std::size_t k = 0; k < full.frontiers.size(); ++k) EXPECT_EQ(full.frontiers[k].candidate, check.frontiers[k].candidate);
+    for (int y = 0; y < g.height(); ++y)
+      for (int x = 0; x < g.width(); ++x) {
+        EXPECT_EQ(std::isfinite(full.distances->distanceTo({x, y})), std::isfinite(check.distances->distanceTo({x, y})));
+        EXPECT_NEAR(full.distances->clearanceAt({x, y}), check.distances->clearanceAt({x, y}), 1e-12);
+      }
+  }
+}
+
 TEST(FrontierRules, OpeningIntoUnseenSpaceIsKept) {
   std::vector<std::string> rows = {"########" + std::string(30, '?')};
   for (int k = 0; k < 20; ++k) rows.push_back("#......." + std::string(30, '?'));

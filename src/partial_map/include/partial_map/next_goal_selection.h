@@ -60,8 +60,10 @@ struct ExplorableFrontiers {
   int candidates_moved = 0;
   std::string message;                       // why there is none, for the log
 };
+// `path_lengths` false: the distances field only knows reachability and clearance
+// (PathDistanceField::reachOnly), all the check needs; the same frontiers come out.
 ExplorableFrontiers explorableFrontiers(const GridMap& grid, const Cell& robot, const GoalBlacklist& blacklist,
-                                        const NextGoalParams& params);
+                                        const NextGoalParams& params, bool path_lengths = true);
 
 // Index of the evaluated entry with the largest utility (Algorithm 4), -1 when none is evaluated.
 int selectBestLocation(const std::vector<FrontierEvaluation>& evaluations);

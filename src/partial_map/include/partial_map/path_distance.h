@@ -21,10 +21,15 @@ std::vector<double> obstacleDistance(const GridMap& grid, double cap);
 
 class PathDistanceField {
  public:
+  PathDistanceField(PathDistanceField&&) = default;
   static constexpr double kUnreachable = std::numeric_limits<double>::infinity();
   // 8-connected Dijkstra over free cells from `start`; the cost of a step is its length [m]
   // times the costmap multiplier of the cell entered, so paths keep away from walls as move_base's do.
   PathDistanceField(const GridMap& grid, const Cell& start, const CostmapParams& params);
+  // Reachability and clearance only (no Dijkstra): distanceTo / lengthTo are 0 for every cell the
+  // full field reaches (8-connected without corner cutting = 4-connected) and kUnreachable
+  // elsewhere. For the navigator's frontier check, which places candidates but scores nothing.
+  static PathDistanceField reachOnly(const GridMap& grid, const Cell& start, const CostmapParams& params);
   // Cost-weighted path length [m], or kUnreachable.
   double distanceTo(const Cell& c) const;
   // Geometric length [m] of that cheapest path (what the robot drives), or kUnreachable.
@@ -34,6 +39,7 @@ class PathDistanceField {
   double clearanceAt(const Cell& c) const;
 
  private:
+  PathDistanceField() = default;
   int width_ = 0;
   int height_ = 0;
   std::vector<double> dist_;
