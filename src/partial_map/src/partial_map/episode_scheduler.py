@@ -45,11 +45,44 @@ def last_explored_pct(episode_dir):
 
 
 def running_line(runs):
-    parts = []
-    for run in runs:
-        pct = last_explored_pct(run.directory)
-        parts.append("%s %ds%s" % (run.episode.key, run.elapsed(), "" if pct is None else " %.0f%%" % pct))
+    return format_running_line([(run.episode.key, run.elapsed(), last_explored_pct(run.directory)) for run in runs])
+
+
+def format_running_line(items):
+    """items: (episode key, elapsed wall seconds, explored % or None) of the running episodes."""
+    parts = ["%s %ds%s" % (key, elapsed, "" if pct is None else " %.0f%%" % pct) for key, elapsed, pct in items]
     return ("running: " + " | ".join(parts)) if parts else "running: -"
+
+
+class SweepProgress:
+    """The tqdm bar over episodes (counts per termination) and the live line; shared by the local pool
+    and the Dask backend so both look the same."""
+
+    def __init__(self, total, show_progress=True, stream=None):
+        self.counts = {}
+        self.bar = tqdm(total=total, unit="episode", position=0, disable=not show_progress,
+                        file=stream, dynamic_ncols=True)
+        self.live = tqdm(total=0, position=1, bar_format="{desc}", disable=not show_progress, file=stream,
+                         dynamic_ncols=True)
+
+    def record(self, episode, summary):
+        termination = summary["termination"]
+        self.counts[termination] = self.counts.get(termination, 0) + 1
+        self.bar.update(1)
+        self.bar.set_postfix(self.counts, refresh=False)
+        if termination == "crashed":
+            self.bar.write("crashed: %s (%s); logs in %s"
+                           % (episode.key, summary.get("crash_reason"), summary.get("log_dir")))
+
+    def write(self, text):
+        self.bar.write(text)
+
+    def set_line(self, line):
+        self.live.set_description_str(line[:400])
+
+    def close(self):
+        self.live.close()
+        self.bar.close()
 
 
 def run_all(episodes, config, jobs, on_result=None, show_progress=True, stream=None):
@@ -60,10 +93,7 @@ def run_all(episodes, config, jobs, on_result=None, show_progress=True, stream=N
     summaries = {}
     running = {}
     lock = threading.Lock()
-    bar = tqdm(total=len(episodes), unit="episode", position=0, disable=not show_progress,
-               file=stream, dynamic_ncols=True)
-    live = tqdm(total=0, position=1, bar_format="{desc}", disable=not show_progress, file=stream,
-                dynamic_ncols=True)
+    progress = SweepProgress(len(episodes), show_progress, stream)
 
     def work(episode):
         run = EpisodeRun(episode, config)
@@ -75,7 +105,6 @@ def run_all(episodes, config, jobs, on_result=None, show_progress=True, stream=N
             with lock:
                 running.pop(episode.key, None)
 
-    counts = {}
     with ThreadPoolExecutor(max_workers=jobs) as pool:
         futures = {pool.submit(work, episode): episode for episode in episodes}
         try:
@@ -86,18 +115,12 @@ def run_all(episodes, config, jobs, on_result=None, show_progress=True, stream=N
                     episode = futures[future]
                     summary = future.result()
                     summaries[episode.key] = summary
-                    termination = summary["termination"]
-                    counts[termination] = counts.get(termination, 0) + 1
-                    bar.update(1)
-                    bar.set_postfix(counts, refresh=False)
-                    if termination == "crashed":
-                        bar.write("crashed: %s (%s); logs in %s"
-                                  % (episode.key, summary.get("crash_reason"), summary.get("log_dir")))
+                    progress.record(episode, summary)
                     if on_result:
                         on_result(episode, summary)
                 with lock:
                     line = running_line(list(running.values()))
-                live.set_description_str(line[:400])
+                progress.set_line(line)
         except BaseException:
             # Ctrl-C (or a bug): stop the running episodes, leave them unrecorded for a resume.
             stop_event.set()
@@ -106,8 +129,7 @@ def run_all(episodes, config, jobs, on_result=None, show_progress=True, stream=N
             _drain(futures)
             raise
         finally:
-            live.close()
-            bar.close()
+            progress.close()
     return summaries
 
 
