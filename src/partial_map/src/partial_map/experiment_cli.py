@@ -1,9 +1,11 @@
 """`rosrun partial_map experiment`: the command line of SPEC §7 (thesis chapter 6 as one command).
 
     experiment --worlds W[,W...] --strategies S[,S...] [--alpha A[,A...]] [--runs N] [--seed S0]
-               [--jobs J] [--time-limit SECONDS] [--start X,Y,YAW] [--levels L[,L...]] --out DIR
+               [--jobs J | --cluster local:N | --scheduler tcp://HOST:PORT] [--time-limit SECONDS]
+               [--start X,Y,YAW] [--levels L[,L...]] --out DIR
 """
 import argparse
+import contextlib
 import json
 import os
 import shlex
@@ -15,6 +17,7 @@ from datetime import datetime, timezone
 from partial_map import coverage_levels
 from partial_map import episode_results as results
 from partial_map import summary_table
+from partial_map.dask_backend import BackendError, DaskBackend, parse_cluster, parse_scheduler
 from partial_map.episode_matrix import build_matrix
 from partial_map.episode_runner import COMMAND_OVERRIDE_VARIABLE, RunnerConfig
 from partial_map.episode_scheduler import run_all, split_finished
@@ -80,6 +83,20 @@ def _positive_float(text):
     return value
 
 
+def _cluster(text):
+    try:
+        return parse_cluster(text)
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(str(error))
+
+
+def _scheduler(text):
+    try:
+        return parse_scheduler(text)
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(str(error))
+
+
 def _positive_int(text):
     value = int(text)
     if value < 1:
@@ -99,6 +116,13 @@ def parser():
     p.add_argument("--runs", type=_positive_int, default=10, help="runs per cell (seeds S0..S0+N-1); default 10")
     p.add_argument("--seed", type=int, default=0, help="first seed S0; default 0")
     p.add_argument("--jobs", type=_positive_int, default=1, help="episodes in parallel; default 1")
+    dask = p.add_mutually_exclusive_group()
+    dask.add_argument("--cluster", type=_cluster, default=None, metavar="local:N",
+                      help="run the episodes on Dask: a local cluster of N single-threaded worker processes "
+                           "on 127.0.0.1 (instead of --jobs)")
+    dask.add_argument("--scheduler", type=_scheduler, default=None, metavar="tcp://HOST:PORT",
+                      help="run the episodes on the running Dask cluster of this scheduler; its workers need "
+                           "the workspace built at the same path (see doc/experiments.md)")
     p.add_argument("--time-limit", type=_positive_float, default=7200.0,
                    help="simulated seconds per episode before termination time_limit; default 7200")
     p.add_argument("--start", type=_start, default=None, help="robot start pose X,Y,YAW in the world frame "
@@ -175,24 +199,53 @@ def _sweep(args, command_line, worlds, strategies, episodes, launch_file, out_di
     config = RunnerConfig(out_dir=out_dir, launch_file=launch_file, time_limit_s=args.time_limit, start=start,
                           snapshots=True, launch_args=tuple(args.launch_arg))
     done, pending = split_finished(episodes, out_dir)
+    backend = _backend(args, pending)
+    try:
+        with backend or contextlib.nullcontext():
+            return _run_sweep(args, command_line, worlds, strategies, episodes, config, out_dir, done, pending,
+                              backend)
+    except BackendError as error:
+        print("experiment: %s" % error, file=sys.stderr)
+        return 2
+
+
+def _backend(args, pending):
+    """The Dask backend when --cluster or --scheduler asks for it (started only when there is work), else
+    None: the local pool of --jobs. distributed is imported only then."""
+    if not pending or not (args.cluster or args.scheduler):
+        return None
+    if args.jobs != 1:
+        print("note: --jobs is ignored with --cluster / --scheduler (the workers' threads run the episodes)",
+              file=sys.stderr)
+    return DaskBackend(local_workers=args.cluster, scheduler=args.scheduler)
+
+
+def _run_sweep(args, command_line, worlds, strategies, episodes, config, out_dir, done, pending, backend):
     areas = _free_areas(worlds)
     finished = [results.read_summary(os.path.join(out_dir, row["episode_dir"]))
                 for row in summary_table.collect(out_dir)]
-    guess = estimate(pending, [s for s in finished if s], areas, args.jobs, config.effective_wall_timeout())
-    print("%d episodes (%d worlds x %d strategies x %d alpha x %d runs): %d finished before, %d to run with "
-          "%d jobs" % (len(episodes), len(worlds), len(set(strategies)), len(args.alpha), args.runs, len(done),
-                       len(pending), args.jobs))
+    parallel = max(1, backend.threads()) if backend else args.jobs
+    how = backend.text() if backend else "with %d jobs" % args.jobs
+    guess = estimate(pending, [s for s in finished if s], areas, parallel, config.effective_wall_timeout())
+    print("%d episodes (%d worlds x %d strategies x %d alpha x %d runs): %d finished before, %d to run %s"
+          % (len(episodes), len(worlds), len(set(strategies)), len(args.alpha), args.runs, len(done),
+             len(pending), how))
     print("estimated wall time: %s (%s)" % (format_duration(guess.total_s), guess.basis), flush=True)
-    _log_invocation(out_dir, command_line, len(pending), guess.total_s)
+    _log_invocation(out_dir, command_line, len(pending), guess.total_s, backend=_describe(args, backend))
     began = time.monotonic()
     interrupted = False
+    not_run = []
+    write_summary_csv = lambda *_: summary_table.write_csv(summary_table.collect(out_dir, args.levels),
+                                                            os.path.join(out_dir, "summary.csv"), args.levels)
     # SIGTERM (kill, timeout, a job scheduler) ends the sweep as Ctrl-C does: running episodes stopped and
     # left for resume, report written. A background job of a shell ignores SIGINT, so this is its way out.
     previous = signal.signal(signal.SIGTERM, _raise_keyboard_interrupt)
     try:
-        run_all(pending, config, args.jobs,
-                on_result=lambda *_: summary_table.write_csv(summary_table.collect(out_dir, args.levels),
-                                                             os.path.join(out_dir, "summary.csv"), args.levels))
+        if backend:
+            backend.run_all(pending, config, on_result=write_summary_csv,
+                            on_failure=lambda episode, error: not_run.append(episode))
+        else:
+            run_all(pending, config, args.jobs, on_result=write_summary_csv)
     except KeyboardInterrupt:
         interrupted = True
         print("\ninterrupted: the running episodes were stopped and left unrecorded; run the same command "
@@ -200,27 +253,44 @@ def _sweep(args, command_line, worlds, strategies, episodes, launch_file, out_di
     finally:
         signal.signal(signal.SIGTERM, previous)
     actual = time.monotonic() - began
-    timing = "sweep wall time %s for %d episodes with %d jobs (estimated %s)" % (
-        format_duration(actual), len(pending), args.jobs, format_duration(guess.total_s))
-    _log_invocation(out_dir, command_line, len(pending), guess.total_s, actual)
+    timing = "sweep wall time %s for %d episodes %s (estimated %s)" % (
+        format_duration(actual), len(pending), how, format_duration(guess.total_s))
+    _log_invocation(out_dir, command_line, len(pending), guess.total_s, actual, backend=_describe(args, backend))
     report, rows = build_outputs(out_dir, worlds, args.start, report_header(out_dir, command_line, timing),
                                  args.levels)
     crashed = sum(1 for r in rows if r["termination"] == "crashed")
     print("actual wall time: %s (estimated %s)" % (format_duration(actual), format_duration(guess.total_s)))
     print("wrote %s and %s (%d episodes, %d crashed)" % (os.path.join(out_dir, "summary.csv"), report,
                                                          len(rows), crashed))
-    return 130 if interrupted else 0
+    if interrupted:
+        return 130
+    if not_run:
+        print("experiment: %d episodes could not be run on the cluster (see above) and are left unrecorded; "
+              "run the same command again to run them" % len(not_run), file=sys.stderr)
+        return 1
+    return 0
+
+
+def _describe(args, backend):
+    if backend:
+        return backend.describe()
+    if args.cluster or args.scheduler:   # asked for Dask, but nothing was left to run
+        return {"kind": "dask", **({"cluster": "local:%d" % args.cluster} if args.cluster else
+                                   {"scheduler": args.scheduler})}
+    return {"kind": "local pool", "jobs": args.jobs}
 
 
 def _raise_keyboard_interrupt(signum, _frame):
     raise KeyboardInterrupt("signal %d" % signum)
 
 
-def _log_invocation(out_dir, command_line, pending, estimate_s, actual_s=None):
-    """One line when a sweep starts and one when it ends (with its actual wall time and the
-    workspace revision that ran the episodes)."""
+def _log_invocation(out_dir, command_line, pending, estimate_s, actual_s=None, backend=None):
+    """One line when a sweep starts and one when it ends (with its actual wall time, the workspace
+    revision that ran the episodes and the backend that ran them)."""
     record = {"utc": datetime.now(timezone.utc).isoformat(timespec="seconds"), "command": command_line,
               "to_run": pending, "estimated_wall_s": round(estimate_s, 1), "revision": git_revision()}
+    if backend:
+        record["backend"] = backend
     if actual_s is not None:
         record["actual_wall_s"] = round(actual_s, 1)
     with open(os.path.join(out_dir, "invocations.jsonl"), "a") as handle:
