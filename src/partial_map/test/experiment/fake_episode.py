@@ -9,6 +9,8 @@ then behaves according to the strategy name:
   stopped -> sleeps, and on SIGINT writes a `crashed` summary.json, as the navigator does when stopped
   linger  -> writes its results, then waits for SIGINT like roslaunch with a non-required node
   other   -> writes timeseries.csv and summary.json (values depend on strategy and seed), exits 0
+FAKE_EPISODE_SECONDS=S in the environment makes every episode take S seconds between its timeseries
+and its summary (an episode that is still running when a test acts), without changing what it writes.
 """
 import json
 import os
@@ -28,6 +30,7 @@ def main():
     master.listen(1)
     with open(os.path.join(out, "seen.json"), "w") as handle:
         json.dump({"args": args, "pid": os.getpid(), "pgid": os.getpgid(0),
+                   "sigint_ignored": signal.getsignal(signal.SIGINT) is signal.SIG_IGN,
                    "env": {k: os.environ.get(k) for k in ("ROS_MASTER_URI", "ROS_IP", "ROS_HOSTNAME",
                                                           "ROS_LOG_DIR", "ROS_HOME")}}, handle)
     strategy, seed = args["strategy"], int(args["seed"])
@@ -44,6 +47,7 @@ def main():
         count = 3 if strategy in ("crash", "hang") else len(rows)
         for row in rows[:count]:
             handle.write(",".join("%g" % v for v in row) + "\n")
+    time.sleep(float(os.environ.get("FAKE_EPISODE_SECONDS", "0")))
     if strategy == "crash":
         print("[navigator-5] process has died [pid 42, exit code 1, cmd navigator]", flush=True)
         sys.exit(1)
