@@ -187,34 +187,6 @@ def _read_capped(path, is_log):
         return note + handle.read()
 
 
-class _EpisodeRunOnWorker(EpisodeRun):
-    """EpisodeRun that starts map_snapshots only once the episode's master accepts connections.
-
-    rospy sets a node's private parameters (_out_dir:=...) without retrying, so a map_snapshots started
-    before rosmaster is up dies and the episode has no snapshots; on Dask workers rosmaster often took
-    2 s after roslaunch asked for it, and every such episode lost them.
-    """
-
-    master_wait_s = 20.0
-
-    def _start_snapshot_node(self, env):
-        _wait_for_master(env["ROS_MASTER_URI"], self.master_wait_s)
-        super()._start_snapshot_node(env)
-
-
-def _wait_for_master(uri, timeout_s):
-    """True once something listens at the master URI's port (then the node starts either way)."""
-    host, _, port = uri.split("//", 1)[-1].rstrip("/").rpartition(":")
-    deadline = time.monotonic() + timeout_s
-    while time.monotonic() < deadline:
-        try:
-            with socket.create_connection((host, int(port)), timeout=1.0):
-                return True
-        except OSError:
-            time.sleep(0.1)
-    return False
-
-
 # Attempts running in this worker process: attempt -> (stop event, finished event); the plugin's
 # teardown stops them when the worker closes, so no episode outlives its worker.
 _RUNNING = {}
@@ -237,7 +209,7 @@ def run_episode_task(episode, config, topic):
     scratch = os.path.join(scratch_root(), "%d-%s" % (os.getpid(), attempt))
     os.makedirs(scratch)
     local = dataclasses.replace(config, out_dir=scratch, extra_env=dict(config.extra_env, **{ATTEMPT_VARIABLE: attempt}))
-    run = _EpisodeRunOnWorker(episode, local)
+    run = EpisodeRun(episode, local)
     stop_event, finished = threading.Event(), threading.Event()
     with _RUNNING_LOCK:
         _RUNNING[attempt] = (stop_event, finished)

@@ -6,6 +6,7 @@ import os
 import re
 import shlex
 import shutil
+import socket
 import subprocess
 import threading
 import time
@@ -97,6 +98,19 @@ def prepare_directory(episode_dir):
     os.makedirs(os.path.join(episode_dir, "ros_home"))
 
 
+def wait_for_master(uri, timeout_s):
+    """True once something listens at the master URI's port (then the caller goes on either way)."""
+    host, _, port = uri.split("//", 1)[-1].rstrip("/").rpartition(":")
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        try:
+            with socket.create_connection((host, int(port)), timeout=1.0):
+                return True
+        except OSError:
+            time.sleep(0.1)
+    return False
+
+
 class EpisodeInterrupted(Exception):
     """The sweep was stopped by the user; the episode is left unrecorded so a resume reruns it."""
 
@@ -154,8 +168,15 @@ class EpisodeRun:
                     self._snapshot_process.kill()
                 self._snapshot_process = None
 
+    master_wait_s = 20.0
+
     def _start_snapshot_node(self, env):
-        """map_snapshots in the same graph; it carries the episode's marker, so the sweep ends it too."""
+        """map_snapshots in the same graph; it carries the episode's marker, so the sweep ends it too.
+
+        It starts once the episode's master accepts connections: rospy sets a node's private parameters
+        (_out_dir:=...) without retrying, so a map_snapshots started before rosmaster is up dies and the
+        episode has no snapshots (seen on loaded Dask workers, where rosmaster took 2 s to come up)."""
+        wait_for_master(env["ROS_MASTER_URI"], self.master_wait_s)
         command = ["rosrun", "partial_map", "map_snapshots",
                    "_out_dir:=" + os.path.join(self.directory, "snapshots"),
                    "_progress_file:=" + os.path.join(self.directory, PROGRESS_FILE)]
