@@ -23,6 +23,7 @@
   <arg name="real_time_factor" default="10" doc="simulator speed-up, 0 = as fast as possible"/>
   <arg name="layout_timeout" default="10.0" doc="wall seconds before the layout call falls back to nbv"/>
   <arg name="required" default="true" doc="end the launch when the navigator finishes"/>
+  <arg name="return_to_start" default="false" doc="drive back to the start pose when the exploration ends (no_frontiers / early_stop) before writing the results"/>
 
   <arg name="world_path" value="$(eval arg('world') if ('/' in arg('world') or arg('world').endswith(('.world', '.yaml'))) else dirname() + '/../worlds/' + arg('world') + '/' + arg('world') + '.world')"/>
   <arg name="world_name" value="$(eval arg('world').split('/')[-1].rsplit('.', 1)[0])"/>
@@ -61,6 +62,7 @@
     <arg name="results_dir" value="$(arg results_dir)"/>
     <arg name="required" value="$(arg required)"/>
     <arg name="profile" value="$(arg profile)"/>
+    <arg name="return_to_start" value="$(arg return_to_start)"/>
   </include>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/rviz/explore.rviz"/>

@@ -1,6 +1,6 @@
 # Progress of one exploration run, published by the navigator.
 Header header
-# exploring | computing_goal | finished
+# exploring | computing_goal | paused (explore/resume false) | returning (~return_to_start) | finished
 string state
 string strategy
 # Free cells of the reachable ground truth known in /map [%].

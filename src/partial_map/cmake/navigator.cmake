@@ -17,9 +17,9 @@ endif()
 
 # End-to-end rostests of the whole stack on the bundled `small` world (need stage_like_sim and map_analyzer).
 if(CATKIN_ENABLE_TESTING)
-  catkin_install_python(PROGRAMS test/rostest/e2e_check.py test/rostest/e2e_wall_goal_check.py
+  catkin_install_python(PROGRAMS test/rostest/e2e_check.py test/rostest/e2e_wall_goal_check.py test/rostest/e2e_controls_check.py
     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-  foreach(t e2e_layout_es e2e_nbv e2e_nbv_es e2e_analyzer_killed e2e_wall_goal)
+  foreach(t e2e_layout_es e2e_nbv e2e_nbv_es e2e_analyzer_killed e2e_wall_goal e2e_controls)
     add_rostest(test/rostest/${t}.test DEPENDENCIES exploration_node navigator_node)
   endforeach()
 endif()

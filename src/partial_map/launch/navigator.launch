@@ -9,6 +9,7 @@
   <arg name="results_dir" default="" doc="where summary.json / timeseries.csv go; empty = nowhere"/>
   <arg name="required" default="true" doc="end the whole launch when the navigator finishes"/>
   <arg name="profile" default="default" doc="default | thesis goal handling: config/profiles/PROFILE/navigator.yaml"/>
+  <arg name="return_to_start" default="false" doc="drive back to the start pose when the exploration ends"/>
   <node pkg="partial_map" type="navigator" name="navigator" output="screen" required="$(arg required)">
     <rosparam command="load" file="$(find partial_map)/config/navigator.yaml"/>
     <rosparam command="load" file="$(find partial_map)/config/profiles/$(arg profile)/navigator.yaml"/>
@@ -20,5 +21,6 @@
     <param name="time_limit" value="$(arg time_limit)"/>
     <param name="results_dir" value="$(arg results_dir)"/>
     <param name="shutdown_when_done" value="$(arg required)"/>
+    <param name="return_to_start" value="$(arg return_to_start)"/>
   </node>
 </launch>

@@ -21,8 +21,10 @@
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
+#include <std_msgs/Bool.h>
 #include <std_srvs/Empty.h>
 #include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include "partial_map/decision_log.h"
 #include "partial_map/exploration_metrics.h"
@@ -103,6 +105,11 @@ class NavigatorNode {
     pnh.param<std::string>("layout_service", layout_service_, "/map_analyzer/predict_layout");
     pnh.param("layout_service_wait", layout_service_wait_, 60.0);
     pnh.param("decision_log", decision_log_, true);
+    pnh.param("return_to_start", return_to_start_, false);
+    pnh.param("return_timeout", return_timeout_, 600.0);
+    // explore_lite's controls: pause / resume, and the frontiers for rviz.
+    resume_sub_ = nh_.subscribe("explore/resume", 10, &NavigatorNode::onResume, this);
+    frontiers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("explore/frontiers", 1, true);
     map_sub_ = nh_.subscribe("map", 1, &NavigatorNode::onMap, this);
     if (progress_timeout_ > 0.0) plan_sub_ = nh_.subscribe(plan_topic_, 1, &NavigatorNode::onPlan, this);
     gt_sub_ = nh_.subscribe("base_pose_ground_truth", 10, &NavigatorNode::onGroundTruthPose, this);
@@ -123,8 +130,10 @@ class NavigatorNode {
     }
   }
 
-  // Called on shutdown (Ctrl-C, a required node died): a run that did not finish is "crashed".
+  // Called on shutdown (Ctrl-C, a required node died): a run that did not finish is "crashed";
+  // one driving back to the start writes its results as they are.
   void finishIfRunning() {
+    if (returning_) finishReturn(false);
     if (started_ && !finished_) finish("crashed");
   }
 
@@ -145,6 +154,9 @@ class NavigatorNode {
     plan_end_.reset();
     if (!msg->poses.empty()) plan_end_ = msg->poses.back().pose.position;
   }
+  // explore/resume (std_msgs/Bool): false pauses (the goal is cancelled, no goal is sent), true resumes.
+  void onResume(const std_msgs::Bool::ConstPtr& msg) { pause_requested_ = !msg->data; }
+
   void onGroundTruthPose(const nav_msgs::Odometry::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(data_mutex_);
     distance_.update(msg->pose.pose.position.x, msg->pose.pose.position.y);
@@ -254,6 +266,7 @@ class NavigatorNode {
     }
     start_time_ = ros::Time::now();
     start_wall_ = wallNow();
+    start_pose_ = pose;  // where ~return_to_start drives back to (map frame)
     started_ = true;
     ROS_INFO("navigator: exploring with strategy %s (sync %s, time limit %.0f s)", summary_.strategy.c_str(),
              sync_ ? "on" : "off", time_limit_);
@@ -287,8 +300,8 @@ class NavigatorNode {
     return {std::max(0.0, simElapsed()), d, last_pct_};
   }
 
-  void sample(const std::string& state) {
-    const RunMoment now = measureNow();
+  void sample(const std::string& state, const RunMoment* moment = nullptr) {
+    const RunMoment now = moment ? *moment : measureNow();
     const double t = now.sim_time_s, d = now.distance_m, pct = now.explored_pct;
     sampleLocalization();
     record_.addSample({t, d, pct, summary_.goals_selected, summary_.goals_failed});
@@ -318,6 +331,7 @@ class NavigatorNode {
   }
 
   void startRequest(bool frontiers_only) {
+    if (finished_ || returning_) return;  // the exploration is over: no request may pause the clock
     GoalRequestResult job;
     job.srv.request.frontiers_only = frontiers_only;
     {
@@ -371,6 +385,7 @@ class NavigatorNode {
 
   void handleResponse(GoalRequestResult job) {
     looked_map_count_ = job.map_count;
+    if (job.ok) publishFrontiers(job.srv.response);
     if (job.ok && job.srv.request.frontiers_only) {
       handleFrontierCheck(job.srv.response);
       return;
@@ -419,6 +434,10 @@ class NavigatorNode {
     const geometry_msgs::PoseStamped& goal = res.goal;
     const GoalChoice choice = choiceOf(job);
     const double frontier_distance = chosenFrontierDistance(res);
+    if (paused_ || pause_requested_) {
+      logGoalRequest(job, choice, "paused");  // asked before the pause: no goal is sent while paused
+      return;
+    }
     if (!current_goal_) {
       logGoalRequest(job, choice, "sent");
       sendGoal(goal, choice, frontier_distance);
@@ -439,6 +458,54 @@ class NavigatorNode {
     pending_goal_ = goal;  // thesis §5.3: stored until the current goal is finished
     pending_choice_ = choice;
     pending_frontier_distance_ = frontier_distance;
+  }
+
+  // explore/frontiers: every frontier of the newest answer as points, the chosen one green, the
+  // others blue, the ones the frontier rules dropped red (namespace "dropped").
+  void publishFrontiers(const explore_msgs::GetNextGoal::Response& res) {
+    visualization_msgs::MarkerArray arr;
+    visualization_msgs::Marker clear;
+    clear.action = visualization_msgs::Marker::DELETEALL;
+    arr.markers.push_back(clear);
+    auto add = [&](const std::string& ns, int id, const explore_msgs::Frontier& f, float r, float g, float b) {
+      visualization_msgs::Marker m;
+      m.header.frame_id = res.goal.header.frame_id.empty() ? map_frame_ : res.goal.header.frame_id;
+      m.header.stamp = ros::Time::now();
+      m.ns = ns;
+      m.id = id;
+      m.type = visualization_msgs::Marker::POINTS;
+      m.action = visualization_msgs::Marker::ADD;
+      m.pose.orientation.w = 1.0;
+      m.scale.x = m.scale.y = 0.1;
+      m.color.r = r;
+      m.color.g = g;
+      m.color.b = b;
+      m.color.a = 1.0;
+      m.points = f.cells;
+      arr.markers.push_back(m);
+    };
+    for (std::size_t k = 0; k < res.frontiers.size(); ++k) {
+      const bool chosen = static_cast<int>(res.frontiers[k].id) == res.chosen_frontier_id;
+      add("frontiers", static_cast<int>(k), res.frontiers[k], 0.0f, chosen ? 1.0f : 0.4f, chosen ? 0.0f : 1.0f);
+    }
+    for (std::size_t k = 0; k < res.dropped_frontiers.size(); ++k) add("dropped", static_cast<int>(k), res.dropped_frontiers[k], 1.0f, 0.1f, 0.1f);
+    frontiers_pub_.publish(arr);
+  }
+
+  // Applies a pause / resume asked for on explore/resume; true when the state changed.
+  bool updatePause() {
+    const bool want = pause_requested_;
+    if (want == paused_) return false;
+    paused_ = want;
+    if (paused_) {
+      if (current_goal_) preemptCurrentGoal();
+      pending_goal_.reset();
+      ROS_INFO("navigator: paused (explore/resume false)");
+    } else {
+      ROS_INFO("navigator: resumed");
+    }
+    sample(paused_ ? "paused" : "computing_goal");
+    return true;
   }
 
   // The goal's distance to the nearest cell of the frontier it was chosen for (GoalFrontierWatch).
@@ -587,7 +654,7 @@ class NavigatorNode {
     if (preempt) {
       ROS_INFO("navigator: the current goal's frontier is explored; choosing the next goal");
       preemptCurrentGoal();
-      startRequest(false);
+      if (!pause_requested_) startRequest(false);
       if (request_.valid()) return;  // still paused; resumed when the goal arrives
     }
     if (sync_) callSim(resume_);
@@ -640,7 +707,12 @@ class NavigatorNode {
 
   void step() {
     if (!started_ && !initialize()) return;
-    if (simElapsed() - last_sample_ >= sample_period_) sample(current_goal_ ? "exploring" : "computing_goal");
+    if (returning_) {
+      stepReturn();
+      return;
+    }
+    if (simElapsed() - last_sample_ >= sample_period_)
+      sample(paused_ ? "paused" : (current_goal_ ? "exploring" : "computing_goal"));
     if (time_limit_ > 0.0 && simElapsed() >= time_limit_) {
       finish("time_limit");
       return;
@@ -661,8 +733,9 @@ class NavigatorNode {
     if (request_.valid()) {
       if (request_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
       handleResponse(request_.get());
-      if (finished_ || request_.valid()) return;  // a frontier check may have started the next request
+      if (finished_ || returning_ || request_.valid()) return;  // a frontier check may have started the next request
     }
+    if (updatePause() || paused_) return;
     if (wallNow() < retry_after_wall_) return;
     const bool idle = !current_goal_ && !pending_goal_;
     // While driving, keep one fresh goal in reserve (asynchronous request, thesis §5.3), or, with
@@ -702,9 +775,8 @@ class NavigatorNode {
   }
 
   void finish(const std::string& reason) {
-    if (finished_) return;
+    if (finished_ || returning_) return;
     end_elapsed_ = started_ ? std::max(0.0, simElapsed()) : 0.0;
-    finished_ = true;
     if (request_.valid()) {
       request_.wait_for(std::chrono::seconds(5));
     }
@@ -716,14 +788,71 @@ class NavigatorNode {
       current_goal_.reset();
     }
     summary_.termination = reason;
-    sample("finished");
+    // The exploration's measurements end here; the drive back is not part of them.
+    final_moment_ = measureNow();
+    if (return_to_start_ && start_pose_ && (reason == "no_frontiers" || reason == "early_stop")) {
+      returning_ = true;
+      move_base_msgs::MoveBaseGoal g;
+      g.target_pose = *start_pose_;
+      g.target_pose.header.stamp = ros::Time::now();
+      move_base_.sendGoal(g);
+      return_progress_ = GoalProgressMonitor(progress_timeout_ > 0.0 ? progress_timeout_ : 30.0, progress_distance_);
+      return_progress_.start((ros::Time::now() - start_time_).toSec(), std::numeric_limits<double>::infinity());
+      ROS_INFO("navigator: %s; returning to the start (%.2f, %.2f)", reason.c_str(), start_pose_->pose.position.x,
+               start_pose_->pose.position.y);
+      explore_msgs::ExplorationStatus st;
+      st.header.stamp = ros::Time::now();
+      st.state = "returning";
+      st.strategy = summary_.strategy;
+      st.explored_pct = final_moment_.explored_pct;
+      status_pub_.publish(st);
+      return;
+    }
+    finalize();
+  }
+
+  // ~return_to_start: drive back to the start pose after the exploration ended (explore_lite's
+  // return_to_init); the results are written once there (or when it cannot get there).
+  void stepReturn() {
+    const double now = (ros::Time::now() - start_time_).toSec();
+    geometry_msgs::PoseStamped pose;
+    const bool have_pose = robotPose(&pose);
+    const double remaining = have_pose ? dist(pose.pose.position, start_pose_->pose.position) : -1.0;
+    const auto state = move_base_.getState();
+    if (state.isDone()) {
+      finishReturn(state == actionlib::SimpleClientGoalState::SUCCEEDED);
+      return;
+    }
+    const bool stalled = have_pose && return_progress_.stalled(now, remaining);
+    if (stalled || now - end_elapsed_ > return_timeout_ || !move_base_.isServerConnected()) {
+      move_base_.cancelGoal();
+      finishReturn(false);
+    }
+  }
+
+  void finishReturn(bool succeeded) {
+    if (!returning_) return;
+    returning_ = false;
+    geometry_msgs::PoseStamped pose;
+    ReturnToStart r;
+    r.reached = succeeded;
+    r.sim_time_s = (ros::Time::now() - start_time_).toSec();
+    if (robotPose(&pose)) r.distance_m = dist(pose.pose.position, start_pose_->pose.position);
+    summary_.return_to_start = r;
+    ROS_INFO("navigator: back at the start %s (%.2f m from it)", succeeded ? "(reached)" : "(not reached)", r.distance_m);
+    finalize();
+  }
+
+  void finalize() {
+    finished_ = true;
+    sample("finished", &final_moment_);
     summary_.sim_time_s = std::max(0.0, simElapsed());
-    summary_.distance_m = record_.samples().back().distance_m;
-    summary_.explored_pct = last_pct_;
+    summary_.distance_m = final_moment_.distance_m;
+    summary_.explored_pct = final_moment_.explored_pct;
     summary_.wall_time_s = wallNow() - start_wall_;
     summary_.localization = localization_.summary();
     measureMapAlignment();
-    ROS_INFO("navigator: finished (%s): %.1f s, %.1f m, %.1f %% explored, %u/%u goals failed, %u fallbacks", reason.c_str(),
+    ROS_INFO("navigator: finished (%s): %.1f s, %.1f m, %.1f %% explored, %u/%u goals failed, %u fallbacks", summary_.termination.c_str(),
              summary_.sim_time_s, summary_.distance_m, summary_.explored_pct, summary_.goals_failed,
              summary_.goals_selected, summary_.fallbacks);
     if (!results_dir_.empty()) {
@@ -797,6 +926,15 @@ class NavigatorNode {
   std::vector<geometry_msgs::Point> blacklist_;
   RunSummary summary_;
   ExplorationRecord record_;
+  // explore_lite-style controls
+  ros::Subscriber resume_sub_;
+  ros::Publisher frontiers_pub_;
+  std::atomic<bool> pause_requested_{false};
+  bool paused_ = false, return_to_start_ = false, returning_ = false;
+  double return_timeout_ = 600;
+  std::optional<geometry_msgs::PoseStamped> start_pose_;
+  GoalProgressMonitor return_progress_;
+  RunMoment final_moment_;
 };
 
 }  // namespace partial_map

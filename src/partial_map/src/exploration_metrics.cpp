@@ -164,7 +164,16 @@ std::string summaryJson(const RunSummary& s, const ExplorationRecord& record) {
     o << (first ? "" : ", ") << jsonString(reason) << ": " << count;
     first = false;
   }
-  o << "}\n}\n";
+  o << "},\n  \"return_to_start\": ";
+  if (s.return_to_start) {
+    const ReturnToStart& r = *s.return_to_start;
+    o << "{\"reached\": " << (r.reached ? "true" : "false") << ", \"distance_m\": "
+      << (r.distance_m < 0 ? std::string("null") : jsonNumber(r.distance_m)) << ", \"sim_time_s\": " << jsonNumber(r.sim_time_s)
+      << "}";
+  } else {
+    o << "null";
+  }
+  o << "\n}\n";
   return o.str();
 }
 

@@ -143,14 +143,20 @@ TEST(ExplorationRecord, LocalizationIsNullWithoutGroundTruthAndAnObjectWithIt) {
             std::string::npos);
 }
 
-// frontiers_dropped: the frontier rules' drops by reason, the last key (an empty object without any).
+// frontiers_dropped: the frontier rules' drops by reason (an empty object without any);
+// return_to_start: null unless the navigator drove back, the last key.
 TEST(ExplorationRecord, FrontiersDroppedByReason) {
   ExplorationRecord r;
   RunSummary s;
-  EXPECT_NE(summaryJson(s, r).find("\"frontiers_dropped\": {}\n}\n"), std::string::npos) << summaryJson(s, r);
+  EXPECT_NE(summaryJson(s, r).find("\"frontiers_dropped\": {},\n"), std::string::npos) << summaryJson(s, r);
   s.frontiers_dropped["little_unknown"] = 12;
   s.frontiers_dropped["too_small"] = 3;
-  EXPECT_NE(summaryJson(s, r).find("\"frontiers_dropped\": {\"little_unknown\": 12, \"too_small\": 3}\n}\n"),
+  EXPECT_NE(summaryJson(s, r).find("\"frontiers_dropped\": {\"little_unknown\": 12, \"too_small\": 3},\n"),
+            std::string::npos)
+      << summaryJson(s, r);
+  EXPECT_NE(summaryJson(s, r).find("\"return_to_start\": null\n}\n"), std::string::npos);
+  s.return_to_start = ReturnToStart{true, 0.12, 420.5};
+  EXPECT_NE(summaryJson(s, r).find("\"return_to_start\": {\"reached\": true, \"distance_m\": 0.12, \"sim_time_s\": 420.5}\n}\n"),
             std::string::npos)
       << summaryJson(s, r);
 }

@@ -104,6 +104,13 @@ class ExplorationRecord {
   std::optional<RunMoment> layout_early_stop_first_;
 };
 
+// ~return_to_start: the drive back to the start pose after the exploration ended.
+struct ReturnToStart {
+  bool reached = false;     // move_base reported the start reached
+  double distance_m = -1;   // robot to the start pose when it ended (map frame); -1 unknown
+  double sim_time_s = 0;    // when it ended, simulated s since the start
+};
+
 struct RunSummary {
   std::string world, strategy, termination;
   double alpha = 0.5;
@@ -118,10 +125,12 @@ struct RunSummary {
   // Frontiers the exploration node's frontier rules dropped, by reason, summed over the goal
   // requests (extension key "frontiers_dropped"; a frontier dropped at five requests counts five).
   std::map<std::string, unsigned> frontiers_dropped;
+  // Extension key "return_to_start": null unless ~return_to_start drove back.
+  std::optional<ReturnToStart> return_to_start;
 };
 
 // summary.json with the SPEC §7 keys plus "goals_repeated", "goals_preempted", "goals_succeeded",
-// "layout_early_stop_first", "localization", "map_alignment" and "frontiers_dropped"; goals.csv beside it lists every goal, its
+// "layout_early_stop_first", "localization", "map_alignment", "frontiers_dropped" and "return_to_start"; goals.csv beside it lists every goal, its
 // outcome and, for failures, the reason.
 std::string summaryJson(const RunSummary& s, const ExplorationRecord& record);
 bool writeSummaryJson(const std::string& path, const RunSummary& s, const ExplorationRecord& record);

@@ -26,7 +26,7 @@ SPEC_KEYS = {"world", "strategy", "alpha", "seed", "termination", "sim_time_s", 
              "layout_latency_ms", "fallbacks", "wall_time_s"}
 # Documented extensions (package README); the SPEC keys keep their names and meaning.
 EXTENSION_KEYS = {"goals_repeated", "goals_preempted", "goals_succeeded", "layout_early_stop_first", "localization",
-                  "map_alignment", "frontiers_dropped"}
+                  "map_alignment", "frontiers_dropped", "return_to_start"}
 
 
 class NavigatorTest(unittest.TestCase):
