@@ -145,11 +145,11 @@ class NavigatorNode {
   }
   // The planner's newest global path: its length is the distance still to drive (progress_timeout).
   void onPlan(const nav_msgs::Path::ConstPtr& msg) {
-    double length = 0.0;
-    for (std::size_t k = 1; k < msg->poses.size(); ++k)
-      length += dist(msg->poses[k - 1].pose.position, msg->poses[k].pose.position);
+    std::vector<Point2> path;
+    path.reserve(msg->poses.size());
+    for (const auto& p : msg->poses) path.push_back({p.pose.position.x, p.pose.position.y});
     std::lock_guard<std::mutex> lock(data_mutex_);
-    plan_length_ = length;
+    plan_ = std::move(path);
     plan_stamp_ = msg->header.stamp;
     plan_end_.reset();
     if (!msg->poses.empty()) plan_end_ = msg->poses.back().pose.position;
@@ -752,25 +752,25 @@ class NavigatorNode {
     else if (refresh || recheck) startRequest(!precompute_next_goal_);
   }
 
-  // ~progress_timeout: the distance still to drive is the planner's newest path to this goal when
-  // there is one (its end near the goal, planned after the goal was sent), else the straight line.
+  // ~progress_timeout: the distance still to drive is measured along the planner's newest path to
+  // this goal when there is one (its end near the goal, planned after the goal was sent), else the
+  // straight line.
   void checkProgress() {
     last_progress_check_ = simElapsed();
+    geometry_msgs::PoseStamped pose;
+    if (!robotPose(&pose)) return;
+    const Point2 robot{pose.pose.position.x, pose.pose.position.y};
     double remaining = -1.0;
     {
       std::lock_guard<std::mutex> lock(data_mutex_);
       if (plan_end_ && plan_stamp_ >= sent_stamp_ && dist(*plan_end_, current_goal_->pose.position) < 0.5)
-        remaining = plan_length_;
+        remaining = remainingAlongPath(plan_, robot);
     }
     if (remaining >= 0.0 && !progress_on_plan_) {
       progress_on_plan_ = true;  // from the straight line to the path: a new baseline, not a stall
       progress_.start(simElapsed(), remaining);
     }
-    if (remaining < 0.0) {
-      geometry_msgs::PoseStamped pose;
-      if (!robotPose(&pose)) return;
-      remaining = dist(pose.pose.position, current_goal_->pose.position);
-    }
+    if (remaining < 0.0) remaining = dist(pose.pose.position, current_goal_->pose.position);
     if (progress_.stalled(simElapsed(), remaining)) no_progress_ = true;
   }
 
@@ -918,7 +918,7 @@ class NavigatorNode {
   double progress_timeout_ = 30, progress_distance_ = 0.5, last_progress_check_ = -1e9;
   std::string plan_topic_;
   ros::Subscriber plan_sub_;
-  double plan_length_ = 0;
+  std::vector<Point2> plan_;
   ros::Time plan_stamp_, sent_stamp_;
   std::optional<geometry_msgs::Point> plan_end_;
   bool decision_log_ = true;

@@ -15,6 +15,23 @@ double nearestFrontierCell(const GridMap& grid, const std::vector<Frontier>& fro
   return best;
 }
 
+double remainingAlongPath(const std::vector<Point2>& path, const Point2& robot) {
+  if (path.empty()) return 0.0;
+  std::size_t nearest = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const double d = std::hypot(path[k].x - robot.x, path[k].y - robot.y);
+    if (d < best) {
+      best = d;
+      nearest = k;
+    }
+  }
+  double rest = best;
+  for (std::size_t k = nearest + 1; k < path.size(); ++k)
+    rest += std::hypot(path[k].x - path[k - 1].x, path[k].y - path[k - 1].y);
+  return rest;
+}
+
 void GoalFrontierWatch::reset(double chosen_distance) {
   chosen_distance_ = chosen_distance;
   misses_ = 0;

@@ -235,3 +235,22 @@ TEST(GoalProgressMonitor, DetourThenProgressAndDisabled) {
   off.start(0.0, 10.0);
   EXPECT_FALSE(off.stalled(1e6, 10.0));
 }
+
+TEST(GoalProgressMonitor, RemainingAlongThePlanShrinksAsTheRobotFollowsIt) {
+  // An L-shaped plan: 4 m east, then 3 m north.
+  std::vector<Point2> plan;
+  for (int k = 0; k <= 40; ++k) plan.push_back({0.1 * k, 0.0});
+  for (int k = 1; k <= 30; ++k) plan.push_back({4.0, 0.1 * k});
+  EXPECT_NEAR(remainingAlongPath(plan, {0.0, 0.0}), 7.0, 1e-9);
+  EXPECT_NEAR(remainingAlongPath(plan, {2.0, 0.1}), 5.1, 1e-9);  // 0.1 m off the plan, 5 m along it
+  EXPECT_NEAR(remainingAlongPath(plan, {4.0, 3.0}), 0.0, 1e-9);
+  EXPECT_EQ(remainingAlongPath({}, {1.0, 1.0}), 0.0);
+  // The same plan, never republished, with the robot driving along it: steady progress.
+  GoalProgressMonitor m(30.0, 0.5);
+  m.start(0.0, remainingAlongPath(plan, {0.0, 0.0}));
+  for (int t = 0; t <= 60; ++t) {
+    const double along = std::min(7.0, 0.1 * t);
+    const Point2 robot = along <= 4.0 ? Point2{along, 0.0} : Point2{4.0, along - 4.0};
+    ASSERT_FALSE(m.stalled(t, remainingAlongPath(plan, robot))) << t;
+  }
+}

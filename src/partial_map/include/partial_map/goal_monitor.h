@@ -44,6 +44,12 @@ class GoalFrontierWatch {
   unsigned long last_seq_ = 0;
 };
 
+// Distance still to drive along `path` (the planner's global plan, start to goal): from the robot to
+// the nearest path point, then along the path to its end. It shrinks as the robot follows the plan
+// even when the planner does not publish a new one (it replans only as the map changes). 0 for an
+// empty path.
+double remainingAlongPath(const std::vector<Point2>& path, const Point2& robot);
+
 // explore_lite's progress_timeout: a goal has failed when the distance still to drive has not
 // fallen `min_progress` below its best for `timeout` seconds. The distance is the planner's newest
 // path length when there is one, otherwise the straight line (a detour makes the straight line
