@@ -53,12 +53,105 @@ def test_minor_directions_dropped():
     assert out.tolist() == [0, 0, 0, -1]
 
 
+def test_building_directions_kept_furniture_directions_dropped():
+    # 0 deg: the long walls; 90 deg: short perpendicular walls (3.5 % of the length);
+    # 45 deg: one 2.5 m chamfer (1.4 %); 30 deg: furniture edges, many but all under 2 m
+    # (6 %); 120 deg: one 0.4 m stray segment.
+    centres = np.radians([0.0, 90.0, 45.0, 30.0, 120.0])
+    labels = np.array([0] * 10 + [1] * 5 + [2] + [3] * 8 + [4])
+    lengths = np.array([15.0] * 10 + [1.3] * 5 + [2.5] + [1.4] * 8 + [0.4])
+    out = ac.select_directions(labels, centres, lengths, 0.03, 2.0, 8.0)
+    kept = sorted(set(out[out >= 0].tolist()))
+    assert kept == [0, 1, 2]
+    assert (out[labels == 3] == -1).all() and (out[labels == 4] == -1).all()
+    # A share threshold alone keeps the furniture and drops the chamfer.
+    share = ac.drop_minor_directions(labels, lengths, 0.03)
+    assert sorted(set(share[share >= 0].tolist())) == [0, 1, 3]
+
+
+def test_clutter_mask_furniture_not_walls():
+    from map_analyzer.wall_segments import clutter_mask
+    walls = np.zeros((60, 80), np.uint8)
+    walls[5, 5:75] = 1                      # a 7 m wall
+    walls[20:28, 20:30] = 1                 # a 1 m desk
+    walls[40:44, 60:64] = 1                 # a column
+    unknown = np.zeros(walls.shape, bool)
+    m = clutter_mask(walls, unknown, RES, 1.5)
+    assert m[20:28, 20:30].all() and m[40:44, 60:64].all() and not m[5].any()
+    unknown[40:44, 64:68] = True            # seen next to unknown cells: maybe part of a wall
+    assert not clutter_mask(walls, unknown, RES, 1.5)[40:44, 60:64].any()
+
+
 def test_spatial_clustering_splits_at_the_distance_threshold():
     # Horizontal segments at y = 0, 0.2 (two faces of one wall), 0.85 (chained), 3.0 (another wall).
     segs = np.array([[0, 0, 2, 0], [0, 0.2, 2, 0.2], [3, 0.85, 5, 0.85], [0, 3.0, 4, 3.0]], float)
     labels = np.zeros(4, int)
     wall, _ = sc.spatial_clusters(segs, labels, np.array([0.0]), 0.9)
     assert wall[0] == wall[1] == wall[2] != wall[3]
+
+
+def test_short_segments_join_a_wall_but_do_not_chain_two():
+    # Two walls 2.7 m apart (both faces each), and the 0.3 m end caps of a dashed wall
+    # crossing between them every 0.45 m: single linkage chains everything into one wall.
+    segs = [[0, 0.0, 8, 0.0], [0, 0.3, 8, 0.3], [0, 2.7, 8, 2.7], [0, 3.0, 8, 3.0]]
+    segs += [[4.0, y, 4.3, y] for y in np.arange(0.6, 2.5, 0.45)]
+    segs += [[9.0, 0.1, 9.5, 0.1]]          # a short piece of the first wall, beyond its end
+    segs = np.array(segs, float)
+    labels = np.zeros(len(segs), int)
+    thesis, _ = sc.spatial_clusters(segs, labels, np.array([0.0]), 0.9, 0.35)
+    assert thesis[0] == thesis[2]
+    wall, _ = sc.spatial_clusters(segs, labels, np.array([0.0]), 0.9, 0.35, bridge_length=1.0)
+    assert wall[0] == wall[1] != wall[2] == wall[3]
+    assert wall[-1] == wall[0]              # a short piece still joins its wall
+    lines = representative_lines(segs, wall, np.zeros(wall.max() + 1, int), np.array([0.0]), 0.8)
+    assert sorted(round(ln.offset, 2) for ln in lines) == [0.15, 2.85]   # the caps make no wall
+
+
+def test_line_goes_through_the_wall_holding_most_length():
+    # Both faces of a wall at y = 0 / 0.2 (6 m), chained to a staggered 4 m wall at y = 0.55.
+    segs = np.array([[0, 0.0, 6, 0.0], [0, 0.2, 6, 0.2], [5, 0.55, 9, 0.55], [5, 0.75, 9, 0.75]], float)
+    lines = representative_lines(segs, np.zeros(4, int), np.array([0]), np.array([0.0]), 0.5)
+    assert abs(lines[0].offset - 0.1) < 0.03
+    lines = representative_lines(segs, np.zeros(4, int), np.array([0]), np.array([0.0]), 0.5, window=0.0)
+    assert lines[0].offset > 0.25           # the plain midhinge lands between the walls
+
+
+def test_wall_stub_between_two_doors_read_off_the_grid():
+    # Wall y = 5.0 (0.2 m thick) from x 0..3, a 0.3 m stub at 4..4.3, wall from 5.3: two 1 m
+    # doors. Hough gives no segment on the stub, so the gap 3..5.3 looks wider than a door.
+    occ = np.zeros((100, 120), bool)
+    occ[49:51, 0:30] = True
+    occ[49:51, 40:43] = True
+    occ[49:51, 53:120] = True
+    segs = np.array([[0.0, 5.0, 2.8, 5.0], [5.5, 5.0, 12.0, 5.0]])
+    lab = np.zeros(2, int)
+    plain = representative_lines(segs, lab, np.array([0]), np.array([0.0]), 0.8, 2.0, occ, RES)
+    assert len(plain[0].intervals) == 2
+    read = representative_lines(segs, lab, np.array([0]), np.array([0.0]), 0.8, 2.0, occ, RES, band=0.1)
+    assert read[0].intervals.tolist() == [[pytest.approx(0.0, abs=0.05), pytest.approx(12.0, abs=0.05)]]
+    # A pillar (0.8 m across) standing on the line between two walls is not wall (smaller
+    # columns and furniture are clutter, taken out before: test_clutter_mask_...).
+    occ2 = np.zeros((100, 120), bool)
+    occ2[49:51, 0:30] = True
+    occ2[46:54, 43:51] = True
+    occ2[49:51, 63:120] = True
+    segs2 = np.array([[0.0, 5.0, 2.8, 5.0], [6.5, 5.0, 12.0, 5.0]])
+    col = representative_lines(segs2, lab, np.array([0]), np.array([0.0]), 0.8, 2.0, occ2, RES, band=0.1)
+    assert len(col[0].intervals) == 2
+
+
+def test_corridor_crossed_by_a_room_wall_stays_open_with_doors_near_the_junctions():
+    # A partition y = 5 ends on the corridor wall x = 4; the corridor (x 4.2..6) is crossed by
+    # the partition's line up to the far corridor wall x = 6. Both corridor walls have a door
+    # starting 0.3 m above the line: probed at 0.4 m they look like jambs.
+    occ = np.zeros((120, 100), bool)
+    occ[49:51, 0:40] = True                  # partition
+    occ[0:53, 40:42] = True                  # corridor wall x = 4, door from y = 5.3
+    occ[63:120, 40:42] = True
+    occ[0:53, 60:62] = True                  # corridor wall x = 6, door from y = 5.3
+    occ[63:120, 60:62] = True
+    iv = np.array([[0.0, 4.2], [5.99, 6.2]])
+    assert len(close_doorways(iv, 0.0, 5.0, 2.0, occ, RES)) == 2
 
 
 def test_representative_line_through_the_wall_centre_and_coverage():

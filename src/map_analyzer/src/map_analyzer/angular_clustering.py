@@ -72,3 +72,31 @@ def drop_minor_directions(labels, weights, min_fraction):
     out = labels.copy()
     out[weak[labels]] = -1
     return out
+
+
+def select_directions(labels, centres, lengths, min_fraction, min_wall, bandwidth_deg):
+    """The building's wall directions among the angular clusters: labels with -1 for the
+    segments of the others (ignored from then on).
+
+    A building has few wall directions: a dominant one, its perpendicular, and the odd oblique
+    wall; furniture, clutter, curved walls and noise add directions made of short segments,
+    and in a furnished room they can carry a few percent of all edge length (a share
+    threshold alone kept them, and dropped env08's real 45-degree chamfers, 1 % of its walls).
+    Kept: the direction with most wall length; its perpendicular (within the bandwidth) when
+    it carries `min_fraction` of the length; any direction holding a straight wall of at
+    least `min_wall` metres (furniture is shorter, a real oblique wall is not).
+    """
+    if labels.size == 0:
+        return labels
+    k = int(labels.max()) + 1
+    per = np.bincount(labels, lengths, minlength=k)
+    longest = np.zeros(k)
+    np.maximum.at(longest, labels, lengths)
+    top = int(np.argmax(per))
+    d = np.abs(np.mod(centres[:k] - centres[top], math.pi) - math.pi / 2)   # 0 when perpendicular
+    keep = longest >= min_wall
+    keep |= (d <= math.radians(bandwidth_deg)) & (per >= min_fraction * per.sum())
+    keep[top] = True
+    out = labels.copy()
+    out[~keep[labels]] = -1
+    return out

@@ -1,7 +1,7 @@
 """Step 4b (thesis §4.3.1): one representative line per wall cluster.
 
 The line has the cluster's direction alpha and passes through the median of the segments'
-midpoints (their offsets across the line). Canny gives two edges per wall, one on each side,
+midpoints (their offsets across the line) in the thesis. Canny gives two edges per wall, one on each side,
 so a plain median lands on one face of the wall; here the length-weighted midhinge (mean of
 the weighted 25th and 75th percentiles) is used: as robust as the median to a few clutter
 segments, and it puts a two-sided wall's line on the wall's centre. Each line also keeps the union of its segments'
@@ -14,6 +14,29 @@ ends on a wall crossing the line (the line of a room wall crossing a corridor: w
 the gap's end on both sides), the gap is open space and stays uncovered. Without this, an edge of the face arrangement that
 happens to lie in a doorway has zero coverage, and DBSCAN (single linkage through such an
 edge) merges the two rooms; the thesis's pure coverage weight has that weakness.
+
+Hough only returns segments with `hough_vote_length` of edge support, so the short wall pieces
+that frame doorways are missed: the 0.3 m stub between two doors side by side, the jambs of
+open-fronted cubicles, the end of a partition wall meeting the line. Their gaps then look wider
+than a door (two doors and the stub between them: 2.3 m) or end nowhere, and the rooms merge
+(most unmatched rooms of the laser-traced plans). So the observed wall of a line (§4.3.1's
+coverage) is also read off the occupancy grid: runs of wall cells within `band` of the line
+(the line is the wall's centre) are added to the segments' projections, then doorways are
+closed. A run counts when wall stands beside it (a wall meeting or crossing the line) or when it
+is a free-standing piece of this wall: at least `min_run` long and no thicker than the line's
+own wall; a pillar on the line is thicker (furniture and columns are taken out before, see
+wall_segments.clutter_mask).
+
+With those runs, the line of a room wall that crosses a corridor has intervals on both corridor
+walls, and a corridor wall with a door close to the junction is free 0.4 m off the line on that
+side: the crossing looked like two jambs and the corridor was cut. A gap is therefore not closed
+when both its ends lie on walls crossing the line near it (probed from just beyond the line's
+own wall); one such end is a door next to a wall corner and is closed.
+
+The line passes through the weighted midhinge of the segments in the densest `window` of
+offsets (one wall seen on both faces): a cluster may still chain walls a few tenths of a metre
+apart (staggered partitions, a long wall drawn at slightly different offsets), and a line
+between them fits neither.
 """
 from dataclasses import dataclass, field
 
@@ -49,12 +72,43 @@ class WallLine:
         return np.clip(np.minimum(hi[:, None], b) - np.maximum(lo[:, None], a), 0, None).sum(axis=1)
 
 
+def _densest_window(values, weights, width):
+    """Mask of the values in the window of `width` holding the most weight."""
+    order = np.argsort(values)
+    v, cw = values[order], np.r_[0.0, np.cumsum(weights[order])]
+    hi = np.searchsorted(v, v + width, side="right")
+    best = int(np.argmax(cw[hi] - cw[np.arange(v.size)]))
+    keep = np.zeros(v.size, dtype=bool)
+    keep[order[best:hi[best]]] = True
+    return keep
+
+
 def _weighted_midhinge(values, weights):
     order = np.argsort(values)
     v = values[order]
     cw = np.cumsum(weights[order])
     q = lambda f: v[min(len(v) - 1, np.searchsorted(cw, f * cw[-1]))]
     return 0.5 * (q(0.25) + q(0.75))
+
+
+def _walled_sides(point, normal, direction, occ, resolution, near, far, half=0.3):
+    """Wall cells on the - and + side of the line beside `point` (within `half` along it),
+    between `near[side]` and `far` across."""
+    h, w = occ.shape
+    ks = np.linspace(-half, half, 7)
+    walled = []
+    for side, e in ((-1.0, near[0]), (1.0, near[1])):
+        d = np.arange(e, far + 1e-9, resolution)
+        if d.size == 0:
+            d = np.array([e])
+        off = side * np.repeat(d, ks.size)
+        along = np.tile(ks, d.size)
+        pts = point[None, :] + off[:, None] * normal[None, :] + along[:, None] * direction[None, :]
+        c = np.floor(pts[:, 0] / resolution).astype(int)
+        r = np.floor(pts[:, 1] / resolution).astype(int)
+        ok = (r >= 0) & (r < h) & (c >= 0) & (c < w)
+        walled.append(bool(occ[r[ok], c[ok]].any()))
+    return walled
 
 
 def _is_jamb(point, normal, direction, occ, resolution, probe=0.4, half=0.3):
@@ -64,29 +118,129 @@ def _is_jamb(point, normal, direction, occ, resolution, probe=0.4, half=0.3):
     crossing a corridor); a door jamb, even one next to a T-junction with a partition wall on
     one side, has free space on at least one side.
     """
+    return not all(_walled_sides(point, normal, direction, occ, resolution, (probe, probe), probe, half))
+
+
+def _crossed_near(point, normal, direction, occ, resolution, own, probe=0.4):
+    """A wall crosses the line at `point` when probed from just beyond the line's own wall
+    (`own`, see wall_extent) out to `probe`: also when it stops within `probe` on one side
+    (a corridor wall with a door close to the junction, a thick wall's overhang)."""
+    near = (own[0] + resolution, own[1] + resolution)
+    return all(_walled_sides(point, normal, direction, occ, resolution, near, probe))
+
+
+def wall_extent(iv, alpha, offset, occ, resolution, reach=0.5, stat=np.median):
+    """Median (`stat`) distance from the line to the last wall cell of its own wall, on the -
+    and + side, over the covered stretches (the line runs along the wall's centre, so about
+    half the wall's thickness on each side)."""
+    if len(iv) == 0:
+        return 0.0, 0.0
+    u = np.array([np.cos(alpha), np.sin(alpha)])
+    n = line_normal(alpha)
+    t = np.concatenate([np.arange(a, b, resolution) for a, b in iv])
+    if t.size == 0:
+        return 0.0, 0.0
+    if t.size > 100:
+        t = t[np.linspace(0, t.size - 1, 100).astype(int)]
     h, w = occ.shape
-    ks = np.linspace(-half, half, 7)
-    walled = []
+    step = 0.5 * resolution
+    ks = np.arange(1, int(reach / step) + 1) * step
+    out = []
     for side in (-1.0, 1.0):
-        pts = point[None, :] + side * probe * normal[None, :] + ks[:, None] * direction[None, :]
-        c = np.floor(pts[:, 0] / resolution).astype(int)
-        r = np.floor(pts[:, 1] / resolution).astype(int)
+        q = t[:, None, None] * u + (offset + side * ks)[None, :, None] * n
+        c = np.clip(np.floor(q[..., 0] / resolution).astype(int), 0, w - 1)
+        r = np.clip(np.floor(q[..., 1] / resolution).astype(int), 0, h - 1)
+        o = occ[r, c]
+        first_free = np.where((~o).any(axis=1), (~o).argmax(axis=1), ks.size)
+        ext = np.where(first_free > 0, ks[np.maximum(first_free - 1, 0)], 0.0)
+        out.append(float(stat(ext)))
+    return out[0], out[1]
+
+
+def _walled_beside(runs, alpha, offset, occ, resolution, probe=0.4):
+    """Per stretch [t0, t1] of the line: is there wall `probe` metres off the line beside it
+    (within 0.1 m of its ends along the line), on either side?"""
+    u = np.array([np.cos(alpha), np.sin(alpha)])
+    n = line_normal(alpha)
+    f = np.linspace(0.0, 1.0, 7)
+    ks = (runs[:, :1] - 0.1) + f[None, :] * (runs[:, 1:2] - runs[:, :1] + 0.2)     # (R, 7)
+    h, w = occ.shape
+    out = np.zeros(len(runs), dtype=bool)
+    for side in (-1.0, 1.0):
+        pts = ks[..., None] * u + (offset + side * probe) * n                     # (R, 7, 2)
+        c = np.floor(pts[..., 0] / resolution).astype(int)
+        r = np.floor(pts[..., 1] / resolution).astype(int)
         ok = (r >= 0) & (r < h) & (c >= 0) & (c < w)
-        walled.append(bool(occ[r[ok], c[ok]].any()))
-    return not (walled[0] and walled[1])
+        out |= (occ[np.clip(r, 0, h - 1), np.clip(c, 0, w - 1)] & ok).any(axis=1)
+    return out
 
 
-def close_doorways(iv, alpha, offset, max_gap, occ, resolution):
-    """Merge consecutive covered intervals separated by a doorway (see the module doc)."""
+def occupied_runs(alpha, offset, occ, resolution, band, min_run, own=None):
+    """Stretches [t0, t1] of the line with wall cells within `band` across (see the module doc).
+
+    A run with wall beside it (probed off the line on either side) is a wall meeting or
+    crossing the line and counts. A free-standing run counts when it is a piece of this wall:
+    at least `min_run` long and no thicker than the line's own wall (`own`, see wall_extent);
+    a column or a piece of furniture standing on the line is thicker, or shorter.
+    """
+    h, w = occ.shape
+    u = np.array([np.cos(alpha), np.sin(alpha)])
+    n = line_normal(alpha)
+    corners = np.array([[0.0, 0.0], [w, 0.0], [0.0, h], [w, h]]) * resolution
+    tc = corners @ u
+    step = 0.5 * resolution
+    t = np.arange(tc.min(), tc.max() + step, step)
+    pts = t[:, None] * u[None, :] + offset * n[None, :]
+    inside = (pts[:, 0] >= 0) & (pts[:, 0] < w * resolution) & (pts[:, 1] >= 0) & (pts[:, 1] < h * resolution)
+    t, pts = t[inside], pts[inside]
+    if t.size == 0:
+        return np.zeros((0, 2))
+    ks = np.arange(-band, band + 1e-9, step)
+    q = pts[:, None, :] + ks[None, :, None] * n[None, None, :]
+    c = np.clip(np.floor(q[..., 0] / resolution).astype(int), 0, w - 1)
+    r = np.clip(np.floor(q[..., 1] / resolution).astype(int), 0, h - 1)
+    walled = occ[r, c].any(axis=1)
+    if not walled.any():
+        return np.zeros((0, 2))
+    d = np.diff(np.r_[0, walled.astype(np.int8), 0])
+    starts, ends = np.flatnonzero(d == 1), np.flatnonzero(d == -1) - 1
+    runs = []
+    for a, b in zip(starts, ends):
+        t0, t1 = t[a] - 0.5 * step, t[b] + 0.5 * step
+        if runs and t0 - runs[-1][1] <= resolution:  # a one-cell hole is not a gap
+            runs[-1][1] = t1
+        else:
+            runs.append([t0, t1])
+    own = (band, band) if own is None else own
+    runs = np.array(runs).reshape(-1, 2)
+    beside = _walled_beside(runs, alpha, offset, occ, resolution)
+    keep = []
+    for (t0, t1), anchored in zip(runs, beside):
+        if anchored:
+            keep.append([t0, t1])
+        elif t1 - t0 >= min_run:
+            e = wall_extent(np.array([[t0, t1]]), alpha, offset, occ, resolution)
+            if e[0] <= max(own[0], band) + 2 * resolution and e[1] <= max(own[1], band) + 2 * resolution:
+                keep.append([t0, t1])
+    return np.array(keep).reshape(-1, 2)
+
+
+def close_doorways(iv, alpha, offset, max_gap, occ, resolution, own=None):
+    """Merge consecutive covered intervals separated by a doorway (see the module doc): a gap
+    of at most `max_gap` whose ends are both jambs, and not both on walls crossing the line
+    near it (a corridor crossed by the line of a room wall, doors close to the junctions)."""
     if len(iv) < 2 or max_gap <= 0 or occ is None:
         return iv
     u = np.array([np.cos(alpha), np.sin(alpha)])
     n = line_normal(alpha)
+    own = wall_extent(iv, alpha, offset, occ, resolution) if own is None else own
     out = [list(iv[0])]
     for a, b in iv[1:]:
         gap_lo = out[-1][1]
-        if a - gap_lo <= max_gap and _is_jamb(gap_lo * u + offset * n, n, u, occ, resolution) \
-                and _is_jamb(a * u + offset * n, n, u, occ, resolution):
+        pa, pb = gap_lo * u + offset * n, a * u + offset * n
+        if a - gap_lo <= max_gap and _is_jamb(pa, n, u, occ, resolution) and _is_jamb(pb, n, u, occ, resolution) \
+                and not (_crossed_near(pa, n, u, occ, resolution, own)
+                         and _crossed_near(pb, n, u, occ, resolution, own)):
             out[-1][1] = max(out[-1][1], b)
         else:
             out.append([a, b])
@@ -107,8 +261,9 @@ def _union(intervals):
 
 
 def representative_lines(segments, wall_labels, wall_angle_ids, centres, min_wall_length, door_width=0.0,
-                         occ=None, resolution=0.1):
-    """Build the WallLine of every wall cluster whose covered length reaches min_wall_length."""
+                         occ=None, resolution=0.1, band=0.0, min_run=0.2, window=0.45):
+    """Build the WallLine of every wall cluster whose covered length reaches min_wall_length
+    (by its segments); with `band` > 0 the wall cells along the line add to its intervals."""
     lines = []
     if len(segments) == 0:
         return lines
@@ -121,11 +276,18 @@ def representative_lines(segments, wall_labels, wall_angle_ids, centres, min_wal
         alpha = float(centres[a_id])
         n = line_normal(alpha)
         u = np.array([np.cos(alpha), np.sin(alpha)])
-        offset = float(_weighted_midhinge(mids[idx] @ n, seg_len[idx]))
+        off = mids[idx] @ n
+        # Through the wall holding most of the cluster's length, not between chained walls.
+        win = _densest_window(off, seg_len[idx], window) if window > 0 else np.ones(off.size, dtype=bool)
+        offset = float(_weighted_midhinge(off[win], seg_len[idx][win]))
         t = np.column_stack([segments[idx, 0:2] @ u, segments[idx, 2:4] @ u])
         iv = _union(np.sort(t, axis=1))
         covered = float((iv[:, 1] - iv[:, 0]).sum())
         if covered >= min_wall_length:
-            lines.append(WallLine(alpha, offset, close_doorways(iv, alpha, offset, door_width, occ, resolution),
+            own = wall_extent(iv, alpha, offset, occ, resolution) if occ is not None else (0.0, 0.0)
+            if band > 0 and occ is not None:
+                runs = occupied_runs(alpha, offset, occ, resolution, max(band, 0.5 * resolution), min_run, own)
+                iv = _union(np.vstack([iv, runs]))
+            lines.append(WallLine(alpha, offset, close_doorways(iv, alpha, offset, door_width, occ, resolution, own),
                                   covered))
     return lines

@@ -138,6 +138,34 @@ def add_gmapping_noise(data, rng, broken=0.08, speckle=0.002, jitter=0.3):
     return out
 
 
+def add_furniture(data, labels, rng, n, res, size=(0.4, 1.4), clearance=0.6, first_room=2):
+    """Up to `n` free-standing boxes (desks, cupboards) at random angles inside the rooms with
+    label >= first_room (room 1 of corridor_office is the corridor), at least `clearance` from
+    the walls and from each other; returns the grid with the boxes as walls."""
+    out = data.copy()
+    taken = np.zeros(data.shape, np.uint8)
+    rooms = np.unique(labels[labels >= first_room])
+    c = max(1, int(round(clearance / res)))
+    kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * c + 1, 2 * c + 1))
+    for _ in range(n):
+        k = rng.choice(rooms)
+        inner = cv2.erode((labels == k).astype(np.uint8), kernel) > 0
+        rr, cc = np.nonzero(inner & (taken == 0))
+        if rr.size == 0:
+            continue
+        i = rng.integers(rr.size)
+        w, h = rng.uniform(*size), rng.uniform(size[0], min(size[1], 0.8))
+        pts = cv2.boxPoints(((float(cc[i]), float(rr[i])), (w / res, h / res), float(rng.uniform(0, 180))))
+        m = np.zeros(data.shape, np.uint8)
+        cv2.fillPoly(m, [np.round(pts).astype(np.int32)], 1)
+        m = m > 0
+        if (m & ~inner).any() or (m & (taken > 0)).any():
+            continue
+        out[m] = 100
+        taken |= cv2.dilate(m.astype(np.uint8), kernel)
+    return out
+
+
 def bfs_order(data, start_rc):
     """Free cells reachable from start_rc (4-connected), in breadth-first order: (rows, cols)."""
     free = data == 0

@@ -12,14 +12,53 @@ import numpy as np
 from .grid_image import OCCUPIED
 
 
-def detect_wall_segments(img, resolution, params):
-    """Return segments as an (N, 4) array [x1, y1, x2, y2] in grid-frame metres."""
+def wall_image(img, resolution, params):
+    """Wall cells (uint8 0/1) after a closing that bridges the one-cell gaps of broken or
+    dotted walls (gmapping maps, walls rasterized at an angle, walls drawn as two outlines)."""
     occ = (img == OCCUPIED).astype(np.uint8)
-    # Closing bridges the one-cell gaps of broken or dotted walls (gmapping maps, walls
-    # rasterized at an angle) so that Hough sees them as continuous lines.
     k = 2 * int(round(params.wall_closing / resolution)) + 1
     if k > 1:
         occ = cv2.morphologyEx(occ, cv2.MORPH_CLOSE, np.ones((k, k), np.uint8))
+    return occ
+
+
+def clutter_mask(walls, unknown, resolution, max_length):
+    """Wall components (8-connected, after the closing) no longer than `max_length` that are
+    fully seen (no unknown cell next to them): furniture, columns, stray blobs (§4.3.1 wants
+    walls; a building's walls are connected and long). A short piece next to unknown cells
+    may be the seen part of a longer wall and is kept."""
+    out = np.zeros(walls.shape, dtype=bool)
+    if max_length <= 0:
+        return out
+    n, lab, stats, _ = cv2.connectedComponentsWithStats(walls, connectivity=8)
+    if n <= 1:
+        return out
+    w, h = stats[1:, cv2.CC_STAT_WIDTH], stats[1:, cv2.CC_STAT_HEIGHT]
+    cand = np.flatnonzero(np.minimum(w, h) * resolution <= max_length) + 1
+    if cand.size == 0:
+        return out
+    near_unknown = cv2.dilate(unknown.astype(np.uint8), np.ones((5, 5), np.uint8)) > 0
+    touch = np.bincount(lab[near_unknown], minlength=n) > 0
+    small = np.zeros(n, dtype=bool)
+    for k in cand:
+        if touch[k]:
+            continue
+        x, y, bw, bh = stats[k, :4]
+        ys, xs = np.nonzero(lab[y:y + bh, x:x + bw] == k)
+        (_, _), (a, b), _ = cv2.minAreaRect(np.column_stack([xs, ys]).astype(np.float32))
+        small[k] = (max(a, b) + 1) * resolution <= max_length
+    return small[lab]
+
+
+def segments_on(seg_m, mask, resolution):
+    """Fraction of each segment (grid metres) within one cell of `mask`."""
+    return segment_support(seg_m / resolution - 0.5, mask.astype(np.uint8))
+
+
+def detect_wall_segments(img, resolution, params, occ=None):
+    """Return segments as an (N, 4) array [x1, y1, x2, y2] in grid-frame metres."""
+    # Hough sees the closed walls, so broken walls give continuous lines.
+    occ = wall_image(img, resolution, params) if occ is None else occ
     walls = np.where(occ > 0, 0, 255).astype(np.uint8)
     # A one-pixel white border so walls touching the image border still get both edges.
     walls = cv2.copyMakeBorder(walls, 1, 1, 1, 1, cv2.BORDER_CONSTANT, value=255)
