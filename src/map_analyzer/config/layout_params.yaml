@@ -1,6 +1,7 @@
 # Defaults of every map_analyzer parameter (see README). Lengths in m, areas in m^2.
 occupied_threshold: 65
 speckle_max_area: 0.03
+clutter_max_length: 1.5
 wall_closing: 0.1
 canny_blur_sigma_px: 1.0
 canny_low: 50.0
@@ -13,10 +14,15 @@ hough_max_line_gap: 0.3
 segment_min_support: 0.8
 meanshift_bandwidth_deg: 8.0
 direction_min_fraction: 0.03
+direction_min_wall: 2.0
 spatial_cluster_distance: 0.9
 collinear_distance: 0.35
+spatial_bridge_length: 1.0
 min_wall_length: 0.8
 door_width: 2.0
+line_wall_band: 0.1
+line_wall_min_run: 0.2
+line_offset_window: 0.45
 extent_margin: 1.0
 face_overlap_threshold: 0.5
 room_dbscan_eps: 0.3

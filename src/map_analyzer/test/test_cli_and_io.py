@@ -138,3 +138,11 @@ def test_matching_measures():
     assert np.isclose(iou[0, 0], 50 / 60)
     ev = evaluate([box(0, 0, 0.5, 1.0), box(0.5, 0, 1.0, 1.0)], gt, 0.1)
     assert ev["precision"] == 1.0 and ev["recall"] == 1.0 and ev["mean_iou"] > 0.99
+
+
+def test_config_yaml_lists_every_parameter_with_its_default():
+    import yaml
+    from map_analyzer import LayoutParams
+    with open(os.path.join(HERE, "..", "config", "layout_params.yaml")) as f:
+        cfg = yaml.safe_load(f)
+    assert cfg == LayoutParams().to_dict()

@@ -32,6 +32,21 @@ def test_noisy_gmapping_like_office(rotation, seed):
     assert ev["precision"] >= 0.9 and ev["recall"] >= 0.9, ev
 
 
+@pytest.mark.parametrize("rotation", [0.0, 20.0, 37.0])
+def test_furnished_office_has_only_the_building_directions(rotation):
+    # Free-standing desks and cupboards at random angles: no wall direction, no wall.
+    data, lab, _ = sm.render(sm.corridor_office(4), RES, rotation)
+    for seed in range(4):
+        furnished = sm.add_furniture(data, lab, np.random.default_rng(seed), 20, RES)
+        assert (furnished == 100).sum() > (data == 100).sum() + 200    # the boxes are there
+        res = predict_layout(GridMap(furnished, RES), [])
+        dirs = np.degrees([ln.alpha for ln in res.lines])
+        off = np.minimum.reduce([np.abs((dirs - a + 90) % 180 - 90) for a in (rotation, rotation + 90)])
+        assert off.max() < 1.0, sorted(set(np.round(dirs, 1)))
+        ev = evaluate([r.polygon for r in res.rooms], lab, RES)
+        assert ev["precision"] >= 0.9 and ev["recall"] >= 0.9, (seed, ev["precision"], ev["recall"])
+
+
 def test_origin_pose_is_applied_to_outputs_and_frontiers(two_rooms):
     data, _, rooms = two_rooms
     g0 = GridMap(data, RES)

@@ -12,6 +12,9 @@ class LayoutParams:
     occupied_threshold: int = 65
     # Isolated occupied blobs smaller than this are speckle (gmapping noise), not walls [m^2].
     speckle_max_area: float = 0.03
+    # Wall components no longer than this (and fully seen) are clutter, not walls: furniture,
+    # columns; their segments make no wall direction and no wall [m] (0 = keep all).
+    clutter_max_length: float = 1.5
     # Morphological closing radius of the wall image before Canny [m] (0 = none).
     wall_closing: float = 0.1
     # Gaussian blur of the wall image before Canny, sigma in *pixels* (0 = none): it smooths
@@ -32,19 +35,33 @@ class LayoutParams:
     segment_min_support: float = 0.8
     # Angular clustering (§4.3.1): MeanShift bandwidth on wall directions [deg].
     meanshift_bandwidth_deg: float = 8.0
-    # Directions carrying less than this fraction of the total wall length are dropped.
+    # Wall directions (angular_clustering.select_directions): the dominant one; its
+    # perpendicular when it carries this fraction of the wall length; any other one when it
+    # holds a straight wall (segment) at least direction_min_wall long [m] (furniture is shorter).
     direction_min_fraction: float = 0.03
+    direction_min_wall: float = 2.0
     # Spatial clustering (§4.3.1): largest distance between parallel lines of one wall [m]
     # (thesis: 0.9 m, about a doorway).
     spatial_cluster_distance: float = 0.9
     # Segments closer than this across join one wall even without overlapping along it
     # (pieces of a wall on both sides of a door); farther ones must overlap [m].
     collinear_distance: float = 0.35
+    # A segment shorter than this joins at most one wall cluster and never links two (the end
+    # caps of thick wall pieces on laser-traced plans chained walls metres apart) [m].
+    spatial_bridge_length: float = 1.0
     # A wall (spatial cluster) whose segments cover less than this is dropped [m].
     min_wall_length: float = 0.8
     # Gaps in a wall up to this width between two free-standing jambs are doorways and count
-    # as wall for room separation [m] (Hough segments stop ~0.2 m short of each jamb).
+    # as wall for room separation [m] (the wall cells along the line reach the jambs; Hough
+    # segments alone stop ~0.2 m short of each).
     door_width: float = 2.0
+    # Wall cells within this distance of a representative line count as observed wall on it
+    # (0 = segments only); free-standing blobs shorter than line_wall_min_run do not [m].
+    line_wall_band: float = 0.1
+    line_wall_min_run: float = 0.2
+    # The representative line goes through the segments in the densest window of this width
+    # across (one wall seen on both faces), not between walls a cluster still chains [m].
+    line_offset_window: float = 0.45
     # Faces are built in the bounding box of the known cells grown by this margin [m].
     extent_margin: float = 1.0
     # A face is internal when this fraction of it lies inside the contour (§4.3.1).

@@ -84,7 +84,12 @@ def predict_layout(grid, frontiers=(), params=None):
     unknown = img == grid_image.UNKNOWN
     clock.lap("grid_to_image")
 
-    segs = wall_segments.detect_wall_segments(img, res, p)
+    walls = wall_segments.wall_image(img, res, p)
+    segs = wall_segments.detect_wall_segments(img, res, p, walls)
+    clutter = wall_segments.clutter_mask(walls, unknown, res, p.clutter_max_length)
+    if clutter.any() and len(segs):
+        # Segments on furniture and columns are no walls (no direction, no line).
+        segs = segs[wall_segments.segments_on(segs, clutter, res) < 0.5]
     clock.lap("wall_segments")
     mask, polys = contour.explored_contour(img, res)
     clock.lap("contour")
@@ -93,15 +98,17 @@ def predict_layout(grid, frontiers=(), params=None):
         seg_len = np.hypot(*(segs[:, 2:4] - segs[:, 0:2]).T)
         a_lab, a_cent = angular_clustering.cluster_directions(
             angular_clustering.segment_directions(segs), p.meanshift_bandwidth_deg, seg_len ** 2)
-        a_lab = angular_clustering.drop_minor_directions(a_lab, seg_len, p.direction_min_fraction)
+        a_lab = angular_clustering.select_directions(a_lab, a_cent, seg_len, p.direction_min_fraction,
+                                                     p.direction_min_wall, p.meanshift_bandwidth_deg)
     else:
         a_lab, a_cent = np.zeros(0, dtype=int), np.zeros(0)
     clock.lap("angular_clustering")
     w_lab, w_ang = spatial_clustering.spatial_clusters(segs, a_lab, a_cent, p.spatial_cluster_distance,
-                                                      p.collinear_distance)
+                                                      p.collinear_distance, p.spatial_bridge_length)
     clock.lap("spatial_clustering")
     lines = representative_lines.representative_lines(segs, w_lab, w_ang, a_cent, p.min_wall_length,
-                                                      p.door_width, img == grid_image.OCCUPIED, res)
+                                                      p.door_width, (walls > 0) & ~clutter, res,
+                                                      p.line_wall_band, p.line_wall_min_run, p.line_offset_window)
     clock.lap("representative_lines")
 
     extent = faces.working_extent(~unknown, res, p.extent_margin)
