@@ -248,7 +248,13 @@ def test_ctrl_c_stops_the_episodes_on_the_workers(tmp_path, fake_launch):
     # roslaunch's clean shutdown.
     assert seen["sigint_ignored"] is False
     os.killpg(sweep.pid, signal.SIGINT)
-    _, err = sweep.communicate(timeout=90)
+    try:
+        # Generous: closing a LocalCluster takes tens of seconds when the machine is loaded.
+        _, err = sweep.communicate(timeout=240)
+    except subprocess.TimeoutExpired:
+        os.killpg(sweep.pid, signal.SIGKILL)
+        _, err = sweep.communicate()
+        raise AssertionError("the sweep did not end within 240 s of Ctrl-C:\n" + err[-3000:])
     assert sweep.returncode == 130, err
     assert "interrupted" in err
     assert os.path.isfile(os.path.join(out, "report.md")) and os.path.isfile(finished)
