@@ -14,12 +14,12 @@ hough_max_line_gap: 0.3
 segment_min_support: 0.8
 meanshift_bandwidth_deg: 8.0
 direction_min_fraction: 0.03
-direction_min_wall: 2.0
+direction_min_wall: 2.5
 spatial_cluster_distance: 0.9
 collinear_distance: 0.35
 spatial_bridge_length: 1.0
 min_wall_length: 0.8
-door_width: 2.0
+door_width: 2.1
 line_wall_band: 0.1
 line_wall_min_run: 0.2
 line_offset_window: 0.45

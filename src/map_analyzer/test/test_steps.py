@@ -177,6 +177,29 @@ def test_doorway_gap_closed_but_corridor_crossing_open():
     assert len(close_doorways(iv, 0.0, 5.05, 2.0, occ, RES)) == 2
 
 
+def test_doorway_needs_free_space_seen_beside_its_jambs():
+    occ = np.zeros((100, 100), bool)
+    occ[50, 0:40] = True
+    occ[50, 50:100] = True
+    iv = np.array([[0.0, 3.8], [5.2, 10.0]])
+    occ[0:50, 40] = True                     # a partition on one side of the jamb (T-junction)
+    unknown = np.zeros(occ.shape, bool)
+    assert len(close_doorways(iv, 0.0, 5.05, 2.0, occ, RES, unknown=unknown)) == 1
+    unknown[53:70, 30:48] = True             # the other side not seen (a partial map)
+    assert len(close_doorways(iv, 0.0, 5.05, 2.0, occ, RES, unknown=unknown)) == 2
+
+
+def test_own_wall_extent_with_the_line_on_the_centre_or_on_a_face():
+    from map_analyzer.representative_lines import wall_extent
+    occ = np.zeros((100, 100), bool)
+    occ[48:52, :] = True                     # a 0.4 m wall, y 4.8..5.2
+    iv = np.array([[1.0, 9.0]])
+    lo, hi = wall_extent(iv, 0.0, 5.0, occ, RES)
+    assert abs(lo - 0.2) <= 0.05 and abs(hi - 0.2) <= 0.05
+    lo, hi = wall_extent(iv, 0.0, 5.2, occ, RES)     # along its top face
+    assert abs(lo - 0.4) <= 0.05 and hi <= 0.05
+
+
 def test_hough_finds_the_four_walls_of_a_rotated_room():
     from map_analyzer import synthetic_maps as sm
     plan = sm.FloorPlan([box(0, 0, 6, 4)], [], 0.2)

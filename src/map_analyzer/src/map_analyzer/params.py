@@ -39,7 +39,7 @@ class LayoutParams:
     # perpendicular when it carries this fraction of the wall length; any other one when it
     # holds a straight wall (segment) at least direction_min_wall long [m] (furniture is shorter).
     direction_min_fraction: float = 0.03
-    direction_min_wall: float = 2.0
+    direction_min_wall: float = 2.5
     # Spatial clustering (§4.3.1): largest distance between parallel lines of one wall [m]
     # (thesis: 0.9 m, about a doorway).
     spatial_cluster_distance: float = 0.9
@@ -52,9 +52,9 @@ class LayoutParams:
     # A wall (spatial cluster) whose segments cover less than this is dropped [m].
     min_wall_length: float = 0.8
     # Gaps in a wall up to this width between two free-standing jambs are doorways and count
-    # as wall for room separation [m] (the wall cells along the line reach the jambs; Hough
-    # segments alone stop ~0.2 m short of each).
-    door_width: float = 2.0
+    # as wall for room separation [m]: a 2 m opening, measured between the runs of wall cells
+    # along the line (half a cell of slack at each end; Hough segments alone stop ~0.2 m short).
+    door_width: float = 2.1
     # Wall cells within this distance of a representative line count as observed wall on it
     # (0 = segments only); free-standing blobs shorter than line_wall_min_run do not [m].
     line_wall_band: float = 0.1

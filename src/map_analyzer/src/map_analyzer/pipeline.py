@@ -108,7 +108,8 @@ def predict_layout(grid, frontiers=(), params=None):
     clock.lap("spatial_clustering")
     lines = representative_lines.representative_lines(segs, w_lab, w_ang, a_cent, p.min_wall_length,
                                                       p.door_width, (walls > 0) & ~clutter, res,
-                                                      p.line_wall_band, p.line_wall_min_run, p.line_offset_window)
+                                                      p.line_wall_band, p.line_wall_min_run, p.line_offset_window,
+                                                      unknown)
     clock.lap("representative_lines")
 
     extent = faces.working_extent(~unknown, res, p.extent_margin)

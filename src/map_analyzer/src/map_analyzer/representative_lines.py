@@ -130,9 +130,10 @@ def _crossed_near(point, normal, direction, occ, resolution, own, probe=0.4):
 
 
 def wall_extent(iv, alpha, offset, occ, resolution, reach=0.5, stat=np.median):
-    """Median (`stat`) distance from the line to the last wall cell of its own wall, on the -
-    and + side, over the covered stretches (the line runs along the wall's centre, so about
-    half the wall's thickness on each side)."""
+    """Median (`stat`) distance from the line to the far edge of its own wall, on the - and
+    + side, over the covered stretches: the run of wall cells across the line that contains the
+    line or starts within a cell of it (the line runs along the wall's centre, or along one
+    face of it when only that face was seen)."""
     if len(iv) == 0:
         return 0.0, 0.0
     u = np.array([np.cos(alpha), np.sin(alpha)])
@@ -144,17 +145,24 @@ def wall_extent(iv, alpha, offset, occ, resolution, reach=0.5, stat=np.median):
         t = t[np.linspace(0, t.size - 1, 100).astype(int)]
     h, w = occ.shape
     step = 0.5 * resolution
-    ks = np.arange(1, int(reach / step) + 1) * step
-    out = []
-    for side in (-1.0, 1.0):
-        q = t[:, None, None] * u + (offset + side * ks)[None, :, None] * n
-        c = np.clip(np.floor(q[..., 0] / resolution).astype(int), 0, w - 1)
-        r = np.clip(np.floor(q[..., 1] / resolution).astype(int), 0, h - 1)
-        o = occ[r, c]
-        first_free = np.where((~o).any(axis=1), (~o).argmax(axis=1), ks.size)
-        ext = np.where(first_free > 0, ks[np.maximum(first_free - 1, 0)], 0.0)
-        out.append(float(stat(ext)))
-    return out[0], out[1]
+    m = int(reach / step)
+    ks = np.arange(-m, m + 1) * step                                   # across, 0 on the line
+    q = t[:, None, None] * u + (offset + ks)[None, :, None] * n
+    c = np.clip(np.floor(q[..., 0] / resolution).astype(int), 0, w - 1)
+    r = np.clip(np.floor(q[..., 1] / resolution).astype(int), 0, h - 1)
+    o = occ[r, c]                                                      # (T, 2m+1)
+    starts = o & ~np.c_[np.zeros((o.shape[0], 1), bool), o[:, :-1]]
+    run_id = np.cumsum(starts, axis=1) * o                              # 0 on free cells
+    j = np.arange(o.shape[1])
+    dist = np.where(o & (np.abs(j - m) <= 2)[None, :], np.abs(j - m)[None, :], 99)
+    j0 = np.argmin(dist, axis=1)
+    found = dist[np.arange(o.shape[0]), j0] < 99
+    eq = run_id == run_id[np.arange(o.shape[0]), j0][:, None]
+    lo = np.argmax(eq, axis=1)
+    hi = o.shape[1] - 1 - np.argmax(eq[:, ::-1], axis=1)
+    e_minus = np.where(found, np.maximum(0, m - lo) * step, 0.0)
+    e_plus = np.where(found, np.maximum(0, hi - m) * step, 0.0)
+    return float(stat(e_minus)), float(stat(e_plus))
 
 
 def _walled_beside(runs, alpha, offset, occ, resolution, probe=0.4):
@@ -225,15 +233,19 @@ def occupied_runs(alpha, offset, occ, resolution, band, min_run, own=None):
     return np.array(keep).reshape(-1, 2)
 
 
-def close_doorways(iv, alpha, offset, max_gap, occ, resolution, own=None):
+def close_doorways(iv, alpha, offset, max_gap, occ, resolution, own=None, unknown=None):
     """Merge consecutive covered intervals separated by a doorway (see the module doc): a gap
     of at most `max_gap` whose ends are both jambs, and not both on walls crossing the line
-    near it (a corridor crossed by the line of a room wall, doors close to the junctions)."""
+    near it (a corridor crossed by the line of a room wall, doors close to the junctions).
+    Unknown cells (`unknown`) count as wall in these tests: a jamb needs free space seen beside
+    it, so a corridor junction half seen on a partial map is not taken for a doorway."""
     if len(iv) < 2 or max_gap <= 0 or occ is None:
         return iv
     u = np.array([np.cos(alpha), np.sin(alpha)])
     n = line_normal(alpha)
     own = wall_extent(iv, alpha, offset, occ, resolution) if own is None else own
+    if unknown is not None:
+        occ = occ | unknown
     out = [list(iv[0])]
     for a, b in iv[1:]:
         gap_lo = out[-1][1]
@@ -261,7 +273,7 @@ def _union(intervals):
 
 
 def representative_lines(segments, wall_labels, wall_angle_ids, centres, min_wall_length, door_width=0.0,
-                         occ=None, resolution=0.1, band=0.0, min_run=0.2, window=0.45):
+                         occ=None, resolution=0.1, band=0.0, min_run=0.2, window=0.45, unknown=None):
     """Build the WallLine of every wall cluster whose covered length reaches min_wall_length
     (by its segments); with `band` > 0 the wall cells along the line add to its intervals."""
     lines = []
@@ -288,6 +300,6 @@ def representative_lines(segments, wall_labels, wall_angle_ids, centres, min_wal
             if band > 0 and occ is not None:
                 runs = occupied_runs(alpha, offset, occ, resolution, max(band, 0.5 * resolution), min_run, own)
                 iv = _union(np.vstack([iv, runs]))
-            lines.append(WallLine(alpha, offset, close_doorways(iv, alpha, offset, door_width, occ, resolution, own),
-                                  covered))
+            lines.append(WallLine(alpha, offset, close_doorways(iv, alpha, offset, door_width, occ, resolution, own,
+                                                                unknown), covered))
     return lines
