@@ -184,9 +184,9 @@ def test_doorway_needs_free_space_seen_beside_its_jambs():
     iv = np.array([[0.0, 3.8], [5.2, 10.0]])
     occ[0:50, 40] = True                     # a partition on one side of the jamb (T-junction)
     unknown = np.zeros(occ.shape, bool)
-    assert len(close_doorways(iv, 0.0, 5.05, 2.0, occ, RES, unknown=unknown)) == 1
+    assert len(close_doorways(iv, 0.0, 5.05, 2.0, occ, RES, blocked=occ | unknown)) == 1
     unknown[53:70, 30:48] = True             # the other side not seen (a partial map)
-    assert len(close_doorways(iv, 0.0, 5.05, 2.0, occ, RES, unknown=unknown)) == 2
+    assert len(close_doorways(iv, 0.0, 5.05, 2.0, occ, RES, blocked=occ | unknown)) == 2
 
 
 def test_own_wall_extent_with_the_line_on_the_centre_or_on_a_face():

@@ -91,42 +91,44 @@ def _weighted_midhinge(values, weights):
     return 0.5 * (q(0.25) + q(0.75))
 
 
-def _walled_sides(point, normal, direction, occ, resolution, near, far, half=0.3):
-    """Wall cells on the - and + side of the line beside `point` (within `half` along it),
-    between `near[side]` and `far` across."""
+def _walled_sides(points, normal, direction, occ, resolution, near, far, half=0.3):
+    """(N, 2) bools: wall cells on the - and + side of the line beside each point (within
+    `half` along it), between `near[side]` and `far` across."""
+    points = np.atleast_2d(points)
     h, w = occ.shape
     ks = np.linspace(-half, half, 7)
-    walled = []
-    for side, e in ((-1.0, near[0]), (1.0, near[1])):
+    out = np.zeros((len(points), 2), dtype=bool)
+    for j, (side, e) in enumerate(((-1.0, near[0]), (1.0, near[1]))):
         d = np.arange(e, far + 1e-9, resolution)
         if d.size == 0:
             d = np.array([e])
         off = side * np.repeat(d, ks.size)
         along = np.tile(ks, d.size)
-        pts = point[None, :] + off[:, None] * normal[None, :] + along[:, None] * direction[None, :]
-        c = np.floor(pts[:, 0] / resolution).astype(int)
-        r = np.floor(pts[:, 1] / resolution).astype(int)
+        rel = off[:, None] * normal[None, :] + along[:, None] * direction[None, :]       # (K, 2)
+        pts = points[:, None, :] + rel[None, :, :]                                        # (N, K, 2)
+        c = np.floor(pts[..., 0] / resolution).astype(int)
+        r = np.floor(pts[..., 1] / resolution).astype(int)
         ok = (r >= 0) & (r < h) & (c >= 0) & (c < w)
-        walled.append(bool(occ[r[ok], c[ok]].any()))
-    return walled
+        out[:, j] = (occ[np.clip(r, 0, h - 1), np.clip(c, 0, w - 1)] & ok).any(axis=1)
+    return out
 
 
-def _is_jamb(point, normal, direction, occ, resolution, probe=0.4, half=0.3):
-    """False when a wall crosses the line at `point` (wall cells beside it on both sides).
+def _is_jamb(points, normal, direction, occ, resolution, probe=0.4, half=0.3):
+    """False when a wall crosses the line at the point (wall cells beside it on both sides).
 
     A gap ending on a wall that crosses the line is open space (the line of a room wall
     crossing a corridor); a door jamb, even one next to a T-junction with a partition wall on
-    one side, has free space on at least one side.
+    one side, has free space on at least one side. Vectorized over (N, 2) points.
     """
-    return not all(_walled_sides(point, normal, direction, occ, resolution, (probe, probe), probe, half))
+    return ~_walled_sides(points, normal, direction, occ, resolution, (probe, probe), probe, half).all(axis=1)
 
 
-def _crossed_near(point, normal, direction, occ, resolution, own, probe=0.4):
-    """A wall crosses the line at `point` when probed from just beyond the line's own wall
+def _crossed_near(points, normal, direction, occ, resolution, own, probe=0.4):
+    """A wall crosses the line at the point when probed from just beyond the line's own wall
     (`own`, see wall_extent) out to `probe`: also when it stops within `probe` on one side
     (a corridor wall with a door close to the junction, a thick wall's overhang)."""
     near = (own[0] + resolution, own[1] + resolution)
-    return all(_walled_sides(point, normal, direction, occ, resolution, near, probe))
+    return _walled_sides(points, normal, direction, occ, resolution, near, probe).all(axis=1)
 
 
 def wall_extent(iv, alpha, offset, occ, resolution, reach=0.5, stat=np.median):
@@ -136,13 +138,19 @@ def wall_extent(iv, alpha, offset, occ, resolution, reach=0.5, stat=np.median):
     face of it when only that face was seen)."""
     if len(iv) == 0:
         return 0.0, 0.0
-    u = np.array([np.cos(alpha), np.sin(alpha)])
-    n = line_normal(alpha)
     t = np.concatenate([np.arange(a, b, resolution) for a, b in iv])
     if t.size == 0:
         return 0.0, 0.0
     if t.size > 100:
         t = t[np.linspace(0, t.size - 1, 100).astype(int)]
+    e_minus, e_plus = _extent_samples(t, alpha, offset, occ, resolution, reach)
+    return float(stat(e_minus)), float(stat(e_plus))
+
+
+def _extent_samples(t, alpha, offset, occ, resolution, reach=0.5):
+    """Per position t along the line: the own wall's extent on the - and + side (wall_extent)."""
+    u = np.array([np.cos(alpha), np.sin(alpha)])
+    n = line_normal(alpha)
     h, w = occ.shape
     step = 0.5 * resolution
     m = int(reach / step)
@@ -162,7 +170,7 @@ def wall_extent(iv, alpha, offset, occ, resolution, reach=0.5, stat=np.median):
     hi = o.shape[1] - 1 - np.argmax(eq[:, ::-1], axis=1)
     e_minus = np.where(found, np.maximum(0, m - lo) * step, 0.0)
     e_plus = np.where(found, np.maximum(0, hi - m) * step, 0.0)
-    return float(stat(e_minus)), float(stat(e_plus))
+    return e_minus, e_plus
 
 
 def _walled_beside(runs, alpha, offset, occ, resolution, probe=0.4):
@@ -221,38 +229,47 @@ def occupied_runs(alpha, offset, occ, resolution, band, min_run, own=None):
             runs.append([t0, t1])
     own = (band, band) if own is None else own
     runs = np.array(runs).reshape(-1, 2)
-    beside = _walled_beside(runs, alpha, offset, occ, resolution)
-    keep = []
-    for (t0, t1), anchored in zip(runs, beside):
-        if anchored:
-            keep.append([t0, t1])
-        elif t1 - t0 >= min_run:
-            e = wall_extent(np.array([[t0, t1]]), alpha, offset, occ, resolution)
-            if e[0] <= max(own[0], band) + 2 * resolution and e[1] <= max(own[1], band) + 2 * resolution:
-                keep.append([t0, t1])
-    return np.array(keep).reshape(-1, 2)
+    keep = _walled_beside(runs, alpha, offset, occ, resolution)
+    cand = np.flatnonzero(~keep & (runs[:, 1] - runs[:, 0] >= min_run))
+    if cand.size:
+        # Thickness of each free-standing candidate: median extents over its own samples.
+        ts = [np.arange(runs[i, 0], runs[i, 1], resolution) for i in cand]
+        sizes = np.array([x.size for x in ts])
+        e_minus, e_plus = _extent_samples(np.concatenate(ts), alpha, offset, occ, resolution)
+        bounds = np.cumsum(sizes)[:-1]
+        med = lambda e: np.array([np.median(x) if x.size else 0.0 for x in np.split(e, bounds)])
+        thin = (med(e_minus) <= max(own[0], band) + 2 * resolution) & (med(e_plus) <= max(own[1], band) + 2 * resolution)
+        keep[cand[thin]] = True
+    return runs[keep]
 
 
-def close_doorways(iv, alpha, offset, max_gap, occ, resolution, own=None, unknown=None):
+def close_doorways(iv, alpha, offset, max_gap, occ, resolution, own=None, blocked=None):
     """Merge consecutive covered intervals separated by a doorway (see the module doc): a gap
     of at most `max_gap` whose ends are both jambs, and not both on walls crossing the line
     near it (a corridor crossed by the line of a room wall, doors close to the junctions).
-    Unknown cells (`unknown`) count as wall in these tests: a jamb needs free space seen beside
-    it, so a corridor junction half seen on a partial map is not taken for a doorway."""
+    The tests look at `blocked` (default `occ`): the pipeline passes wall or unknown cells, so
+    a jamb needs free space seen beside it and a corridor junction half seen on a partial map
+    is not taken for a doorway."""
     if len(iv) < 2 or max_gap <= 0 or occ is None:
         return iv
     u = np.array([np.cos(alpha), np.sin(alpha)])
     n = line_normal(alpha)
     own = wall_extent(iv, alpha, offset, occ, resolution) if own is None else own
-    if unknown is not None:
-        occ = occ | unknown
+    blocked = occ if blocked is None else blocked
+    # Intervals are disjoint and sorted, so every gap lies between iv[i, 1] and iv[i + 1, 0]
+    # whatever was merged before it; all narrow gaps are tested at once.
+    lo, hi = iv[:-1, 1], iv[1:, 0]
+    close = hi - lo <= max_gap
+    idx = np.flatnonzero(close)
+    if idx.size:
+        pa = lo[idx, None] * u + offset * n
+        pb = hi[idx, None] * u + offset * n
+        ok = _is_jamb(pa, n, u, blocked, resolution) & _is_jamb(pb, n, u, blocked, resolution)
+        ok &= ~(_crossed_near(pa, n, u, blocked, resolution, own) & _crossed_near(pb, n, u, blocked, resolution, own))
+        close[idx] = ok
     out = [list(iv[0])]
-    for a, b in iv[1:]:
-        gap_lo = out[-1][1]
-        pa, pb = gap_lo * u + offset * n, a * u + offset * n
-        if a - gap_lo <= max_gap and _is_jamb(pa, n, u, occ, resolution) and _is_jamb(pb, n, u, occ, resolution) \
-                and not (_crossed_near(pa, n, u, occ, resolution, own)
-                         and _crossed_near(pb, n, u, occ, resolution, own)):
+    for (a, b), c in zip(iv[1:], close):
+        if c:
             out[-1][1] = max(out[-1][1], b)
         else:
             out.append([a, b])
@@ -279,6 +296,7 @@ def representative_lines(segments, wall_labels, wall_angle_ids, centres, min_wal
     lines = []
     if len(segments) == 0:
         return lines
+    blocked = occ | unknown if (occ is not None and unknown is not None) else occ
     mids = 0.5 * (segments[:, 0:2] + segments[:, 2:4])
     seg_len = np.hypot(*(segments[:, 2:4] - segments[:, 0:2]).T)
     for w_id, a_id in enumerate(wall_angle_ids):
@@ -301,5 +319,5 @@ def representative_lines(segments, wall_labels, wall_angle_ids, centres, min_wal
                 runs = occupied_runs(alpha, offset, occ, resolution, max(band, 0.5 * resolution), min_run, own)
                 iv = _union(np.vstack([iv, runs]))
             lines.append(WallLine(alpha, offset, close_doorways(iv, alpha, offset, door_width, occ, resolution, own,
-                                                                unknown), covered))
+                                                                blocked), covered))
     return lines
