@@ -191,7 +191,7 @@ def _walled_beside(runs, alpha, offset, occ, resolution, probe=0.4):
     return out
 
 
-def occupied_runs(alpha, offset, occ, resolution, band, min_run, own=None):
+def occupied_runs(alpha, offset, occ, resolution, band, min_run, own=None, box=None):
     """Stretches [t0, t1] of the line with wall cells within `band` across (see the module doc).
 
     A run with wall beside it (probed off the line on either side) is a wall meeting or
@@ -202,12 +202,18 @@ def occupied_runs(alpha, offset, occ, resolution, band, min_run, own=None):
     h, w = occ.shape
     u = np.array([np.cos(alpha), np.sin(alpha)])
     n = line_normal(alpha)
-    corners = np.array([[0.0, 0.0], [w, 0.0], [0.0, h], [w, h]]) * resolution
-    tc = corners @ u
+    # Walls are known cells: only the line's stretch in `box` (the known cells' bounding box,
+    # grown by the band) can hold any.
+    x0, y0, x1, y1 = (0.0, 0.0, w * resolution, h * resolution) if box is None else box
     step = 0.5 * resolution
-    t = np.arange(tc.min(), tc.max() + step, step)
+    # Samples on the grid of the whole map's stretch of the line (the same samples with or
+    # without the box), from the box's first one.
+    t_map = (np.array([[0.0, 0.0], [w, 0.0], [0.0, h], [w, h]]) * resolution @ u).min()
+    tc = np.array([[x0, y0], [x1, y0], [x0, y1], [x1, y1]]) @ u
+    k0, k1 = int(np.floor((tc.min() - t_map) / step)), int(np.ceil((tc.max() - t_map) / step))
+    t = t_map + step * np.arange(max(0, k0), k1 + 2)
     pts = t[:, None] * u[None, :] + offset * n[None, :]
-    inside = (pts[:, 0] >= 0) & (pts[:, 0] < w * resolution) & (pts[:, 1] >= 0) & (pts[:, 1] < h * resolution)
+    inside = (pts[:, 0] >= x0) & (pts[:, 0] < x1) & (pts[:, 1] >= y0) & (pts[:, 1] < y1)
     t, pts = t[inside], pts[inside]
     if t.size == 0:
         return np.zeros((0, 2))
@@ -292,11 +298,19 @@ def _union(intervals):
 def representative_lines(segments, wall_labels, wall_angle_ids, centres, min_wall_length, door_width=0.0,
                          occ=None, resolution=0.1, band=0.0, min_run=0.2, window=0.45, unknown=None):
     """Build the WallLine of every wall cluster whose covered length reaches min_wall_length
-    (by its segments); with `band` > 0 the wall cells along the line add to its intervals."""
+    (by its segments); with `band` > 0 the wall cells along the line add to its intervals.
+    `unknown`: unknown cells, wall for the doorway tests (close_doorways)."""
     lines = []
     if len(segments) == 0:
         return lines
     blocked = occ | unknown if (occ is not None and unknown is not None) else occ
+    box = None
+    if occ is not None and unknown is not None and (~unknown).any():
+        rr, cc = np.nonzero(~unknown)
+        m = band + resolution
+        box = (max(0.0, cc.min() * resolution - m), max(0.0, rr.min() * resolution - m),
+               min(occ.shape[1] * resolution, (cc.max() + 1) * resolution + m),
+               min(occ.shape[0] * resolution, (rr.max() + 1) * resolution + m))
     mids = 0.5 * (segments[:, 0:2] + segments[:, 2:4])
     seg_len = np.hypot(*(segments[:, 2:4] - segments[:, 0:2]).T)
     for w_id, a_id in enumerate(wall_angle_ids):
@@ -316,7 +330,7 @@ def representative_lines(segments, wall_labels, wall_angle_ids, centres, min_wal
         if covered >= min_wall_length:
             own = wall_extent(iv, alpha, offset, occ, resolution) if occ is not None else (0.0, 0.0)
             if band > 0 and occ is not None:
-                runs = occupied_runs(alpha, offset, occ, resolution, max(band, 0.5 * resolution), min_run, own)
+                runs = occupied_runs(alpha, offset, occ, resolution, max(band, 0.5 * resolution), min_run, own, box)
                 iv = _union(np.vstack([iv, runs]))
             lines.append(WallLine(alpha, offset, close_doorways(iv, alpha, offset, door_width, occ, resolution, own,
                                                                 blocked), covered))
