@@ -24,7 +24,7 @@ import uuid
 from partial_map import episode_results as results
 from partial_map.episode_runner import COMMAND_OVERRIDE_VARIABLE, EpisodeInterrupted, EpisodeRun
 from partial_map.episode_scheduler import SweepProgress, format_running_line, last_explored_pct
-from partial_map.process_cleanup import is_alive
+from partial_map.process_cleanup import is_alive, processes_with_environment
 from partial_map.world_resolution import repository_root
 
 # Every process of an attempt carries this marker (besides the runner's own per-launch token), so the
@@ -74,18 +74,7 @@ def scratch_root():
 
 
 def processes_with_attempt(attempt):
-    needle = ("%s=%s" % (ATTEMPT_VARIABLE, attempt)).encode()
-    found = []
-    for name in os.listdir("/proc"):
-        if not name.isdigit():
-            continue
-        try:
-            with open("/proc/%s/environ" % name, "rb") as handle:
-                if needle in handle.read().split(b"\0"):
-                    found.append(int(name))
-        except OSError:
-            continue
-    return found
+    return processes_with_environment(ATTEMPT_VARIABLE, attempt)
 
 
 def end_attempt_processes(attempt, grace_s=3.0):

@@ -12,21 +12,26 @@ import time
 EPISODE_MARKER_VARIABLE = "PARTIAL_MAP_EPISODE_TOKEN"
 
 
-def processes_with_marker(token):
-    """PIDs of our processes whose environment holds EPISODE_MARKER_VARIABLE=token."""
-    needle = ("%s=%s" % (EPISODE_MARKER_VARIABLE, token)).encode()
+def processes_with_environment(name, value):
+    """PIDs of our processes whose environment holds name=value (found through /proc)."""
+    needle = ("%s=%s" % (name, value)).encode()
     found = []
-    for name in os.listdir("/proc"):
-        if not name.isdigit():
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
             continue
         try:
-            with open("/proc/%s/environ" % name, "rb") as handle:
+            with open("/proc/%s/environ" % entry, "rb") as handle:
                 entries = handle.read().split(b"\0")
         except OSError:   # gone, or not ours
             continue
         if needle in entries:
-            found.append(int(name))
+            found.append(int(entry))
     return found
+
+
+def processes_with_marker(token):
+    """PIDs of our processes whose environment holds EPISODE_MARKER_VARIABLE=token."""
+    return processes_with_environment(EPISODE_MARKER_VARIABLE, token)
 
 
 def _signal_group(pgid, sig):
