@@ -10,6 +10,8 @@
   <arg name="distance_metric" default="path" doc="d of Eq. 4.1: path | euclidean (thesis §4.2.4)"/>
   <arg name="goal_clearance" default="0.3" doc="m: candidates closer to a wall move to the nearest cell this far from one; 0 = Algorithm 3's middle cell"/>
   <arg name="es_open_frontier_length" default="0" doc="m: layout_es / nbv_es do not stop while a frontier this long is tied to no partial room; 0 = SPEC §4 item 5 as written"/>
+  <arg name="profile" default="default"
+       doc="default: frontier rules and goal handling of doc/exploration_tail.md (small / unreachable / explored frontiers dropped, preemption confirmed on a second map, progress timeout); thesis: every frontier is a goal, goals preempted at once and failed after 180 s (config/profiles/PROFILE/)"/>
   <arg name="seed" default="0" doc="simulator noise seed"/>
   <arg name="loop_closure" default="true" doc="grid_slam closes loops (pose graph + re-render); false = scan matching only"/>
   <arg name="sync" default="true" doc="lockstep (SPEC §8): the clock advances a step only when grid_slam, the planner and the navigator are done with the previous one, and stands still while a goal / layout is computed; false = free-running (interactive)"/>
@@ -21,6 +23,7 @@
   <arg name="real_time_factor" default="10" doc="simulator speed-up, 0 = as fast as possible (with sync: as fast as the slowest node allows)"/>
   <arg name="layout_timeout" default="" doc="wall seconds before the layout call falls back to nbv; empty = 10, or 60 with sync (a timeout that fires under load would change the run)"/>
   <arg name="required" default="true" doc="end the launch when the navigator finishes"/>
+  <arg name="return_to_start" default="false" doc="drive back to the start pose when the exploration ends (no_frontiers / early_stop) before writing the results"/>
 
   <arg name="world_path" value="$(eval arg('world') if ('/' in arg('world') or arg('world').endswith(('.world', '.yaml'))) else dirname() + '/../worlds/' + arg('world') + '/' + arg('world') + '.world')"/>
   <arg name="world_name" value="$(eval arg('world').split('/')[-1].rsplit('.', 1)[0])"/>
@@ -50,6 +53,7 @@
     <arg name="distance_metric" value="$(arg distance_metric)"/>
     <arg name="goal_clearance" value="$(arg goal_clearance)"/>
     <arg name="es_open_frontier_length" value="$(arg es_open_frontier_length)"/>
+    <arg name="profile" value="$(arg profile)"/>
   </include>
 
   <include file="$(find partial_map)/launch/navigator.launch">
@@ -62,6 +66,8 @@
     <arg name="results_dir" value="$(arg results_dir)"/>
     <arg name="required" value="$(arg required)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="profile" value="$(arg profile)"/>
+    <arg name="return_to_start" value="$(arg return_to_start)"/>
   </include>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/rviz/explore.rviz"/>

@@ -9,6 +9,7 @@ add_message_files(FILES
   FrontierGain.msg
   LockstepDone.msg
   LockstepStep.msg
+  FrontierProperties.msg
   Room.msg
 )
 add_service_files(FILES

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <future>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -26,14 +27,19 @@
 #include <explore_msgs/GetGroundTruth.h>
 #include <explore_msgs/GetNextGoal.h>
 #include <move_base_msgs/MoveBaseAction.h>
+#include <nav_msgs/Path.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
+#include <std_msgs/Bool.h>
 #include <std_srvs/Empty.h>
 #include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
 
+#include "partial_map/decision_log.h"
 #include "partial_map/exploration_metrics.h"
 #include "partial_map/lockstep_view.h"
+#include "partial_map/goal_monitor.h"
 #include "partial_map/repeated_goal_detector.h"
 #include "partial_map/strategies/strategy_factory.h"
 #include "ros_conversions.h"
@@ -74,6 +80,7 @@ bool makeDirs(const std::string& path) {
 
 struct GoalRequestResult {
   bool ok = false;
+  unsigned long map_count = 0;  // the navigator's /map count when the request was made
   explore_msgs::GetNextGoal srv;
 };
 
@@ -96,8 +103,19 @@ class NavigatorNode {
     // time gains no simulated time over one computed on arrival (from a fresher map); the
     // periodic request then only checks that the goal's frontier is still there.
     pnh.param("precompute_next_goal", precompute_next_goal_, !sync_);
-    pnh.param("goal_timeout", goal_timeout_, 180.0);
+    // 0 = none: ~progress_timeout decides when a goal the robot does not get closer to has failed,
+    // so a far goal the robot keeps driving to is not failed (and blacklisted) after a fixed time.
+    pnh.param("goal_timeout", goal_timeout_, 0.0);
+    pnh.param("progress_timeout", progress_timeout_, 30.0);
+    pnh.param("progress_distance", progress_distance_, 0.5);
+    pnh.param<std::string>("plan_topic", plan_topic_, "move_base/plan");
     pnh.param("same_goal_radius", same_goal_radius_, 0.5);
+    int confirmations = 2;
+    pnh.param("preempt_confirmations", confirmations, 2);
+    double slack = 0.1;
+    pnh.param("goal_frontier_slack", slack, 0.1);
+    watch_ = GoalFrontierWatch(same_goal_radius_, confirmations, slack);
+    progress_ = GoalProgressMonitor(progress_timeout_, progress_distance_);
     int max_goal_repeats = 2;
     pnh.param("max_goal_repeats", max_goal_repeats, 2);
     repeated_goals_ = RepeatedGoalDetector(same_goal_radius_, max_goal_repeats);
@@ -112,7 +130,14 @@ class NavigatorNode {
     pnh.param("ground_truth_wait", ground_truth_wait_, 20.0);
     pnh.param<std::string>("layout_service", layout_service_, "/map_analyzer/predict_layout");
     pnh.param("layout_service_wait", layout_service_wait_, 60.0);
+    pnh.param("decision_log", decision_log_, true);
+    pnh.param("return_to_start", return_to_start_, false);
+    pnh.param("return_timeout", return_timeout_, 600.0);
+    // explore_lite's controls: pause / resume, and the frontiers for rviz.
+    resume_sub_ = nh_.subscribe("explore/resume", 10, &NavigatorNode::onResume, this);
+    frontiers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("explore/frontiers", 1, true);
     map_sub_ = nh_.subscribe("map", 1, &NavigatorNode::onMap, this);
+    if (progress_timeout_ > 0.0) plan_sub_ = nh_.subscribe(plan_topic_, 1, &NavigatorNode::onPlan, this);
     gt_sub_ = nh_.subscribe("base_pose_ground_truth", 10, &NavigatorNode::onGroundTruthPose, this);
     status_pub_ = nh_.advertise<explore_msgs::ExplorationStatus>("/exploration/status", 10, true);
     next_goal_client_ = std::make_shared<ros::ServiceClient>(
@@ -142,8 +167,10 @@ class NavigatorNode {
     }
   }
 
-  // Called on shutdown (Ctrl-C, a required node died): a run that did not finish is "crashed".
+  // Called on shutdown (Ctrl-C, a required node died): a run that did not finish is "crashed";
+  // one driving back to the start writes its results as they are.
   void finishIfRunning() {
+    if (returning_) finishReturn(false);
     if (started_ && !finished_) finish("crashed");
   }
 
@@ -260,7 +287,22 @@ class NavigatorNode {
   void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(data_mutex_);
     map_ = msg;
+    ++map_count_;
   }
+  // The planner's newest global path: its length is the distance still to drive (progress_timeout).
+  void onPlan(const nav_msgs::Path::ConstPtr& msg) {
+    std::vector<Point2> path;
+    path.reserve(msg->poses.size());
+    for (const auto& p : msg->poses) path.push_back({p.pose.position.x, p.pose.position.y});
+    std::lock_guard<std::mutex> lock(data_mutex_);
+    plan_ = std::move(path);
+    plan_stamp_ = msg->header.stamp;
+    plan_end_.reset();
+    if (!msg->poses.empty()) plan_end_ = msg->poses.back().pose.position;
+  }
+  // explore/resume (std_msgs/Bool): false pauses (the goal is cancelled, no goal is sent), true resumes.
+  void onResume(const std_msgs::Bool::ConstPtr& msg) { pause_requested_ = !msg->data; }
+
   void onGroundTruthPose(const nav_msgs::Odometry::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(data_mutex_);
     distance_.update(msg->pose.pose.position.x, msg->pose.pose.position.y);
@@ -339,6 +381,7 @@ class NavigatorNode {
     if (!externalPrerequisites()) return false;
     start_time_ = simNow();
     start_wall_ = wallNow();
+    start_pose_ = pose;  // where ~return_to_start drives back to (map frame)
     started_ = true;
     ROS_INFO("navigator: exploring with strategy %s (sync %s%s, time limit %.0f s)", summary_.strategy.c_str(),
              sync_ ? "on" : "off", lockstep_ ? ", lockstep" : "", time_limit_);
@@ -425,8 +468,8 @@ class NavigatorNode {
     return {std::max(0.0, simElapsed()), d, last_pct_};
   }
 
-  void sample(const std::string& state) {
-    const RunMoment now = measureNow();
+  void sample(const std::string& state, const RunMoment* moment = nullptr) {
+    const RunMoment now = moment ? *moment : measureNow();
     const double t = now.sim_time_s, d = now.distance_m, pct = now.explored_pct;
     sampleLocalization();
     record_.addSample({t, d, pct, summary_.goals_selected, summary_.goals_failed});
@@ -456,11 +499,13 @@ class NavigatorNode {
   }
 
   void startRequest(bool frontiers_only) {
+    if (finished_ || returning_) return;  // the exploration is over: no request may pause the clock
     GoalRequestResult job;
     job.srv.request.frontiers_only = frontiers_only;
     {
       std::lock_guard<std::mutex> lock(data_mutex_);
       job.srv.request.map = *map_;
+      job.map_count = map_count_;
     }
     if (!robotPose(&job.srv.request.robot_pose)) return;
     job.srv.request.blacklist = blacklist_;
@@ -482,20 +527,31 @@ class NavigatorNode {
     });
   }
 
-  void sendGoal(const geometry_msgs::PoseStamped& goal) {
-    move_base_msgs::MoveBaseGoal g;
-    g.target_pose = goal;
-    g.target_pose.header.stamp = simNow();
+  // Lockstep: the planner is idle during the navigator's stage; once it has accepted the goal it
+  // works on it from the next step, in every run.
+  void submitGoal(const move_base_msgs::MoveBaseGoal& g) {
     move_base_.sendGoal(g);
     ++goals_sent_;
-    // Lockstep: the planner is idle during the navigator's stage; once it has accepted the goal it
-    // works on it from the next step, in every run.
     if (lockstep_ && !waitWall([&] { return move_base_.getState() != actionlib::SimpleClientGoalState::PENDING; },
                                lockstep_input_timeout_))
       ROS_ERROR("navigator: move_base did not accept goal %llu within %.0f s",
                 static_cast<unsigned long long>(goals_sent_), lockstep_input_timeout_);
+  }
+
+  void sendGoal(const geometry_msgs::PoseStamped& goal, const std::optional<GoalChoice>& choice,
+                double frontier_distance = -1.0) {
+    move_base_msgs::MoveBaseGoal g;
+    g.target_pose = goal;
+    g.target_pose.header.stamp = simNow();
+    submitGoal(g);
+    sent_stamp_ = g.target_pose.header.stamp;
     current_goal_ = goal;
+    current_choice_ = choice;
     goal_sent_sim_ = simElapsed();
+    watch_.reset(frontier_distance);
+    no_progress_ = false;
+    progress_on_plan_ = false;
+    progress_.start(goal_sent_sim_, std::numeric_limits<double>::infinity());
     ++summary_.goals_selected;
     ROS_INFO("navigator: goal %u -> (%.2f, %.2f)", summary_.goals_selected, goal.pose.position.x, goal.pose.position.y);
   }
@@ -507,6 +563,8 @@ class NavigatorNode {
   }
 
   void handleResponse(GoalRequestResult job) {
+    looked_map_count_ = job.map_count;
+    if (job.ok) publishFrontiers(job.srv.response);
     if (job.ok && job.srv.request.frontiers_only) {
       handleFrontierCheck(job.srv.response);
       return;
@@ -522,6 +580,8 @@ class NavigatorNode {
     }
     request_failures_ = 0;
     const auto& res = job.srv.response;
+    // summary.json frontiers_dropped: the frontier rules' drops, summed over the goal requests.
+    for (const auto& p : res.dropped_properties) ++summary_.frontiers_dropped[p.dropped_reason];
     if (res.layout_latency_s >= 0.0) {
       ++summary_.layout_calls;
       record_.addLayoutLatency(res.layout_latency_s);
@@ -536,46 +596,220 @@ class NavigatorNode {
     }
     last_response_sim_ = simElapsed();
     if (res.status == explore_msgs::GetNextGoal::Response::EARLY_STOP) {
+      logGoalRequest(job, choiceOf(job), "finished");
       finish("early_stop");
       return;
     }
     if (res.status == explore_msgs::GetNextGoal::Response::NO_FRONTIERS) {
       if (current_goal_) {
         // The map seen while driving has no frontier left: stop and ask once more from where we are.
+        logGoalRequest(job, choiceOf(job), "preempted_current");
         preemptCurrentGoal();
         return;
       }
+      logGoalRequest(job, choiceOf(job), "finished");
       finish("no_frontiers");
       return;
     }
     const geometry_msgs::PoseStamped& goal = res.goal;
+    const GoalChoice choice = choiceOf(job);
+    const double frontier_distance = chosenFrontierDistance(res);
+    if (paused_ || pause_requested_) {
+      logGoalRequest(job, choice, "paused");  // asked before the pause: no goal is sent while paused
+      return;
+    }
     if (!current_goal_) {
-      sendGoal(goal);
+      logGoalRequest(job, choice, "sent");
+      sendGoal(goal, choice, frontier_distance);
       return;
     }
-    if (dist(goal.pose.position, current_goal_->pose.position) < same_goal_radius_) return;  // same target
-    if (preempt_explored_goals_ && !currentGoalStillFrontier(res.frontiers)) {
+    if (dist(goal.pose.position, current_goal_->pose.position) < same_goal_radius_) {
+      logGoalRequest(job, choice, "same_target");
+      return;
+    }
+    if (preempt_explored_goals_ && currentGoalFrontierGone(res.frontiers)) {
       ROS_INFO("navigator: the current goal's frontier is explored; switching goal");
+      logGoalRequest(job, choice, "preempted_current_and_sent");
       preemptCurrentGoal();
-      sendGoal(goal);
+      sendGoal(goal, choice, frontier_distance);
       return;
     }
+    logGoalRequest(job, choice, "pending");
     pending_goal_ = goal;  // thesis §5.3: stored until the current goal is finished
+    pending_choice_ = choice;
+    pending_frontier_distance_ = frontier_distance;
+  }
+
+  // explore/frontiers: every frontier of the newest answer as points, the chosen one green, the
+  // others blue, the ones the frontier rules dropped red (namespace "dropped").
+  void publishFrontiers(const explore_msgs::GetNextGoal::Response& res) {
+    visualization_msgs::MarkerArray arr;
+    visualization_msgs::Marker clear;
+    clear.action = visualization_msgs::Marker::DELETEALL;
+    arr.markers.push_back(clear);
+    auto add = [&](const std::string& ns, int id, const explore_msgs::Frontier& f, float r, float g, float b) {
+      visualization_msgs::Marker m;
+      m.header.frame_id = res.goal.header.frame_id.empty() ? map_frame_ : res.goal.header.frame_id;
+      m.header.stamp = simNow();
+      m.ns = ns;
+      m.id = id;
+      m.type = visualization_msgs::Marker::POINTS;
+      m.action = visualization_msgs::Marker::ADD;
+      m.pose.orientation.w = 1.0;
+      m.scale.x = m.scale.y = 0.1;
+      m.color.r = r;
+      m.color.g = g;
+      m.color.b = b;
+      m.color.a = 1.0;
+      m.points = f.cells;
+      arr.markers.push_back(m);
+    };
+    for (std::size_t k = 0; k < res.frontiers.size(); ++k) {
+      const bool chosen = static_cast<int>(res.frontiers[k].id) == res.chosen_frontier_id;
+      add("frontiers", static_cast<int>(k), res.frontiers[k], 0.0f, chosen ? 1.0f : 0.4f, chosen ? 0.0f : 1.0f);
+    }
+    for (std::size_t k = 0; k < res.dropped_frontiers.size(); ++k) add("dropped", static_cast<int>(k), res.dropped_frontiers[k], 1.0f, 0.1f, 0.1f);
+    frontiers_pub_.publish(arr);
+  }
+
+  // Applies a pause / resume asked for on explore/resume; true when the state changed.
+  bool updatePause() {
+    const bool want = pause_requested_;
+    if (want == paused_) return false;
+    paused_ = want;
+    if (paused_) {
+      if (current_goal_) preemptCurrentGoal();
+      pending_goal_.reset();
+      ROS_INFO("navigator: paused (explore/resume false)");
+    } else {
+      ROS_INFO("navigator: resumed");
+    }
+    sample(paused_ ? "paused" : "computing_goal");
+    return true;
+  }
+
+  // The goal's distance to the nearest cell of the frontier it was chosen for (GoalFrontierWatch).
+  static double chosenFrontierDistance(const explore_msgs::GetNextGoal::Response& res) {
+    double best = -1.0;
+    for (const auto& f : res.frontiers) {
+      if (static_cast<int>(f.id) != res.chosen_frontier_id) continue;
+      for (const auto& c : f.cells) {
+        const double d = dist(c, res.goal.pose.position);
+        if (best < 0.0 || d < best) best = d;
+      }
+    }
+    return best;
+  }
+
+  // How the response's goal was chosen (goals.csv's GoalChoice columns): now, and its frontier's
+  // properties when the exploration node measured them.
+  GoalChoice choiceOf(const GoalRequestResult& job) {
+    const auto& res = job.srv.response;
+    const RunMoment now = measureNow();
+    GoalChoice c;
+    c.sim_time_s = now.sim_time_s;
+    c.explored_pct = now.explored_pct;
+    c.straight_distance_m = dist(res.goal.pose.position, job.srv.request.robot_pose.pose.position);
+    for (std::size_t k = 0; k < res.frontiers.size(); ++k) {
+      if (static_cast<int>(res.frontiers[k].id) != res.chosen_frontier_id) continue;
+      c.frontier_cells = static_cast<int>(res.frontiers[k].cells.size());
+      c.frontier_size_m = c.frontier_cells * job.srv.request.map.info.resolution;
+      if (k < res.gains.size()) c.gain = res.gains[k].gain;
+      if (k < res.properties.size()) {
+        const auto& p = res.properties[k];
+        c.straight_distance_m = p.straight_distance_m;
+        c.path_distance_m = p.path_distance_m;
+        c.unknown_cells = static_cast<int>(p.unknown_cells);
+        c.unknown_pocket_cells = static_cast<int>(p.unknown_pocket_cells);
+        c.clearance_m = p.clearance_m;
+        c.footprint_reachable = p.footprint_reachable ? 1 : 0;
+        c.visible_unknown_m2 = p.visible_unknown_m2;
+      }
+    }
+    return c;
+  }
+
+  // decisions.jsonl: the request's frontiers and what became of its answer, with a map crop around the goal.
+  void logGoalRequest(const GoalRequestResult& job, const GoalChoice& choice, const std::string& action) {
+    if (!decision_log_) return;
+    const auto& req = job.srv.request;
+    const auto& res = job.srv.response;
+    GoalRequestEntry e;
+    e.sim_time_s = choice.sim_time_s;
+    e.explored_pct = choice.explored_pct;
+    e.robot = {req.robot_pose.pose.position.x, req.robot_pose.pose.position.y};
+    e.status = res.status == explore_msgs::GetNextGoal::Response::GOAL
+                   ? "GOAL"
+                   : (res.status == explore_msgs::GetNextGoal::Response::EARLY_STOP ? "EARLY_STOP" : "NO_FRONTIERS");
+    e.action = action;
+    e.chosen_frontier_id = res.chosen_frontier_id;
+    e.goal = {res.goal.pose.position.x, res.goal.pose.position.y};
+    for (std::size_t k = 0; k < res.frontiers.size(); ++k) {
+      LoggedFrontier f;
+      if (k < res.properties.size()) {
+        f.properties = fromPropertiesMsg(res.properties[k]);
+        f.dropped_reason = res.properties[k].dropped_reason;
+      } else {
+        f.properties.frontier_id = static_cast<int>(res.frontiers[k].id);
+        f.properties.cells = static_cast<int>(res.frontiers[k].cells.size());
+      }
+      f.candidate = {res.frontiers[k].candidate.x, res.frontiers[k].candidate.y};
+      if (k < res.gains.size()) {
+        f.gain = res.gains[k].gain;
+        f.utility = res.gains[k].utility;
+        f.evaluated = res.gains[k].evaluated;
+      }
+      e.frontiers.push_back(f);
+    }
+    for (std::size_t k = 0; k < res.dropped_frontiers.size() && k < res.dropped_properties.size(); ++k) {
+      LoggedFrontier f;
+      f.properties = fromPropertiesMsg(res.dropped_properties[k]);
+      f.dropped_reason = res.dropped_properties[k].dropped_reason;
+      f.candidate = {res.dropped_frontiers[k].candidate.x, res.dropped_frontiers[k].candidate.y};
+      e.frontiers.push_back(f);
+    }
+    GridMap grid;
+    std::string error;
+    Cell centre;
+    if (res.status == explore_msgs::GetNextGoal::Response::GOAL && toGridMap(req.map, &grid, &error) &&
+        grid.worldToCell(e.goal.x, e.goal.y, &centre)) {
+      std::vector<std::pair<Cell, char>> marks;
+      Cell c;
+      for (const auto& f : res.frontiers)
+        for (const auto& p : f.cells)
+          if (grid.worldToCell(p.x, p.y, &c)) marks.push_back({c, static_cast<int>(f.id) == res.chosen_frontier_id ? 'F' : 'f'});
+      for (const auto& f : res.dropped_frontiers)
+        for (const auto& p : f.cells)
+          if (grid.worldToCell(p.x, p.y, &c)) marks.push_back({c, 'd'});
+      if (grid.worldToCell(e.robot.x, e.robot.y, &c)) marks.push_back({c, 'R'});
+      marks.push_back({centre, 'G'});
+      e.crop = asciiCrop(grid, centre, 20, marks);
+    }
+    decisions_.add(e);
   }
 
   // Cancels the current goal (recorded as preempted) and forgets the pending one.
   void preemptCurrentGoal() {
     cancelAndWait();
-    record_.addGoal({simElapsed(), current_goal_->pose.position.x, current_goal_->pose.position.y, "preempted"});
+    record_.addGoal({simElapsed(), current_goal_->pose.position.x, current_goal_->pose.position.y, "preempted", "",
+                     current_choice_});
     current_goal_.reset();
     pending_goal_.reset();
   }
 
-  bool currentGoalStillFrontier(const std::vector<explore_msgs::Frontier>& frontiers) const {
+  // One look at the current goal's frontier (GoalFrontierWatch): true once it counts as gone.
+  // Every look counts: a check runs either after ~replan_period or on a new /map.
+  bool currentGoalFrontierGone(const std::vector<explore_msgs::Frontier>& frontiers) {
+    last_look_map_count_ = looked_map_count_;
+    return watch_.gone(++looks_, goalToNearestFrontier(frontiers));
+  }
+
+  // Current goal to the nearest frontier cell [m]; infinity when there is none.
+  double goalToNearestFrontier(const std::vector<explore_msgs::Frontier>& frontiers) const {
+    double best = std::numeric_limits<double>::infinity();
     for (const auto& f : frontiers)
-      for (const auto& c : f.cells)
-        if (dist(c, current_goal_->pose.position) < same_goal_radius_) return true;
-    return false;
+      for (const auto& c : f.cells) best = std::min(best, dist(c, current_goal_->pose.position));
+    return best;
   }
 
   // The answer to a frontiers-only request: when the current goal's frontier is gone (seen while
@@ -584,10 +818,23 @@ class NavigatorNode {
     request_failures_ = 0;
     last_response_sim_ = simElapsed();
     const bool none = res.status == explore_msgs::GetNextGoal::Response::NO_FRONTIERS;
-    if (current_goal_ && (none || (preempt_explored_goals_ && !currentGoalStillFrontier(res.frontiers)))) {
+    // With no frontier left anywhere the goal is gone too (after the same confirmations).
+    const bool preempt = current_goal_ && (preempt_explored_goals_ || none) && currentGoalFrontierGone(res.frontiers);
+    if (decision_log_ && current_goal_) {
+      FrontierCheckEntry e;
+      const RunMoment now = measureNow();
+      e.sim_time_s = now.sim_time_s;
+      e.explored_pct = now.explored_pct;
+      e.frontiers = static_cast<int>(res.frontiers.size());
+      const double d = goalToNearestFrontier(res.frontiers);
+      e.goal_to_frontier_m = std::isfinite(d) ? d : -1.0;
+      e.action = preempt ? "preempted" : (watch_.misses() > 0 ? "missing" : "kept");
+      decisions_.add(e);
+    }
+    if (preempt) {
       ROS_INFO("navigator: the current goal's frontier is explored; choosing the next goal");
       preemptCurrentGoal();
-      startRequest(false);
+      if (!pause_requested_) startRequest(false);
       if (request_.valid()) return;  // still paused; resumed when the goal arrives
     }
     if (sync_) callSim(resume_);
@@ -616,14 +863,20 @@ class NavigatorNode {
     if (!current_goal_) return;
     const bool done = currentGoalDone();
     const auto state = move_base_.getState();
-    const bool timed_out = simElapsed() - goal_sent_sim_ > goal_timeout_;
-    if (!done && !timed_out) return;
+    const bool timed_out = goal_timeout_ > 0.0 && simElapsed() - goal_sent_sim_ > goal_timeout_;
+    if (!done && !timed_out && !no_progress_) return;
     std::string outcome = "succeeded", reason;
     if (timed_out && !done) {
       cancelAndWait();
       outcome = "failed";
       reason = "navigator: not reached within the goal timeout";
       ROS_WARN("navigator: goal not reached within %.0f s, counted as a failure", goal_timeout_);
+    } else if (no_progress_ && !done) {
+      cancelAndWait();
+      outcome = "failed";
+      reason = "navigator: no progress towards the goal within the progress timeout";
+      ROS_WARN("navigator: no progress towards goal (%.2f, %.2f) for %.0f s, counted as a failure",
+               current_goal_->pose.position.x, current_goal_->pose.position.y, progress_timeout_);
     } else if (state != actionlib::SimpleClientGoalState::SUCCEEDED) {
       outcome = "failed";  // ABORTED (no path / no progress), REJECTED or LOST (SPEC §4 item 6)
       reason = state.toString() + ": " + state.getText();
@@ -640,19 +893,26 @@ class NavigatorNode {
       ROS_WARN("navigator: goal (%.2f, %.2f) reached again without its frontier going away; not chosen again",
                current_goal_->pose.position.x, current_goal_->pose.position.y);
     }
-    record_.addGoal({simElapsed(), current_goal_->pose.position.x, current_goal_->pose.position.y, outcome, reason});
+    record_.addGoal({simElapsed(), current_goal_->pose.position.x, current_goal_->pose.position.y, outcome, reason,
+                     current_choice_});
     const geometry_msgs::Point finished = current_goal_->pose.position;
     current_goal_.reset();
     if (pending_goal_) {
       const auto next = *pending_goal_;
       pending_goal_.reset();
-      if (dist(next.pose.position, finished) >= same_goal_radius_ && !isBlacklisted(next.pose.position)) sendGoal(next);
+      if (dist(next.pose.position, finished) >= same_goal_radius_ && !isBlacklisted(next.pose.position))
+        sendGoal(next, pending_choice_, pending_frontier_distance_);
     }
   }
 
   void step() {
     if (!started_ && !initialize()) return;
-    if (simElapsed() - last_sample_ >= sample_period_) sample(current_goal_ ? "exploring" : "computing_goal");
+    if (returning_) {
+      stepReturn();
+      return;
+    }
+    if (simElapsed() - last_sample_ >= sample_period_)
+      sample(paused_ ? "paused" : (current_goal_ ? "exploring" : "computing_goal"));
     if (time_limit_ > 0.0 && simElapsed() >= time_limit_) {
       finish("time_limit");
       return;
@@ -668,6 +928,7 @@ class NavigatorNode {
     } else {
       move_base_lost_wall_ = -1;
     }
+    if (current_goal_ && progress_.enabled() && simElapsed() - last_progress_check_ >= sample_period_) checkProgress();
     checkCurrentGoal();
     if (lockstep_) {
       // Every request due at this step is made and answered before the step is: the clock cannot
@@ -685,8 +946,9 @@ class NavigatorNode {
     if (request_.valid()) {
       if (request_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
       handleResponse(request_.get());
-      if (finished_ || request_.valid()) return;  // a frontier check may have started the next request
+      if (finished_ || returning_ || request_.valid()) return;  // a frontier check may have started the next request
     }
+    if (updatePause() || paused_) return;
     if (wallNow() < retry_after_wall_) return;
     startNextRequest();
   }
@@ -696,14 +958,42 @@ class NavigatorNode {
     // While driving, keep one fresh goal in reserve (asynchronous request, thesis §5.3), or, with
     // ~precompute_next_goal off, only check that the current goal's frontier is still there.
     const bool refresh = current_goal_ && simElapsed() - std::max(last_response_sim_, goal_sent_sim_) >= replan_period_;
+    // The goal's frontier was missing at the last look: look again at the next map rather than
+    // after a whole ~replan_period, so confirming it is gone costs about one map update.
+    bool recheck = false;
+    if (current_goal_ && watch_.misses() > 0) {
+      std::lock_guard<std::mutex> lock(data_mutex_);
+      recheck = map_count_ != last_look_map_count_;
+    }
     if (idle) startRequest(false);
-    else if (refresh) startRequest(!precompute_next_goal_);
+    else if (refresh || recheck) startRequest(!precompute_next_goal_);
+  }
+
+  // ~progress_timeout: the distance still to drive is measured along the planner's newest path to
+  // this goal when there is one (its end near the goal, planned after the goal was sent), else the
+  // straight line.
+  void checkProgress() {
+    last_progress_check_ = simElapsed();
+    geometry_msgs::PoseStamped pose;
+    if (!robotPose(&pose)) return;
+    const Point2 robot{pose.pose.position.x, pose.pose.position.y};
+    double remaining = -1.0;
+    {
+      std::lock_guard<std::mutex> lock(data_mutex_);
+      if (plan_end_ && plan_stamp_ >= sent_stamp_ && dist(*plan_end_, current_goal_->pose.position) < 0.5)
+        remaining = remainingAlongPath(plan_, robot);
+    }
+    if (remaining >= 0.0 && !progress_on_plan_) {
+      progress_on_plan_ = true;  // from the straight line to the path: a new baseline, not a stall
+      progress_.start(simElapsed(), remaining);
+    }
+    if (remaining < 0.0) remaining = dist(pose.pose.position, current_goal_->pose.position);
+    if (progress_.stalled(simElapsed(), remaining)) no_progress_ = true;
   }
 
   void finish(const std::string& reason) {
-    if (finished_) return;
+    if (finished_ || returning_) return;
     end_elapsed_ = started_ ? std::max(0.0, simElapsed()) : 0.0;
-    finished_ = true;
     if (request_.valid()) {
       request_.wait_for(std::chrono::seconds(5));
     }
@@ -712,25 +1002,83 @@ class NavigatorNode {
     summary_.lockstep_timeouts = lockstep_timeouts_;
     if (sync_) callSim(resume_);
     if (current_goal_) {
-      move_base_.cancelAllGoals();
-      record_.addGoal({simElapsed(), current_goal_->pose.position.x, current_goal_->pose.position.y, "preempted"});
+      cancelAndWait();
+      record_.addGoal({simElapsed(), current_goal_->pose.position.x, current_goal_->pose.position.y, "preempted", "",
+                       current_choice_});
       current_goal_.reset();
     }
     summary_.termination = reason;
-    sample("finished");
+    // The exploration's measurements end here; the drive back is not part of them.
+    final_moment_ = measureNow();
+    if (return_to_start_ && start_pose_ && (reason == "no_frontiers" || reason == "early_stop")) {
+      returning_ = true;
+      move_base_msgs::MoveBaseGoal g;
+      g.target_pose = *start_pose_;
+      g.target_pose.header.stamp = simNow();
+      submitGoal(g);
+      return_progress_ = GoalProgressMonitor(progress_timeout_ > 0.0 ? progress_timeout_ : 30.0, progress_distance_);
+      return_progress_.start((simNow() - start_time_).toSec(), std::numeric_limits<double>::infinity());
+      ROS_INFO("navigator: %s; returning to the start (%.2f, %.2f)", reason.c_str(), start_pose_->pose.position.x,
+               start_pose_->pose.position.y);
+      explore_msgs::ExplorationStatus st;
+      st.header.stamp = simNow();
+      st.state = "returning";
+      st.strategy = summary_.strategy;
+      st.explored_pct = final_moment_.explored_pct;
+      status_pub_.publish(st);
+      return;
+    }
+    finalize();
+  }
+
+  // ~return_to_start: drive back to the start pose after the exploration ended (explore_lite's
+  // return_to_init); the results are written once there (or when it cannot get there).
+  void stepReturn() {
+    const double now = (simNow() - start_time_).toSec();
+    geometry_msgs::PoseStamped pose;
+    const bool have_pose = robotPose(&pose);
+    const double remaining = have_pose ? dist(pose.pose.position, start_pose_->pose.position) : -1.0;
+    if (currentGoalDone()) {
+      finishReturn(move_base_.getState() == actionlib::SimpleClientGoalState::SUCCEEDED);
+      return;
+    }
+    const bool stalled = have_pose && return_progress_.stalled(now, remaining);
+    if (stalled || now - end_elapsed_ > return_timeout_ || !move_base_.isServerConnected()) {
+      cancelAndWait();
+      finishReturn(false);
+    }
+  }
+
+  void finishReturn(bool succeeded) {
+    if (!returning_) return;
+    returning_ = false;
+    geometry_msgs::PoseStamped pose;
+    ReturnToStart r;
+    r.reached = succeeded;
+    r.sim_time_s = (simNow() - start_time_).toSec();
+    if (robotPose(&pose)) r.distance_m = dist(pose.pose.position, start_pose_->pose.position);
+    summary_.return_to_start = r;
+    ROS_INFO("navigator: back at the start %s (%.2f m from it)", succeeded ? "(reached)" : "(not reached)", r.distance_m);
+    finalize();
+  }
+
+  void finalize() {
+    finished_ = true;
+    sample("finished", &final_moment_);
     summary_.sim_time_s = std::max(0.0, simElapsed());
-    summary_.distance_m = record_.samples().back().distance_m;
-    summary_.explored_pct = last_pct_;
+    summary_.distance_m = final_moment_.distance_m;
+    summary_.explored_pct = final_moment_.explored_pct;
     summary_.wall_time_s = wallNow() - start_wall_;
     summary_.localization = localization_.summary();
     measureMapAlignment();
-    ROS_INFO("navigator: finished (%s): %.1f s, %.1f m, %.1f %% explored, %u/%u goals failed, %u fallbacks", reason.c_str(),
+    ROS_INFO("navigator: finished (%s): %.1f s, %.1f m, %.1f %% explored, %u/%u goals failed, %u fallbacks", summary_.termination.c_str(),
              summary_.sim_time_s, summary_.distance_m, summary_.explored_pct, summary_.goals_failed,
              summary_.goals_selected, summary_.fallbacks);
     if (!results_dir_.empty()) {
       if (!makeDirs(results_dir_) || !writeSummaryJson(results_dir_ + "/summary.json", summary_, record_) ||
           !record_.writeTimeseriesCsv(results_dir_ + "/timeseries.csv") ||
-          !writeGoalsCsv(results_dir_ + "/goals.csv", record_))
+          !writeGoalsCsv(results_dir_ + "/goals.csv", record_) ||
+          (decision_log_ && !decisions_.write(results_dir_ + "/decisions.jsonl")))
         ROS_ERROR("navigator: could not write the results to %s", results_dir_.c_str());
       else
         ROS_INFO("navigator: results written to %s", results_dir_.c_str());
@@ -780,9 +1128,32 @@ class NavigatorNode {
   double end_elapsed_ = -1, last_response_sim_ = 0, goal_sent_sim_ = 0, retry_after_wall_ = 0;
   int request_failures_ = 0;
   std::optional<geometry_msgs::PoseStamped> current_goal_, pending_goal_;
+  std::optional<GoalChoice> current_choice_, pending_choice_;
+  double pending_frontier_distance_ = -1.0;
+  GoalFrontierWatch watch_;
+  unsigned long looks_ = 0, map_count_ = 0, looked_map_count_ = 0, last_look_map_count_ = 0;
+  GoalProgressMonitor progress_;
+  bool no_progress_ = false, progress_on_plan_ = false;
+  double progress_timeout_ = 30, progress_distance_ = 0.5, last_progress_check_ = -1e9;
+  std::string plan_topic_;
+  ros::Subscriber plan_sub_;
+  std::vector<Point2> plan_;
+  ros::Time plan_stamp_, sent_stamp_;
+  std::optional<geometry_msgs::Point> plan_end_;
+  bool decision_log_ = true;
+  DecisionLog decisions_;
   std::vector<geometry_msgs::Point> blacklist_;
   RunSummary summary_;
   ExplorationRecord record_;
+  // explore_lite-style controls
+  ros::Subscriber resume_sub_;
+  ros::Publisher frontiers_pub_;
+  std::atomic<bool> pause_requested_{false};
+  bool paused_ = false, return_to_start_ = false, returning_ = false;
+  double return_timeout_ = 600;
+  std::optional<geometry_msgs::PoseStamped> start_pose_;
+  GoalProgressMonitor return_progress_;
+  RunMoment final_moment_;
 
   // Lockstep (stage_like_sim README "Lockstep").
   bool lockstep_ = false;

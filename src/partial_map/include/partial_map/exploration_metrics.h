@@ -41,12 +41,28 @@ struct TimeseriesSample {
   unsigned goals_selected, goals_failed;
 };
 
+// How a goal was chosen: the moment and its frontier (goals.csv columns after the SPEC ones; -1 /
+// empty when the response carried no frontier properties).
+struct GoalChoice {
+  double sim_time_s = -1, explored_pct = -1;
+  int frontier_cells = -1;
+  double frontier_size_m = -1, straight_distance_m = -1, path_distance_m = -1, gain = -1;
+  int unknown_cells = -1, unknown_pocket_cells = -1;
+  double clearance_m = -1;
+  int footprint_reachable = -1;  // 1 / 0, -1 unknown
+  double visible_unknown_m2 = -1;
+};
+
 struct GoalRecord {
   double sim_time_s;
   double x, y;
   std::string outcome;  // succeeded | failed | preempted
   std::string reason = "";  // why a goal failed: the planner's status text, or the navigator's timeout
+  std::optional<GoalChoice> choice = std::nullopt;
 };
+
+// goals.csv header: the SPEC columns users parse, then the GoalChoice columns.
+extern const char* const kGoalsCsvHeader;
 
 // Where a run stood at one moment (simulated s, ground-truth path length, explored %).
 struct RunMoment {
@@ -88,6 +104,13 @@ class ExplorationRecord {
   std::optional<RunMoment> layout_early_stop_first_;
 };
 
+// ~return_to_start: the drive back to the start pose after the exploration ended.
+struct ReturnToStart {
+  bool reached = false;     // move_base reported the start reached
+  double distance_m = -1;   // robot to the start pose when it ended (map frame); -1 unknown
+  double sim_time_s = 0;    // when it ended, simulated s since the start
+};
+
 struct RunSummary {
   std::string world, strategy, termination;
   double alpha = 0.5;
@@ -105,10 +128,16 @@ struct RunSummary {
   bool lockstep = false;
   long long scans_dropped = 0;
   unsigned lockstep_timeouts = 0;
+  // Frontiers the exploration node's frontier rules dropped, by reason, summed over the goal
+  // requests (extension key "frontiers_dropped"; a frontier dropped at five requests counts five).
+  std::map<std::string, unsigned> frontiers_dropped;
+  // Extension key "return_to_start": null unless ~return_to_start drove back.
+  std::optional<ReturnToStart> return_to_start;
 };
 
 // summary.json with the SPEC §7 keys plus "goals_repeated", "goals_preempted", "goals_succeeded",
-// "layout_early_stop_first", "lockstep", "localization" and "map_alignment"; goals.csv beside it lists every goal, its
+// "layout_early_stop_first", "lockstep", "localization", "map_alignment", "frontiers_dropped" and
+// "return_to_start"; goals.csv beside it lists every goal, its
 // outcome and, for failures, the reason.
 std::string summaryJson(const RunSummary& s, const ExplorationRecord& record);
 bool writeSummaryJson(const std::string& path, const RunSummary& s, const ExplorationRecord& record);
