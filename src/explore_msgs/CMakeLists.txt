@@ -7,9 +7,9 @@ add_message_files(FILES
   ExplorationStatus.msg
   Frontier.msg
   FrontierGain.msg
+  FrontierProperties.msg
   LockstepDone.msg
   LockstepStep.msg
-  FrontierProperties.msg
   Room.msg
 )
 add_service_files(FILES
