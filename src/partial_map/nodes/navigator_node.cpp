@@ -931,6 +931,8 @@ class NavigatorNode {
     if (current_goal_ && progress_.enabled() && simElapsed() - last_progress_check_ >= sample_period_) checkProgress();
     checkCurrentGoal();
     if (lockstep_) {
+      // explore/resume is applied at a step: no request is in flight between steps.
+      if (updatePause() || paused_) return;
       // Every request due at this step is made and answered before the step is: the clock cannot
       // move meanwhile, so goals never depend on how long they took to compute.
       for (int n = 0; n < 8 && !finished_; ++n) {
