@@ -10,6 +10,7 @@ add_library(${PROJECT_NAME}_exploration
   src/frontier_properties.cpp
   src/frontier_rules.cpp
   src/goal_blacklist.cpp
+  src/goal_answer.cpp
   src/goal_clearance.cpp
   src/goal_monitor.cpp
   src/grid_map.cpp
@@ -49,7 +50,7 @@ if(CATKIN_ENABLE_TESTING)
   foreach(t test_frontier_detection test_candidate_location test_utility test_visible_area_gain
             test_goal_blacklist test_goal_clearance test_path_distance test_strategies test_exploration_metrics
             test_localization_error test_map_alignment test_repeated_goal_detector test_lockstep_view
-            test_frontier_properties test_frontier_rules)
+            test_frontier_properties test_frontier_rules test_goal_answer)
     catkin_add_gtest(${t} test/${t}.cpp)
     target_link_libraries(${t} ${PROJECT_NAME}_exploration gtest_main)
   endforeach()
