@@ -1,7 +1,8 @@
 # exploration component: targets, install rules and tests.
 
 # ROS-free library: frontier detection (Alg. 2), candidates (Alg. 3), path distances, visible-area
-# gain, utility, strategies, next-goal selection (Alg. 1), blacklist, and the run metrics.
+# gain, utility, strategies, next-goal selection (Alg. 1), blacklist, the navigator's goal loop
+# (§5.3) and the run metrics.
 add_library(${PROJECT_NAME}_exploration
   src/candidate_location.cpp
   src/decision_log.cpp
@@ -9,9 +10,10 @@ add_library(${PROJECT_NAME}_exploration
   src/frontier_detection.cpp
   src/frontier_properties.cpp
   src/frontier_rules.cpp
-  src/goal_blacklist.cpp
   src/goal_answer.cpp
+  src/goal_blacklist.cpp
   src/goal_clearance.cpp
+  src/goal_loop.cpp
   src/goal_monitor.cpp
   src/grid_map.cpp
   src/localization_error.cpp
@@ -20,6 +22,7 @@ add_library(${PROJECT_NAME}_exploration
   src/next_goal_selection.cpp
   src/path_distance.cpp
   src/repeated_goal_detector.cpp
+  src/run_results.cpp
   src/strategies/exploration_strategy.cpp
   src/strategies/layout_early_stop.cpp
   src/strategies/layout_strategy.cpp
@@ -50,7 +53,7 @@ if(CATKIN_ENABLE_TESTING)
   foreach(t test_frontier_detection test_candidate_location test_utility test_visible_area_gain
             test_goal_blacklist test_goal_clearance test_path_distance test_strategies test_exploration_metrics
             test_localization_error test_map_alignment test_repeated_goal_detector test_lockstep_view
-            test_frontier_properties test_frontier_rules test_goal_answer)
+            test_frontier_properties test_frontier_rules test_goal_loop test_goal_answer)
     catkin_add_gtest(${t} test/${t}.cpp)
     target_link_libraries(${t} ${PROJECT_NAME}_exploration gtest_main)
   endforeach()
