@@ -128,8 +128,7 @@ class ExplorationNode {
       // Face away from the robot, towards the unknown beyond the frontier.
       const double yaw = std::atan2(res.goal.pose.position.y - req.robot_pose.pose.position.y,
                                     res.goal.pose.position.x - req.robot_pose.pose.position.x);
-      res.goal.pose.orientation.z = std::sin(yaw / 2);
-      res.goal.pose.orientation.w = std::cos(yaw / 2);
+      res.goal.pose.orientation = quaternionFromYaw(yaw);
     }
     res.compute_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (res.fallback) {

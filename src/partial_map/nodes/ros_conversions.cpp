@@ -77,4 +77,44 @@ FrontierProperties fromPropertiesMsg(const explore_msgs::FrontierProperties& m) 
   return p;
 }
 
+double yawOf(const geometry_msgs::Quaternion& q) {
+  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
+
+geometry_msgs::Quaternion quaternionFromYaw(double yaw) {
+  geometry_msgs::Quaternion q;
+  q.z = std::sin(yaw / 2);
+  q.w = std::cos(yaw / 2);
+  return q;
+}
+
+Point2 toPoint2(const geometry_msgs::Point& p) { return {p.x, p.y}; }
+
+geometry_msgs::Point toPointMsg(const Point2& p) {
+  geometry_msgs::Point m;
+  m.x = p.x;
+  m.y = p.y;
+  return m;
+}
+
+Pose2 toPose2(const geometry_msgs::Pose& p) { return Pose2{p.position.x, p.position.y, yawOf(p.orientation)}; }
+
+GoalPose toGoalPose(const geometry_msgs::Pose& p, const std::string& frame_id) {
+  GoalPose g;
+  g.position = toPoint2(p.position);
+  g.orientation = {p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w};
+  g.frame_id = frame_id;
+  return g;
+}
+
+geometry_msgs::Pose toPoseMsg(const GoalPose& g) {
+  geometry_msgs::Pose p;
+  p.position = toPointMsg(g.position);
+  p.orientation.x = g.orientation.x;
+  p.orientation.y = g.orientation.y;
+  p.orientation.z = g.orientation.z;
+  p.orientation.w = g.orientation.w;
+  return p;
+}
+
 }  // namespace partial_map

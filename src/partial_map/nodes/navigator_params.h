@@ -1,0 +1,24 @@
+// The navigator's ROS parameters (README "navigator"): the goal loop's, and the node's own topics,
+// services, frames and waits.
+#pragma once
+#include <string>
+
+#include <ros/node_handle.h>
+
+#include "partial_map/exploration_metrics.h"
+#include "partial_map/goal_loop.h"
+
+namespace partial_map {
+
+struct NavigatorSettings {
+  GoalLoopParams loop;
+  RunSummary identity;  // world, strategy, alpha, seed
+  std::string results_dir, plan_topic, map_frame, robot_frame;
+  std::string next_goal_service, ground_truth_service, layout_service, lockstep_name;
+  double ground_truth_wait = 20.0, layout_service_wait = 60.0, lockstep_input_timeout = 10.0;
+  bool shutdown_when_done = true;
+};
+
+NavigatorSettings loadNavigatorSettings(ros::NodeHandle& pnh);
+
+}  // namespace partial_map

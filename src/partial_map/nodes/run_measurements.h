@@ -1,0 +1,56 @@
+// The navigator's measurements against the ground truth (thesis §6.1.2, SPEC §5), a ROS adapter
+// over exploration_metrics.h: it keeps the newest /map and ground-truth pose, loads the simulator's
+// reachable area, and measures the explored %, the distance driven, the SLAM pose error and the
+// final map's alignment with the true walls.
+#pragma once
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/time.h>
+#include <tf2_ros/buffer.h>
+
+#include "partial_map/exploration_metrics.h"
+
+namespace partial_map {
+
+class RunMeasurements {
+ public:
+  void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg);
+  void onGroundTruthPose(const nav_msgs::Odometry::ConstPtr& msg);
+  nav_msgs::OccupancyGrid::ConstPtr map() const;
+  unsigned long mapCount() const;
+  bool mapAtLeast(std::uint64_t stamp_ns) const;    // the /map of a lockstep step is in
+  bool truthAtLeast(const ros::Time& stamp) const;  // the ground-truth pose of a lockstep step is in
+
+  // One call of the simulator's ground-truth service; true once the meters are set up.
+  bool loadGroundTruth(const std::string& service);
+  bool haveGroundTruth() const { return meter_.has_value(); }
+
+  // Distance and explored % now (the explored % of the newest /map, computed once per map).
+  RunMoment measure();
+  // SLAM pose error at the newest ground-truth stamp (tf at that same stamp, waited for up to
+  // `wait_s` wall s; skipped while the transform is not there).
+  void sampleLocalization(const tf2_ros::Buffer& tf, const std::string& map_frame, const std::string& robot_frame,
+                          double wait_s);
+  std::optional<LocalizationErrorSummary> localization() const { return localization_.summary(); }
+  // The newest map's walls against the true walls; none without ground truth or mapped walls.
+  std::optional<MapAlignment> mapAlignment() const;
+
+ private:
+  mutable std::mutex mutex_;
+  nav_msgs::OccupancyGrid::ConstPtr map_, pct_map_;
+  unsigned long map_count_ = 0;
+  nav_msgs::Odometry::ConstPtr last_truth_;
+  ros::Time last_truth_stamp_;
+  DistanceMeter distance_;
+  double last_pct_ = 0.0;
+  std::optional<ExploredAreaMeter> meter_;
+  std::optional<MapAlignmentMeter> alignment_;
+  std::optional<Pose2> start_in_world_;
+  LocalizationErrorStats localization_;
+};
+
+}  // namespace partial_map
