@@ -111,6 +111,13 @@ struct Harness {
     ASSERT_NE(find(as, LoopAction::kSendGoal), nullptr);
     planner = PlannerStatus();
   }
+  // A new map (`map_count`) and a frontier check due at `t`: its request, then its answer with one
+  // frontier cell at `frontier`.
+  LoopActions frontierCheckAt(double t, unsigned long map_count, const Point2& frontier) {
+    clock.map_count = map_count;
+    EXPECT_NE(find(tick(t), LoopAction::kRequestGoal), nullptr);
+    return tick(t, frontierCheck(frontier.x, frontier.y, map_count));
+  }
   void plannerEnds(bool succeeded, const std::string& text = "") {
     planner.done = true;
     planner.succeeded = succeeded;
@@ -230,19 +237,13 @@ TEST(GoalLoop, GoalWhoseFrontierIsGoneIsPreemptedAfterTheConfirmations) {
   EXPECT_TRUE(h.loop->currentGoal().has_value());
   EXPECT_EQ(count(as, LoopAction::kResumeSim), 1u);
   // Gone at one look (map 3): only missing; looked at again at the next map, not after 5 s.
-  h.clock.map_count = 3;
-  as = h.tick(10.0);
-  ASSERT_NE(find(as, LoopAction::kRequestGoal), nullptr);
-  as = h.tick(10.0, frontierCheck(8.0, 8.0, 3));
+  as = h.frontierCheckAt(10.0, 3, {8.0, 8.0});
   EXPECT_TRUE(h.loop->currentGoal().has_value());
   EXPECT_EQ(count(as, LoopAction::kCancelGoal), 0u);
   as = h.tick(10.5);  // same map: no new look
   EXPECT_EQ(count(as, LoopAction::kRequestGoal), 0u);
-  h.clock.map_count = 4;
-  as = h.tick(10.6);
-  ASSERT_NE(find(as, LoopAction::kRequestGoal), nullptr);
   // Gone at the second distinct map: preempted, and the next goal asked for with the clock still paused.
-  as = h.tick(10.6, frontierCheck(8.0, 8.0, 4));
+  as = h.frontierCheckAt(10.6, 4, {8.0, 8.0});
   EXPECT_FALSE(h.loop->currentGoal().has_value());
   EXPECT_EQ(count(as, LoopAction::kCancelGoal), 1u);
   req = find(as, LoopAction::kRequestGoal);
@@ -570,6 +571,32 @@ TEST(GoalLoop, LockstepAnswersEveryDueRequestWithinTheStep) {
   g.tick(0.0);
   g.answer(goalAt(2.0, 1.0));
   EXPECT_DOUBLE_EQ(g.loop->nextStepNeeded().at, 0.0);
+}
+
+TEST(GoalLoop, LockstepExploreResumePausesAndResumes) {
+  GoalLoopParams p = freeRunning();
+  p.lockstep = true;
+  p.sync = true;
+  Harness h(p);
+  h.tick(0.0);
+  h.answer(goalAt(2.0, 1.0));
+  h.loop->onLockstepStep(plannerCount(1, 0), 0);
+  h.loop->onExploreResume(false);
+  LoopActions as = h.tick(1.0);
+  EXPECT_EQ(count(as, LoopAction::kCancelGoal), 1u);
+  EXPECT_TRUE(h.loop->paused());
+  ASSERT_NE(findLast(as, LoopAction::kSample), nullptr);
+  EXPECT_EQ(findLast(as, LoopAction::kSample)->status.state, "paused");
+  for (double t = 1.5; t < 5.0; t += 0.5) {
+    EXPECT_EQ(count(h.tick(t), LoopAction::kRequestGoal), 0u);
+    EXPECT_FALSE(h.loop->awaitsAnswer());
+  }
+  h.loop->onExploreResume(true);
+  h.tick(5.0);
+  EXPECT_FALSE(h.loop->paused());
+  as = h.tick(5.5);
+  EXPECT_EQ(count(as, LoopAction::kRequestGoal), 1u);
+  EXPECT_TRUE(h.loop->awaitsAnswer());
 }
 
 TEST(GoalLoop, LockstepStepsAreAllNeededBeforeTheStart) {
