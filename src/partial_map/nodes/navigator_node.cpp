@@ -31,8 +31,12 @@ namespace partial_map {
 class NavigatorNode {
  public:
   NavigatorNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
-      : nh_(nh), s_(loadNavigatorSettings(pnh)), poses_(s_.map_frame, s_.robot_frame, s_.loop.lockstep, s_.lockstep_input_timeout), planner_(s_.loop.lockstep, s_.lockstep_input_timeout),
-        requests_(nh_, s_.next_goal_service), sim_clock_(nh_),
+      : nh_(nh),
+        s_(loadNavigatorSettings(pnh)),
+        poses_(s_.map_frame, s_.robot_frame, s_.loop.lockstep, s_.lockstep_input_timeout),
+        planner_(s_.loop.lockstep, s_.lockstep_input_timeout),
+        requests_(nh_, s_.next_goal_service),
+        sim_clock_(nh_),
         loop_(s_.loop, s_.identity, [this] { return measurements_.measure(); }),
         prerequisites_(s_, &measurements_, [this] { return planner_.connected(); }) {
     // explore_lite's controls: pause / resume, and the frontiers for rviz.
@@ -133,7 +137,8 @@ class NavigatorNode {
         case LoopAction::kResumeSim: sim_clock_.resume(); break;
         case LoopAction::kDropRequest: requests_.waitFor(5.0); break;
         case LoopAction::kSample:
-          measurements_.sampleLocalization(poses_.buffer(), s_.map_frame, s_.robot_frame, lockstep_ ? s_.lockstep_input_timeout : 0.0);
+          measurements_.sampleLocalization(poses_.buffer(), s_.map_frame, s_.robot_frame,
+                                           lockstep_ ? s_.lockstep_input_timeout : 0.0);
           status_pub_.publish(toStatusMsg(a.status, simNow()));
           break;
         case LoopAction::kStatus: status_pub_.publish(toStatusMsg(a.status, simNow())); break;
