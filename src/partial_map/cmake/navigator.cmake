@@ -1,10 +1,9 @@
 # navigator component: targets, install rules and tests.
 
 # The ROS side of the exploration library's goal loop (goal_loop.h, thesis §5.3) and its measurements.
-add_executable(navigator_node nodes/navigator_node.cpp nodes/goal_request_client.cpp nodes/lockstep_consumer.cpp
-  nodes/navigator_messages.cpp nodes/navigator_params.cpp nodes/navigator_prerequisites.cpp
-  nodes/planner_client.cpp nodes/robot_pose_source.cpp nodes/ros_conversions.cpp nodes/run_measurements.cpp
-  nodes/simulator_clock.cpp)
+add_executable(navigator_node nodes/goal_request_client.cpp nodes/lockstep_consumer.cpp nodes/navigator_messages.cpp
+  nodes/navigator_node.cpp nodes/navigator_params.cpp nodes/navigator_prerequisites.cpp nodes/planner_client.cpp
+  nodes/robot_pose_source.cpp nodes/ros_conversions.cpp nodes/run_measurements.cpp nodes/simulator_clock.cpp)
 set_target_properties(navigator_node PROPERTIES OUTPUT_NAME navigator PREFIX "")
 add_dependencies(navigator_node ${catkin_EXPORTED_TARGETS})
 target_link_libraries(navigator_node ${PROJECT_NAME}_exploration ${catkin_LIBRARIES})

@@ -96,7 +96,8 @@ bool GoalLoop::progressSampleDue(double t) const {
 }
 
 bool GoalLoop::awaitsAnswer() const {
-  return p_.lockstep && request_in_flight_ && !finished_ && !returning_ && answers_in_step_ < kMaxAnswersPerStep;
+  return p_.lockstep && request_in_flight_ && !finished_ && !returning_ && !paused_ &&
+         answers_in_step_ < kMaxAnswersPerStep;
 }
 
 LoopActions GoalLoop::tick(const TickInput& in) {
@@ -129,11 +130,10 @@ LoopActions GoalLoop::tick(const TickInput& in) {
     // Every request due at this step is made and answered before the step is (the node answers
     // while awaitsAnswer()): the clock cannot move meanwhile, so goals never depend on how long
     // they took to compute.
-    // A request carried over from the last step is answered first; explore/resume applies as
-    // free-running, before the next request.
+    // explore/resume is applied at a step, before its requests.
     answers_in_step_ = 0;
-    if (request_in_flight_ || updatePause() || paused_) return take();
-    if (elapsed() >= retry_after_sim_) startNextRequest();
+    if (updatePause() || paused_) return take();
+    if (!request_in_flight_ && elapsed() >= retry_after_sim_) startNextRequest();
     return take();
   }
   if (request_in_flight_) {
@@ -160,7 +160,7 @@ LoopActions GoalLoop::onAnswer(const LoopClock& clock, const GoalAnswer& answer)
 
 void GoalLoop::continueLockstepRequests() {
   if (finished_ || returning_ || request_in_flight_ || answers_in_step_ >= kMaxAnswersPerStep) return;
-  if (updatePause() || paused_ || elapsed() < retry_after_sim_) return;
+  if (paused_ || elapsed() < retry_after_sim_) return;
   startNextRequest();
 }
 

@@ -77,7 +77,7 @@ class GoalLoop {
   LoopActions onAnswer(const LoopClock& clock, const GoalAnswer& answer);
   // The node could not make the request asked for (no robot pose yet).
   LoopActions onRequestNotSent(const LoopClock& clock);
-  // Lockstep: the request in flight is to be answered within this step.
+  // Lockstep: the request in flight is to be answered within this step (not while paused).
   bool awaitsAnswer() const;
   // The node is shutting down (Ctrl-C, a required node died): an unfinished run is "crashed"; one
   // driving back to the start writes its results as they are. `robot`: where it is (map frame).
