@@ -515,13 +515,16 @@ LockstepView plannerCount(std::uint64_t received, std::uint64_t finished) {
   v.add("move_base", {"goals_received", "goals_finished"}, {received, finished});
   return v;
 }
-}  // namespace
-
-TEST(GoalLoop, LockstepGoalIsFinishedByThePlannersCount) {
+GoalLoopParams lockstep() {
   GoalLoopParams p = freeRunning();
   p.lockstep = true;
   p.sync = true;
-  Harness h(p);
+  return p;
+}
+}  // namespace
+
+TEST(GoalLoop, LockstepGoalIsFinishedByThePlannersCount) {
+  Harness h(lockstep());
   h.tick(0.0);
   ASSERT_TRUE(h.loop->awaitsAnswer());  // answered within the step
   LoopActions as = h.answer(goalAt(2.0, 1.0));
@@ -539,9 +542,7 @@ TEST(GoalLoop, LockstepGoalIsFinishedByThePlannersCount) {
 }
 
 TEST(GoalLoop, LockstepAnswersEveryDueRequestWithinTheStep) {
-  GoalLoopParams p = freeRunning();
-  p.lockstep = true;
-  p.sync = true;
+  GoalLoopParams p = lockstep();
   p.precompute_next_goal = false;
   p.preempt_confirmations = 1;
   p.goal_timeout = 100.0;
@@ -574,10 +575,7 @@ TEST(GoalLoop, LockstepAnswersEveryDueRequestWithinTheStep) {
 }
 
 TEST(GoalLoop, LockstepExploreResumePausesAndResumes) {
-  GoalLoopParams p = freeRunning();
-  p.lockstep = true;
-  p.sync = true;
-  Harness h(p);
+  Harness h(lockstep());
   h.tick(0.0);
   h.answer(goalAt(2.0, 1.0));
   h.loop->onLockstepStep(plannerCount(1, 0), 0);
@@ -600,10 +598,8 @@ TEST(GoalLoop, LockstepExploreResumePausesAndResumes) {
 }
 
 TEST(GoalLoop, LockstepStepsAreAllNeededBeforeTheStart) {
-  GoalLoopParams p = freeRunning();
-  p.lockstep = true;
   RunSummary s;
-  GoalLoop loop(p, s, nullptr);
+  GoalLoop loop(lockstep(), s, nullptr);
   EXPECT_TRUE(loop.nextStepNeeded().every);
   loop.start(pose(0, 0));
   EXPECT_FALSE(loop.nextStepNeeded().every);
