@@ -526,7 +526,7 @@ NextStep GoalLoop::nextStepNeeded() const {
   double next = last_sample_ + p_.sample_period;
   if (p_.time_limit > 0.0) next = std::min(next, p_.time_limit);
   if (current_) {
-    next = std::min(next, goal_sent_sim_ + p_.goal_timeout);
+    if (p_.goal_timeout > 0.0) next = std::min(next, goal_sent_sim_ + p_.goal_timeout);  // 0 = no timeout
     next = std::min(next, std::max(last_response_sim_, goal_sent_sim_) + p_.replan_period);
   } else if (!pending_) {
     next = std::min(next, retry_after_sim_);  // idle: the next request

@@ -565,13 +565,13 @@ TEST(GoalLoop, LockstepAnswersEveryDueRequestWithinTheStep) {
   EXPECT_FALSE(n.every);
   EXPECT_FALSE(n.never);
   EXPECT_DOUBLE_EQ(n.at, 6.0);  // sampled at 5 s, period 1 s; the check is 5 s later
-  // Without a goal timeout (0) the term goal_sent + 0 asks for every step while a goal is out.
+  // Without a goal timeout (0, the default) no timeout step is wished for: the next sample.
   GoalLoopParams q = p;
   q.goal_timeout = 0.0;
   Harness g(q);
   g.tick(0.0);
   g.answer(goalAt(2.0, 1.0));
-  EXPECT_DOUBLE_EQ(g.loop->nextStepNeeded().at, 0.0);
+  EXPECT_DOUBLE_EQ(g.loop->nextStepNeeded().at, 1.0);
 }
 
 TEST(GoalLoop, LockstepExploreResumePausesAndResumes) {
