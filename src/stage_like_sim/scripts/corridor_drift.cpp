@@ -1,4 +1,4 @@
-// Heading drift of grid_slam's front end along a corridor (issue 4, doc/grid_slam.md "Walls along
+// Heading drift of grid_slam's front end along a corridor (doc/measurements/2026-12-17-grid-slam.md "Walls along
 // cell boundaries"): drives a synthetic 60 m corridor (2 m wide, a room behind a door every 6 m on
 // one side) with loop closure off and prints the final pose error for each case, over several seeds.
 //   rosrun stage_like_sim corridor_drift [--length 60] [--seeds 3]

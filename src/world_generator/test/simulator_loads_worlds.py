@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""rostest: every bundled world loads in the stage_like_sim simulator (issue 7).
+"""rostest: every bundled world loads in the stage_like_sim simulator.
 
 For each world folder under ~worlds_dir, start `simulator` on its .world file (one at a
 time, as fast as possible), then check what the simulator reports against our files:

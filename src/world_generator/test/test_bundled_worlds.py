@@ -1,4 +1,4 @@
-"""Acceptance tests of the bundled worlds (issue 7): Table 6.1 areas, classes, reachability,
+"""Acceptance tests of the bundled worlds: Table 6.1 areas, classes, reachability,
 door widths, label alignment, file format and size."""
 import os
 

@@ -1,4 +1,4 @@
-// Which of the robot's range sensors becomes /scan (issue 3): the one named by
+// Which of the robot's range sensors becomes /scan: the one named by
 // the user (a ranger model's name or macro name), else the sensor with the most
 // samples, so a Pioneer's one-sample sonars never win over its laser.
 #pragma once

@@ -1,5 +1,5 @@
 // Errors raised while loading a world: they carry "file:line: problem" so the
-// user can fix the world file (issue 3: bad worlds are refused with a location).
+// user can fix the world file (bad worlds are refused with a location).
 #pragma once
 
 #include <stdexcept>
