@@ -77,7 +77,7 @@ def test_cli_image_input_and_no_frontiers(tmp_path, capsys):
 
 
 @pytest.mark.parametrize("args,words", [
-    (["/no/such/map.yaml"], "not found"),
+    (["/no/such/map.yaml"], "no such file"),
     ([os.path.join(HERE, "fixtures", "small_partial.png")], "--resolution is required"),
     ([FIXTURE, "--param", "bogus=1"], "unknown layout parameter"),
     ([FIXTURE, "--param", "nonsense"], "NAME=VALUE"),
@@ -93,14 +93,14 @@ def test_cli_corrupt_image_and_yaml(tmp_path, capsys):
     bad = tmp_path / "bad.png"
     bad.write_bytes(b"not a png")
     p = run_inproc(capsys, str(bad), "--resolution", "0.1")
-    assert p.returncode != 0 and "cannot read" in p.stderr
+    assert p.returncode != 0 and "not an image this tool can decode" in p.stderr
     y = tmp_path / "m.yaml"
     y.write_text("image: [unclosed\n")
     p = run_inproc(capsys, str(y))
-    assert p.returncode != 0 and "malformed" in p.stderr
-    y.write_text("image: missing.png\nresolution: 0.1\n")
+    assert p.returncode != 0 and "not valid YAML" in p.stderr
+    y.write_text("image: missing.png\nresolution: 0.1\norigin: [0, 0, 0]\n")
     p = run_inproc(capsys, str(y))
-    assert p.returncode != 0 and "not found" in p.stderr
+    assert p.returncode != 0 and "missing.png: no such file" in p.stderr
 
 
 def test_map_server_classification_and_flip():
