@@ -256,9 +256,9 @@ def test_bad_input_ends_with_one_line_and_status_1(tmp_path, capsys):
     (tmp_path / "junk.png").write_bytes(b"not a png")
     one_line_error(capsys, [str(tmp_path / "grey.png"), "--gt", gt, "--out", out], "no free pixel")
     one_line_error(capsys, [plan, "--gt", str(tmp_path / "small_gt.png"), "--out", out], "80x30 px, the map")
-    one_line_error(capsys, [str(tmp_path / "junk.png"), "--gt", gt, "--out", out], "cannot read map image")
+    one_line_error(capsys, [str(tmp_path / "junk.png"), "--gt", gt, "--out", out], "map image %s: not an image" % (tmp_path / "junk.png"))
     one_line_error(capsys, [plan, "--gt", str(tmp_path / "nothere.png"), "--out", out],
-                   "cannot read ground-truth image")
+                   "ground-truth image %s: no such file" % (tmp_path / "nothere.png"))
     for res in ("0", "-0.05", "abc", "nan"):
         one_line_error(capsys, [plan, "--gt", gt, "--resolution", res, "--out", out], "--resolution")
     one_line_error(capsys, [plan, "--out", out], "--gt GT")

@@ -71,8 +71,8 @@ def test_labels_and_kinds_come_along(tmp_path, small_world):
     ("image: m.pgm\nresolution: 0.1\n", "missing key 'origin'"),
     ("image: m.pgm\nresolution: -1\norigin: [0, 0, 0]\n", "resolution must be > 0"),
     ("image: m.pgm\nresolution: 0.1\norigin: [0, 0, 0.5]\n", "rotated map origin"),
-    ("image: nothere.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n", "cannot read map image"),
-    ("[1, 2", "cannot read map YAML"),
+    ("image: nothere.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n", "nothere.pgm: no such file"),
+    ("[1, 2", "not valid YAML"),
 ])
 def test_bad_maps_are_refused_with_a_reason(tmp_path, yaml_text, message):
     path = write_map(tmp_path, two_room_map(), yaml_text)
@@ -88,6 +88,6 @@ def test_cli_writes_a_world_and_fails_cleanly(tmp_path, capsys):
     (tmp_path / "bad.pgm").write_bytes(b"not an image")
     (tmp_path / "bad.yaml").write_text("image: bad.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n")
     assert import_map_main([str(tmp_path / "bad.yaml"), "--out", str(tmp_path / "out")]) == 2
-    assert "cannot read map image" in capsys.readouterr().err
+    assert "not an image this tool can decode" in capsys.readouterr().err
     assert import_map_main([path, "--out", str(tmp_path / "out"), "--start=-1.45,1.0"]) == 1
     assert "inside a wall" in capsys.readouterr().err

@@ -51,7 +51,9 @@ def read_gray(path: str, what: str) -> np.ndarray:
     try:
         return load_gray(path, alpha_over=ALPHA_BACKGROUND)
     except MapImportError as e:
-        raise FloorplanError(str(e).replace("map image", what + " image", 1))
+        # map_formats names the file "image PATH: problem"; say which of the two inputs it is.
+        message = str(e)
+        raise FloorplanError(what + " " + message if message.startswith("image ") else message)
 
 
 def free_pixels(gray: np.ndarray) -> np.ndarray:

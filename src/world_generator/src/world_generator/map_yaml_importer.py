@@ -11,7 +11,8 @@ from typing import Optional, Tuple
 
 import cv2
 import numpy as np
-import yaml
+from map_formats import MapFormatError, map_server
+from map_formats.images import average_grey, read_image
 
 from .imported_world import FREE, WALL, auto_start_pose, crop_to_walls, rooms_from_labels
 from .world_bundle import WorldData
@@ -22,31 +23,15 @@ class MapImportError(ValueError):
 
 
 def read_map_yaml(path: str) -> dict:
+    """The YAML's fields (map_formats.map_server's reader); a rotated origin cannot be a Stage bitmap."""
     try:
-        with open(path) as f:
-            doc = yaml.safe_load(f)
-    except (OSError, yaml.YAMLError) as e:
-        raise MapImportError("cannot read map YAML %s: %s" % (path, e))
-    if not isinstance(doc, dict):
-        raise MapImportError("%s is not a map_server YAML (expected a mapping)" % path)
-    for key in ("image", "resolution", "origin"):
-        if key not in doc:
-            raise MapImportError("%s: missing key %r" % (path, key))
-    try:
-        res = float(doc["resolution"])
-        origin = [float(v) for v in doc["origin"]]
-    except (TypeError, ValueError):
-        raise MapImportError("%s: resolution must be a number and origin [x, y, yaw]" % path)
-    if res <= 0 or len(origin) < 2:
-        raise MapImportError("%s: resolution must be > 0 and origin [x, y, yaw]" % path)
-    if len(origin) > 2 and abs(origin[2]) > 1e-9:
-        raise MapImportError("%s: a rotated map origin (yaw %.3f) is not supported by Stage bitmaps" % (path, origin[2]))
-    image = doc["image"]
-    if not os.path.isabs(image):
-        image = os.path.join(os.path.dirname(os.path.abspath(path)), image)
-    return {"image": image, "resolution": res, "origin": (origin[0], origin[1]),
-            "negate": int(doc.get("negate", 0)), "occupied_thresh": float(doc.get("occupied_thresh", 0.65)),
-            "free_thresh": float(doc.get("free_thresh", 0.196)), "mode": doc.get("mode", "trinary")}
+        meta = map_server.read_yaml(path)
+    except MapFormatError as e:
+        raise MapImportError(str(e))
+    if abs(meta.origin[2]) > 1e-9:
+        raise MapImportError("%s: a rotated map origin (yaw %.3f) is not supported by Stage bitmaps" % (path, meta.origin[2]))
+    return {"image": meta.image, "resolution": meta.resolution, "origin": meta.origin[:2], "negate": meta.negate,
+            "occupied_thresh": meta.occupied_thresh, "free_thresh": meta.free_thresh, "mode": meta.mode}
 
 
 def read_kinds(path: str) -> dict:
@@ -60,37 +45,22 @@ def read_kinds(path: str) -> dict:
 
 
 def classify(gray: np.ndarray, negate: int, occupied_thresh: float, free_thresh: float, unknown: str) -> np.ndarray:
-    """map_server's trinary classification, to a 0 (wall) / 255 (free) bitmap."""
-    v = gray.astype(np.float64)
-    p = v / 255.0 if negate else (255.0 - v) / 255.0
-    out = np.full(gray.shape, WALL if unknown == "wall" else FREE, np.uint8)
-    out[p < free_thresh] = FREE
-    out[p > occupied_thresh] = WALL
-    return out
+    """map_server's trinary classification, to a 0 (wall) / 255 (free) bitmap; unknown becomes `unknown`."""
+    occ = map_server.occupancy(gray, negate, occupied_thresh, free_thresh)
+    free = occ == map_server.FREE if unknown == "wall" else occ != map_server.OCCUPIED
+    return np.where(free, FREE, WALL).astype(np.uint8)
 
 
 def load_gray(path: str, alpha_over: Optional[float] = None) -> np.ndarray:
-    """8-bit grey of an image file: colour channels averaged, 16 bits scaled to 8.
+    """8-bit grey of an image file (map_formats' decoding): colour channels averaged, 16 bits to 8.
 
     Alpha is ignored, as map_server does, unless ``alpha_over`` is given: then the grey is
-    composited over that background value (a floor plan's transparent outside, SPEC §8).
+    composited over that background value (a floor plan's transparent outside).
     """
-    # Checked first: OpenCV prints its own warning for a missing file, we want one line.
-    if not os.path.isfile(path):
-        raise MapImportError("cannot read map image %s: no such file" % path)
-    img = cv2.imread(path, cv2.IMREAD_UNCHANGED)
-    if img is None or img.size == 0:
-        raise MapImportError("cannot read map image %s" % path)
-    v = np.asarray(img, dtype=np.float64)
-    if img.dtype == np.uint16:
-        v = v / 257.0
-    if v.ndim == 3:
-        alpha = v[:, :, 3] / 255.0 if (alpha_over is not None and v.shape[2] == 4) else None
-        # map_server averages the colour channels.
-        v = v[:, :, :3].mean(axis=2)
-        if alpha is not None:
-            v = alpha * v + (1.0 - alpha) * float(alpha_over)
-    return v.round().astype(np.uint8)
+    try:
+        return np.round(average_grey(read_image(path), alpha_over)).astype(np.uint8)
+    except MapFormatError as e:
+        raise MapImportError(str(e))
 
 
 def import_map(yaml_path: str, name: str, start: Optional[Tuple[float, float, float]] = None,
