@@ -36,6 +36,7 @@ install(DIRECTORY include/${PROJECT_NAME}/world DESTINATION ${CATKIN_GLOBAL_INCL
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_world
+    test/world/test_bad_input_catalogue.cpp
     test/world/test_bitmap_scaling.cpp
     test/world/test_collision.cpp
     test/world/test_laser_selection.cpp

@@ -13,6 +13,10 @@ namespace stage_like_sim {
 
 BitmapImage loadBitmap(const std::string& path) {
   int w = 0, h = 0, n = 0;
+  // From the header, so a huge bitmap is refused before gigabytes are allocated for it.
+  if (stbi_info(path.c_str(), &w, &h, &n) && static_cast<long long>(w) * h > kMaxBitmapPixels)
+    throw WorldError(path, std::to_string(w) + " x " + std::to_string(h) + " pixels is more than the " +
+                               std::to_string(kMaxBitmapPixels / 1000000) + " million this simulator reads");
   unsigned char* data = stbi_load(path.c_str(), &w, &h, &n, 0);
   if (!data) throw WorldError(path, std::string("cannot load bitmap: ") + stbi_failure_reason());
   BitmapImage img;

@@ -48,11 +48,22 @@ WorldDescription loadMapServerWorld(const std::string& yaml_path) {
   if (!origin || !origin.IsSequence() || origin.size() != 3)
     throw WorldError(origin ? at(yaml_path, origin) : SourceLocation{yaml_path, 1},
                      "'origin' must be [x, y, yaw]");
-  const int negate = static_cast<int>(number(yaml_path, root, "negate", false, 0));
+  const double negate_value = number(yaml_path, root, "negate", false, 0);
+  if (negate_value != 0 && negate_value != 1)
+    throw WorldError(at(yaml_path, root["negate"]), "negate must be 0 or 1");
+  const int negate = static_cast<int>(negate_value);
   const double occ_th = number(yaml_path, root, "occupied_thresh", false, 0.65);
   const double free_th = number(yaml_path, root, "free_thresh", false, 0.196);
-  if (root["mode"] && root["mode"].as<std::string>() != "trinary")
-    throw WorldError(at(yaml_path, root["mode"]), "only mode 'trinary' is supported");
+  for (const char* key : {"occupied_thresh", "free_thresh"}) {
+    const double v = std::string(key) == "free_thresh" ? free_th : occ_th;
+    if (!(v >= 0.0 && v <= 1.0)) throw WorldError(at(yaml_path, root[key]), std::string(key) + " must be in [0, 1]");
+  }
+  if (!(free_th < occ_th))
+    throw WorldError(at(yaml_path, root["free_thresh"]), "free_thresh must be below occupied_thresh");
+  // As a free / occupied / unknown grid, map_server's scale mode reads like trinary (the graded
+  // pixels between the thresholds are unknown); raw stores values, not occupancy.
+  if (root["mode"] && root["mode"].as<std::string>() != "trinary" && root["mode"].as<std::string>() != "scale")
+    throw WorldError(at(yaml_path, root["mode"]), "mode must be 'trinary' or 'scale'");
 
   const auto slash = yaml_path.find_last_of('/');
   const std::string dir = slash == std::string::npos ? "." : yaml_path.substr(0, slash);

@@ -2,6 +2,7 @@
 // (words: alnum and ".-_[]", numbers: "+-.0123456789").
 #include "stage_like_sim/world/worldfile_tokenizer.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstring>
 #include <fstream>
@@ -32,8 +33,28 @@ std::string readFile(const std::string& path, const SourceLocation* from) {
 bool isWordChar(int c) { return std::isalnum(c) || std::strchr(".-_[]", c) != nullptr; }
 bool isNumberChar(int c) { return std::strchr("+-.0123456789", c) != nullptr && c != 0; }
 
+// Offset of the first byte that is not part of valid UTF-8, or npos. A worldfile is text; a binary
+// file given by mistake is refused with its line instead of a stray "unexpected character".
+size_t firstInvalidUtf8(const std::string& text) {
+  const size_t n = text.size();
+  for (size_t i = 0; i < n;) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    if (len == 0 || (len == 2 && c < 0xC2) || i + len > n) return i;
+    for (size_t k = 1; k < len; ++k)
+      if ((static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) return i;
+    i += len;
+  }
+  return std::string::npos;
+}
+
 void tokenize(const std::string& text, const std::string& file, std::vector<Token>& out,
               std::set<std::string>& open_files) {
+  const size_t bad = firstInvalidUtf8(text);
+  if (bad != std::string::npos) {
+    const int bad_line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(bad), '\n'));
+    throw WorldError(SourceLocation{file, bad_line}, "bytes that are not UTF-8 text (is this a worldfile?)");
+  }
   int line = 1;
   size_t i = 0;
   const size_t n = text.size();

@@ -16,7 +16,12 @@ struct BitmapImage {
   }
 };
 
-// Throws WorldError(file, reason) if the file is missing or cannot be decoded.
+// Beyond this a decoded bitmap alone would take gigabytes; real floor plans are far below it (the
+// Python readers of map_formats have the same limit).
+constexpr long long kMaxBitmapPixels = 100000000;
+
+// Throws WorldError(file, reason) if the file is missing, cannot be decoded or has more than
+// kMaxBitmapPixels pixels. 16-bit images are reduced to 8 bits (stb_image keeps the high byte).
 BitmapImage loadBitmap(const std::string& path);
 
 // Stage's rule (stage.cc, pb_pixel_is_set with threshold 127): a pixel is an
