@@ -8,8 +8,6 @@ find_package(catkin REQUIRED COMPONENTS
   actionlib actionlib_msgs explore_msgs geometry_msgs move_base_msgs nav_msgs roscpp rosgraph_msgs rospy std_msgs std_srvs tf2 tf2_geometry_msgs tf2_msgs tf2_ros visualization_msgs)
 find_package(Eigen3 REQUIRED)
 
-catkin_python_setup()
-
 # ROS-free exploration library (frontiers, candidates, gains, utility, strategies) + two thin nodes.
 catkin_package(
   INCLUDE_DIRS include
@@ -25,7 +23,10 @@ endif()
 
 include(cmake/exploration.cmake)  # exploration library + exploration node
 include(cmake/navigator.cmake)    # navigator node + metrics
-include(cmake/experiment.cmake)   # Python experiment runner, aggregation, report
+
+# The experiment harness is the package exploration_experiments; these are its old command names, kept as aliases.
+catkin_install_python(PROGRAMS scripts/experiment scripts/report scripts/map_snapshots scripts/tail_breakdown
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})

@@ -4,8 +4,9 @@
   <version>0.1.0</version>
   <description>
     Frontier exploration with and without the predicted layout (thesis §4.2, §5.3): frontier detection,
-    candidate locations, multi-criteria utility, strategies, early stop, the navigator and its metrics,
-    and the experiment runner of thesis chapter 6.
+    candidate locations, multi-criteria utility, strategies, early stop, the navigator and its metrics.
+    The experiment runner of thesis chapter 6 is the package exploration_experiments (its commands keep
+    aliases here).
   </description>
   <maintainer email="dev@example.com">Exploration team</maintainer>
   <license>BSD</license>
@@ -28,15 +29,9 @@
   <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
   <depend>eigen</depend>
-  <exec_depend>python3-numpy</exec_depend>
-  <exec_depend>python3-opencv</exec_depend>
-  <exec_depend>python3-matplotlib</exec_depend>
-  <exec_depend>python3-scipy</exec_depend>
-  <exec_depend>python3-tqdm</exec_depend>
-  <exec_depend>python3-yaml</exec_depend>
-  <exec_depend>map_analyzer</exec_depend>
-  <exec_depend>rosbag</exec_depend>
-  <exec_depend>roslaunch</exec_depend>
+  <exec_depend>exploration_experiments</exec_depend>
+  <test_depend>map_analyzer</test_depend>
+  <test_depend>python3-numpy</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>python3-pytest</test_depend>

@@ -22,5 +22,6 @@
   <test_depend>python3-numpy</test_depend>
   <test_depend>python3-opencv</test_depend>
   <test_depend>partial_map</test_depend>
+  <test_depend>exploration_experiments</test_depend>
   <test_depend>world_generator</test_depend>
 </package>

@@ -9,8 +9,9 @@ map_analyzer, navigator; read from /proc while it runs) in total and per simulat
 scans grid_slam never got (its own count of gaps in the /scan sequence, and in lockstep the scans
 announced by the simulator that did not arrive, summary.json "lockstep").
 
-  source env.sh && python3 scripts/benchmark_stack.py [--world NAME] [--strategies layout_es,nbv]
+  source env.sh && rosrun exploration_experiments benchmark_stack.py [--world NAME] [--strategies layout_es,nbv]
       [--time-limit SIM_S] [--real-time-factor CAP] [--sync true|false] [--out DIR] [--json FILE]
+  (or `python3 scripts/benchmark_stack.py ...` at the repository root: a link to this file)
 """
 import argparse
 import json
@@ -23,7 +24,9 @@ import subprocess
 import sys
 import time
 
-WS = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+from exploration_experiments.episodes.world_resolution import repository_root
+
+WS = repository_root()
 NODES = ("simulator", "grid_slam", "move_base", "exploration", "map_analyzer", "navigator")
 CLK = os.sysconf("SC_CLK_TCK")
 

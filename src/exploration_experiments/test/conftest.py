@@ -11,6 +11,6 @@ FAKE_EPISODE = os.path.join(HERE, "fake_episode.py")
 @pytest.fixture
 def fake_launch(monkeypatch):
     """Point the runner at fake_episode.py (the only way tests replace roslaunch)."""
-    from partial_map.episode_runner import COMMAND_OVERRIDE_VARIABLE
+    from exploration_experiments.episodes.episode_runner import COMMAND_OVERRIDE_VARIABLE
     monkeypatch.setenv(COMMAND_OVERRIDE_VARIABLE, "%s %s" % (sys.executable, FAKE_EPISODE))
     return FAKE_EPISODE

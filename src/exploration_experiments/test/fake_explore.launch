@@ -8,7 +8,7 @@
   <arg name="time_limit"/>
   <arg name="sync"/>
   <arg name="start" default=""/>
-  <node pkg="partial_map" type="fake_navigator" name="navigator" required="true" output="screen">
+  <node pkg="exploration_experiments" type="fake_navigator" name="navigator" required="true" output="screen">
     <param name="results_dir" value="$(arg results_dir)"/>
     <param name="strategy" value="$(arg strategy)"/>
     <param name="world" value="$(arg world)"/>

@@ -1,8 +1,8 @@
 """Synthetic episode folders (summary.json + timeseries.csv) for the aggregation, statistics and report tests."""
 import os
 
-from partial_map import episode_results as results
-from partial_map.episode_matrix import Episode
+from exploration_experiments.episodes import episode_results as results
+from exploration_experiments.episodes.episode_matrix import Episode
 
 
 def write_episode(out_dir, world, strategy, alpha, seed, total_time, total_distance, selected=10, failed=2,

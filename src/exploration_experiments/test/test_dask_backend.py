@@ -10,9 +10,9 @@ import time
 
 import pytest
 
-from partial_map import dask_backend
-from partial_map.experiment_cli import main
-from partial_map.process_cleanup import is_alive
+from exploration_experiments.episodes import dask_backend
+from exploration_experiments.episodes.experiment_cli import main
+from exploration_experiments.episodes.process_cleanup import is_alive
 from test_worlds import write_tiny_world
 
 distributed = pytest.importorskip("distributed")
@@ -230,7 +230,7 @@ def test_ctrl_c_stops_the_episodes_on_the_workers(tmp_path, fake_launch):
     scratch = tmp_path / "worker-tmp"
     scratch.mkdir()
     out = str(tmp_path / "out")
-    script = os.path.join(os.path.dirname(__file__), "..", "..", "scripts", "experiment")
+    script = os.path.join(os.path.dirname(__file__), "..", "scripts", "experiment")
     # One worker is enough (nbv runs first, then hang) and starts faster on a loaded machine.
     sweep = subprocess.Popen([sys.executable, script, "--worlds", world, "--strategies", "nbv,hang", "--runs", "1",
                               "--cluster", "local:1", "--out", out], stdout=subprocess.PIPE, stderr=subprocess.PIPE,

@@ -5,7 +5,7 @@ import csv
 import json
 import os
 
-from partial_map.experiment_cli import main
+from exploration_experiments.episodes.experiment_cli import main
 
 
 def _rows(out):

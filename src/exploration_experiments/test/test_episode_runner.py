@@ -4,11 +4,11 @@ import os
 import signal
 import time
 
-from partial_map import episode_results as results
-from partial_map.episode_matrix import Episode, build_matrix
-from partial_map.episode_runner import RunnerConfig, episode_command, run_episode
-from partial_map.episode_scheduler import run_all, split_finished
-from partial_map.process_cleanup import is_alive, processes_with_marker
+from exploration_experiments.episodes import episode_results as results
+from exploration_experiments.episodes.episode_matrix import Episode, build_matrix
+from exploration_experiments.episodes.episode_runner import RunnerConfig, episode_command, run_episode
+from exploration_experiments.episodes.episode_scheduler import run_all, split_finished
+from exploration_experiments.episodes.process_cleanup import is_alive, processes_with_marker
 
 
 def _config(out_dir, **kwargs):

@@ -7,7 +7,7 @@ import sys
 
 import pytest
 
-from partial_map.experiment_cli import main, parser
+from exploration_experiments.episodes.experiment_cli import main, parser
 from test_worlds import write_tiny_world
 
 
@@ -60,13 +60,13 @@ def test_sweep_writes_results_report_and_resumes(tmp_path, fake_launch, capsys):
 
 
 def test_script_runs_under_rosrun_layout(tmp_path, fake_launch):
-    script = os.path.join(os.path.dirname(__file__), "..", "..", "scripts", "experiment")
+    script = os.path.join(os.path.dirname(__file__), "..", "scripts", "experiment")
     done = subprocess.run([sys.executable, script, "--help"], capture_output=True, text=True, timeout=60)
     assert done.returncode == 0 and "--time-limit" in done.stdout
 
 
 def test_a_second_sweep_in_the_same_folder_is_refused(tmp_path, capsys):
-    from partial_map.results_lock import ResultsLock
+    from exploration_experiments.episodes.results_lock import ResultsLock
     world = write_tiny_world(str(tmp_path))
     out = tmp_path / "out"
     out.mkdir()
@@ -76,8 +76,8 @@ def test_a_second_sweep_in_the_same_folder_is_refused(tmp_path, capsys):
 
 
 def test_launch_args_reach_every_episode_command_and_bad_ones_are_refused():
-    from partial_map.episode_matrix import Episode
-    from partial_map.episode_runner import RunnerConfig, launch_arguments
+    from exploration_experiments.episodes.episode_matrix import Episode
+    from exploration_experiments.episodes.episode_runner import RunnerConfig, launch_arguments
     args = parser().parse_args(["--worlds", "a", "--out", "D", "--launch-arg", "goal_clearance:=0",
                                 "--launch-arg", "es_open_frontier_length:=1.0"])
     assert args.launch_arg == ["goal_clearance:=0", "es_open_frontier_length:=1.0"]
@@ -93,7 +93,7 @@ def test_launch_args_reach_every_episode_command_and_bad_ones_are_refused():
 def test_oracles_only_for_worlds_with_episodes(tmp_path, fake_launch):
     """An interrupted sweep reports only the worlds it reached: no oracle (minutes on a large world)
     is computed for a world without episodes."""
-    from partial_map.report_outputs import build_outputs
+    from exploration_experiments.reports.report_outputs import build_outputs
     (tmp_path / "a").mkdir()
     (tmp_path / "b").mkdir()
     first = write_tiny_world(str(tmp_path / "a"))
@@ -116,7 +116,7 @@ def test_sigterm_stops_the_sweep_like_ctrl_c(tmp_path, fake_launch):
     import time
     world = write_tiny_world(str(tmp_path))
     out = str(tmp_path / "out")
-    script = os.path.join(os.path.dirname(__file__), "..", "..", "scripts", "experiment")
+    script = os.path.join(os.path.dirname(__file__), "..", "scripts", "experiment")
     sweep = subprocess.Popen([sys.executable, script, "--worlds", world, "--strategies", "nbv,hang",
                               "--runs", "1", "--jobs", "2", "--out", out],
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
@@ -137,12 +137,12 @@ def test_sigterm_stops_the_sweep_like_ctrl_c(tmp_path, fake_launch):
     assert os.path.isfile(os.path.join(out, "report.md"))
     assert not os.path.exists(os.path.join(out, "episodes", "tiny", "hang", "a0.5", "s0", "summary.json"))
     assert os.path.isfile(finished)
-    from partial_map.process_cleanup import is_alive
+    from exploration_experiments.episodes.process_cleanup import is_alive
     assert not is_alive(json.load(open(hang))["pid"])
 
 
 def test_bad_arguments_are_refused_before_any_episode_runs(tmp_path, monkeypatch, capsys):
-    from partial_map.episode_runner import COMMAND_OVERRIDE_VARIABLE
+    from exploration_experiments.episodes.episode_runner import COMMAND_OVERRIDE_VARIABLE
     monkeypatch.delenv(COMMAND_OVERRIDE_VARIABLE, raising=False)
     world = write_tiny_world(str(tmp_path))
     out = str(tmp_path / "out")
@@ -160,7 +160,8 @@ def test_bad_arguments_are_refused_before_any_episode_runs(tmp_path, monkeypatch
 
 def test_known_strategies_are_the_exploration_nodes():
     import re
-    from partial_map.experiment_cli import KNOWN_STRATEGIES
-    factory = os.path.join(os.path.dirname(__file__), "..", "..", "src", "strategies", "strategy_factory.cpp")
+    from exploration_experiments.episodes.experiment_cli import KNOWN_STRATEGIES
+    factory = os.path.join(os.path.dirname(__file__), "..", "..", "partial_map", "src", "strategies",
+                           "strategy_factory.cpp")
     names = re.search(r"names\{([^}]*)\}", open(factory).read()).group(1)
     assert set(re.findall(r'"([a-z_]+)"', names)) == set(KNOWN_STRATEGIES)

@@ -9,10 +9,10 @@ import os
 import subprocess
 import sys
 
-from partial_map.episode_matrix import Episode
-from partial_map.episode_runner import RunnerConfig, run_episode
+from exploration_experiments.episodes.episode_matrix import Episode
+from exploration_experiments.episodes.episode_runner import RunnerConfig, run_episode
 
-WS = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", ".."))
+WS = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", ".."))
 WALL_FIELDS = ("wall_time_s", "layout_latency_ms", "log_dir")
 HOG = "import time\nwhile True:\n    pass\n"
 

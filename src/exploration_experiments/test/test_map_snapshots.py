@@ -2,9 +2,9 @@
 import numpy as np
 import pytest
 
-from partial_map.ground_truth_grid import load_ground_truth
-from partial_map.layout_snapshots import pick_episode, snapshot_maps
-from partial_map.map_snapshots import SnapshotSchedule, snapshot_name, write_map
+from exploration_experiments.oracle.ground_truth_grid import load_ground_truth
+from exploration_experiments.reports.layout_snapshots import pick_episode, snapshot_maps
+from exploration_experiments.episodes.map_snapshots import SnapshotSchedule, snapshot_name, write_map
 
 
 def test_each_level_fires_once_even_when_several_are_crossed_at_once():
@@ -53,8 +53,8 @@ def test_report_picks_the_with_l_es_episode_with_snapshots(tmp_path):
 def test_layout_is_rendered_by_the_analyzer_cli_and_cached(tmp_path):
     import os
     import shutil
-    from partial_map.layout_snapshots import render_layout
-    from partial_map.world_resolution import repository_root
+    from exploration_experiments.reports.layout_snapshots import render_layout
+    from exploration_experiments.episodes.world_resolution import repository_root
     small = os.path.join(repository_root(), "worlds", "small")
     for name in ("small.yaml", "small.png"):
         shutil.copy(os.path.join(small, name), str(tmp_path))

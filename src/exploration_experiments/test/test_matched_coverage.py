@@ -10,11 +10,11 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from partial_map import coverage_levels, early_stop_score, manual_stop, paired_comparison, summary_table
-from partial_map import episode_results as results
-from partial_map.episode_matrix import Episode
-from partial_map.experiment_report import write_report
-from partial_map.report_cli import main as report_main
+from exploration_experiments.reports import coverage_levels, early_stop_score, manual_stop, paired_comparison, summary_table
+from exploration_experiments.episodes import episode_results as results
+from exploration_experiments.episodes.episode_matrix import Episode
+from exploration_experiments.reports.experiment_report import write_report
+from exploration_experiments.reports.report_cli import main as report_main
 
 LEVELS = coverage_levels.DEFAULT_LEVELS
 

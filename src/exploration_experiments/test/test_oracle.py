@@ -4,12 +4,12 @@ import math
 import numpy as np
 import pytest
 
-from partial_map.ground_truth_grid import GroundTruthGrid
-from partial_map.grid_shortest_paths import GridGraph, UnreachableStart, reachable_from
-from partial_map.oracle_bound import compute_oracle
-from partial_map.tour_heuristic import nearest_neighbour, path_length, short_tour, two_opt
-from partial_map.viewpoint_set_cover import greedy_cover
-from partial_map.viewpoint_visibility import VisibilityCaster
+from exploration_experiments.oracle.ground_truth_grid import GroundTruthGrid
+from exploration_experiments.oracle.grid_shortest_paths import GridGraph, UnreachableStart, reachable_from
+from exploration_experiments.oracle.oracle_bound import compute_oracle
+from exploration_experiments.oracle.tour_heuristic import nearest_neighbour, path_length, short_tour, two_opt
+from exploration_experiments.oracle.viewpoint_set_cover import greedy_cover
+from exploration_experiments.oracle.viewpoint_visibility import VisibilityCaster
 
 
 def walled(rows, cols):

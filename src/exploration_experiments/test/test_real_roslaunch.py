@@ -5,10 +5,10 @@ import os
 import socket
 import time
 
-from partial_map.episode_matrix import Episode
-from partial_map.episode_runner import RunnerConfig, run_episode
-from partial_map.episode_scheduler import run_all
-from partial_map.process_cleanup import is_alive
+from exploration_experiments.episodes.episode_matrix import Episode
+from exploration_experiments.episodes.episode_runner import RunnerConfig, run_episode
+from exploration_experiments.episodes.episode_scheduler import run_all
+from exploration_experiments.episodes.process_cleanup import is_alive
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 

@@ -13,10 +13,10 @@ import numpy as np
 import rosbag
 import yaml
 
-from partial_map.episode_runner import episode_environment
-from partial_map.loopback_port import free_loopback_port
-from partial_map.process_cleanup import stop_episode, sweep
-from partial_map.world_resolution import repository_root
+from exploration_experiments.episodes.episode_runner import episode_environment
+from exploration_experiments.episodes.loopback_port import free_loopback_port
+from exploration_experiments.episodes.process_cleanup import stop_episode, sweep
+from exploration_experiments.episodes.world_resolution import repository_root
 
 ROOT = repository_root()
 BACKGROUND = (48, 48, 48)   # launch/rviz/explore.rviz "Background Color": marks rviz's 3D view

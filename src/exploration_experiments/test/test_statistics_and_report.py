@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from partial_map import strategy_comparison as comparison
-from partial_map import summary_table
-from partial_map.experiment_report import write_report
-from partial_map.report_figures import median_curve
+from exploration_experiments.reports import strategy_comparison as comparison
+from exploration_experiments.reports import summary_table
+from exploration_experiments.reports.experiment_report import write_report
+from exploration_experiments.reports.report_figures import median_curve
 from synthetic_results import standard_sweep, write_episode
 
 
@@ -146,7 +146,7 @@ def test_report_groups_goal_failures_by_reason_and_shows_the_slam_error(tmp_path
 
 
 def test_failure_reasons_are_categorized_and_unknown_texts_kept():
-    from partial_map.goal_failures import categorize
+    from exploration_experiments.reports.goal_failures import categorize
     assert categorize("ABORTED: no progress: the robot moved less than 0.10 m in 30.0 s") == "no progress"
     assert categorize("ABORTED: no path from (0.00, 0.00) to (1.00, 1.00): ...") == "no path"
     assert categorize("navigator: not reached within the goal timeout") == "navigator timeout"

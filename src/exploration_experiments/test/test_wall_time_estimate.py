@@ -1,8 +1,8 @@
 """Wall-time estimate printed before a sweep: calibrated on finished episodes, else a prior."""
 import pytest
 
-from partial_map.episode_matrix import Episode
-from partial_map.wall_time_estimate import SIM_SECONDS_PER_M2, SIM_SPEEDUP, STARTUP_S, estimate, format_duration
+from exploration_experiments.episodes.episode_matrix import Episode
+from exploration_experiments.episodes.wall_time_estimate import SIM_SECONDS_PER_M2, SIM_SPEEDUP, STARTUP_S, estimate, format_duration
 
 
 def _ep(world, strategy, seed=0):

@@ -6,9 +6,9 @@ import cv2
 import numpy as np
 import pytest
 
-from partial_map.ground_truth_grid import load_ground_truth
-from partial_map.stage_world import WorldFormatError, load_stage_world
-from partial_map.world_resolution import resolve_world, resolve_worlds
+from exploration_experiments.oracle.ground_truth_grid import load_ground_truth
+from exploration_experiments.oracle.stage_world import WorldFormatError, load_stage_world
+from exploration_experiments.episodes.world_resolution import resolve_world, resolve_worlds
 
 WORLD = """# a Stage 4 world
 include "inc/robot.inc"

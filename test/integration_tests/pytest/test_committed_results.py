@@ -1,6 +1,6 @@
 """The committed results/ tree agrees with its raw files: summary.csv's coverage-level columns and
 every comparison.csv row are recomputed here from each episode's summary.json and timeseries.csv,
-with the csv module only (independently of partial_map's report code), and the tree stays small."""
+with the csv module only (independently of exploration_experiments' report code), and the tree stays small."""
 import csv
 import glob
 import json

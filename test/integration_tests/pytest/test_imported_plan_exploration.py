@@ -1,5 +1,5 @@
 """A floor plan drawn like the real ones (grey outside, anti-aliased walls), imported with
-`import_floorplan` and explored by the real stack (`rosrun partial_map experiment`) to
+`import_floorplan` and explored by the real stack (`rosrun exploration_experiments experiment`) to
 `no_frontiers`: an imported plan is a world like a bundled one (SPEC §6, §8). About 60-90 s."""
 import csv
 import os
@@ -7,7 +7,7 @@ import os
 import cv2
 import numpy as np
 
-from partial_map.experiment_cli import main as experiment
+from exploration_experiments.episodes.experiment_cli import main as experiment
 from world_generator.floorplan_cli import main as import_floorplan
 
 RES = 0.05

@@ -1,1 +1,2 @@
-"""partial_map Python side: experiment runner, result aggregation and reports (thesis chapter 6)."""
+"""The experiment harness of thesis chapter 6: running exploration episodes (`episodes`), their reports
+and statistics (`reports`) and the full-map oracle bound (`oracle`)."""

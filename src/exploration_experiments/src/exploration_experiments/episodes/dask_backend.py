@@ -21,11 +21,11 @@ import threading
 import time
 import uuid
 
-from partial_map import episode_results as results
-from partial_map.episode_runner import COMMAND_OVERRIDE_VARIABLE, EpisodeInterrupted, EpisodeRun
-from partial_map.episode_scheduler import SweepProgress, format_running_line, last_explored_pct
-from partial_map.process_cleanup import is_alive, processes_with_environment
-from partial_map.world_resolution import repository_root
+from exploration_experiments.episodes import episode_results as results
+from exploration_experiments.episodes.episode_runner import COMMAND_OVERRIDE_VARIABLE, EpisodeInterrupted, EpisodeRun
+from exploration_experiments.episodes.episode_scheduler import SweepProgress, format_running_line, last_explored_pct
+from exploration_experiments.episodes.process_cleanup import is_alive, processes_with_environment
+from exploration_experiments.episodes.world_resolution import repository_root
 
 # Every process of an attempt carries this marker (besides the runner's own per-launch token), so the
 # processes a killed worker left behind can be found and ended later, from another worker process.
@@ -336,7 +336,7 @@ class DaskBackend:
         return self
 
     def _register_plugin(self):
-        from partial_map.dask_worker_plugin import EpisodeWorkerPlugin
+        from exploration_experiments.episodes.dask_worker_plugin import EpisodeWorkerPlugin
         try:
             self.client.register_plugin(EpisodeWorkerPlugin(survive_ctrl_c=bool(self.local_workers)),
                                         name=PLUGIN_NAME)

@@ -6,7 +6,7 @@ import time
 
 from distributed.diagnostics.plugin import WorkerPlugin
 
-from partial_map import dask_backend
+from exploration_experiments.episodes import dask_backend
 
 
 def _do_nothing(signum, frame):

@@ -13,9 +13,9 @@ import time
 import uuid
 from dataclasses import dataclass, field
 
-from partial_map import episode_results as results
-from partial_map.loopback_port import free_loopback_port
-from partial_map.process_cleanup import EPISODE_MARKER_VARIABLE, stop_episode, sweep
+from exploration_experiments.episodes import episode_results as results
+from exploration_experiments.episodes.loopback_port import free_loopback_port
+from exploration_experiments.episodes.process_cleanup import EPISODE_MARKER_VARIABLE, stop_episode, sweep
 
 # Tests replace the launch with a small script (never set it for real experiments):
 # the value is split like a shell command and receives the same name:=value arguments.
@@ -177,7 +177,7 @@ class EpisodeRun:
         (_out_dir:=...) without retrying, so a map_snapshots started before rosmaster is up dies and the
         episode has no snapshots (seen on loaded Dask workers, where rosmaster took 2 s to come up)."""
         wait_for_master(env["ROS_MASTER_URI"], self.master_wait_s)
-        command = ["rosrun", "partial_map", "map_snapshots",
+        command = ["rosrun", "exploration_experiments", "map_snapshots",
                    "_out_dir:=" + os.path.join(self.directory, "snapshots"),
                    "_progress_file:=" + os.path.join(self.directory, PROGRESS_FILE)]
         with open(os.path.join(self.directory, "logs", "map_snapshots.log"), "ab") as log:

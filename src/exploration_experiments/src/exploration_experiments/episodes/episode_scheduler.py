@@ -8,8 +8,8 @@ from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
 
 from tqdm import tqdm
 
-from partial_map import episode_results as results
-from partial_map.episode_runner import PROGRESS_FILE, EpisodeRun, is_finished
+from exploration_experiments.episodes import episode_results as results
+from exploration_experiments.episodes.episode_runner import PROGRESS_FILE, EpisodeRun, is_finished
 
 
 def split_finished(episodes, out_dir):

@@ -1,4 +1,5 @@
-"""`rosrun partial_map experiment`: the command line of SPEC §7 (thesis chapter 6 as one command).
+"""`rosrun exploration_experiments experiment` (alias `rosrun partial_map experiment`): the command line of
+SPEC §7 (thesis chapter 6 as one command).
 
     experiment --worlds W[,W...] --strategies S[,S...] [--alpha A[,A...]] [--runs N] [--seed S0]
                [--jobs J | --cluster local:N | --scheduler tcp://HOST:PORT] [--time-limit SECONDS]
@@ -14,18 +15,18 @@ import sys
 import time
 from datetime import datetime, timezone
 
-from partial_map import coverage_levels
-from partial_map import episode_results as results
-from partial_map import summary_table
-from partial_map.dask_backend import BackendError, DaskBackend, parse_cluster, parse_scheduler
-from partial_map.episode_matrix import build_matrix
-from partial_map.episode_runner import COMMAND_OVERRIDE_VARIABLE, RunnerConfig
-from partial_map.episode_scheduler import run_all, split_finished
-from partial_map.ground_truth_grid import load_ground_truth
-from partial_map.report_outputs import build_outputs, episode_revisions, git_revision, sweep_history
-from partial_map.results_lock import FolderBusy, ResultsLock
-from partial_map.wall_time_estimate import estimate, format_duration
-from partial_map.world_resolution import repository_root, resolve_worlds
+from exploration_experiments.reports import coverage_levels
+from exploration_experiments.episodes import episode_results as results
+from exploration_experiments.reports import summary_table
+from exploration_experiments.episodes.dask_backend import BackendError, DaskBackend, parse_cluster, parse_scheduler
+from exploration_experiments.episodes.episode_matrix import build_matrix
+from exploration_experiments.episodes.episode_runner import COMMAND_OVERRIDE_VARIABLE, RunnerConfig
+from exploration_experiments.episodes.episode_scheduler import run_all, split_finished
+from exploration_experiments.oracle.ground_truth_grid import load_ground_truth
+from exploration_experiments.reports.report_outputs import build_outputs, episode_revisions, git_revision, sweep_history
+from exploration_experiments.episodes.results_lock import FolderBusy, ResultsLock
+from exploration_experiments.episodes.wall_time_estimate import estimate, format_duration
+from exploration_experiments.episodes.world_resolution import repository_root, resolve_worlds
 
 DEFAULT_STRATEGIES = "nbv,layout,layout_es"
 # The exploration node's strategies (strategy_factory.cpp strategyNames(); a pytest keeps the two equal), so a

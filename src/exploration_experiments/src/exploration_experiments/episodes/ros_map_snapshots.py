@@ -1,6 +1,6 @@
-#!/usr/bin/env python3
-"""Node map_snapshots: saves /map as PGM + YAML when /exploration/status's explored % crosses
-~thresholds (default 20,40,60,80,90,95), into ~out_dir, and keeps ~progress_file (if set) holding the
+"""Node map_snapshots (`rosrun exploration_experiments map_snapshots`), the ROS side of map_snapshots.py:
+saves /map as PGM + YAML when /exploration/status's explored % crosses ~thresholds (default
+20,40,60,80,90,95), into ~out_dir, and keeps ~progress_file (if set) holding the
 latest status as JSON. Started by the experiment runner inside each episode's ROS graph: the maps feed
 the report's layout snapshots (thesis Figs 6.38/6.39), the progress file its live line and stall watchdog."""
 import json
@@ -10,7 +10,7 @@ import rospy
 from explore_msgs.msg import ExplorationStatus
 from nav_msgs.msg import OccupancyGrid
 
-from partial_map.map_snapshots import SNAPSHOT_PCTS, SnapshotSchedule, snapshot_name, write_map
+from exploration_experiments.episodes.map_snapshots import SNAPSHOT_PCTS, SnapshotSchedule, snapshot_name, write_map
 
 
 def main():
@@ -49,6 +49,3 @@ def main():
     rospy.Subscriber("/exploration/status", ExplorationStatus, on_status, queue_size=10)
     rospy.spin()
 
-
-if __name__ == "__main__":
-    main()

@@ -8,19 +8,19 @@ BUNDLED_NAME = re.compile(r"^[A-Za-z0-9_\-]+$")
 def repository_root():
     """The catkin source space holding launch/ and worlds/.
 
-    env.sh exports EXPLORE_WS; otherwise the package's location (<root>/src/partial_map) tells it.
+    env.sh exports EXPLORE_WS; otherwise the package's location (<root>/src/exploration_experiments) tells it.
     """
     root = os.environ.get("EXPLORE_WS")
     if root and os.path.isdir(os.path.join(root, "worlds")):
         return os.path.abspath(root)
-    # This file is <root>/src/partial_map/src/partial_map/world_resolution.py.
+    # This file is <root>/src/exploration_experiments/src/exploration_experiments/episodes/world_resolution.py.
     here = os.path.dirname(os.path.abspath(__file__))
-    candidate = os.path.abspath(os.path.join(here, "..", "..", "..", ".."))
+    candidate = os.path.abspath(os.path.join(here, "..", "..", "..", "..", ".."))
     if os.path.isdir(os.path.join(candidate, "launch")) or os.path.isdir(os.path.join(candidate, "worlds")):
         return candidate
     try:
         import rospkg
-        return os.path.abspath(os.path.join(rospkg.RosPack().get_path("partial_map"), "..", ".."))
+        return os.path.abspath(os.path.join(rospkg.RosPack().get_path("exploration_experiments"), "..", ".."))
     except Exception:  # rospkg missing or package not on ROS_PACKAGE_PATH
         return os.path.abspath(root) if root else os.getcwd()
 

@@ -8,7 +8,7 @@ import cv2
 import numpy as np
 import yaml
 
-from partial_map.stage_world import WorldFormatError, load_stage_world
+from exploration_experiments.oracle.stage_world import WorldFormatError, load_stage_world
 
 
 @dataclass

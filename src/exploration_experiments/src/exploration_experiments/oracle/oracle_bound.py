@@ -19,10 +19,10 @@ import time
 import numpy as np
 from scipy import ndimage
 
-from partial_map.grid_shortest_paths import GridGraph, reachable_from, traversable_cells
-from partial_map.tour_heuristic import short_tour
-from partial_map.viewpoint_set_cover import greedy_cover
-from partial_map.viewpoint_visibility import VisibilityCaster
+from exploration_experiments.oracle.grid_shortest_paths import GridGraph, reachable_from, traversable_cells
+from exploration_experiments.oracle.tour_heuristic import short_tour
+from exploration_experiments.oracle.viewpoint_set_cover import greedy_cover
+from exploration_experiments.oracle.viewpoint_visibility import VisibilityCaster
 
 # Robot of the cross-package contract: disc of radius 0.2 m.
 ROBOT_RADIUS_M = 0.2

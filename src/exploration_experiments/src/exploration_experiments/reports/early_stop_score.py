@@ -19,8 +19,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from partial_map import coverage_levels
-from partial_map import paired_comparison
+from exploration_experiments.reports import coverage_levels
+from exploration_experiments.reports import paired_comparison
 
 
 @dataclass(frozen=True)

@@ -8,15 +8,15 @@ sweep), the oracle ratio and the diagnostics."""
 import math
 import os
 
-from partial_map import coverage_levels
-from partial_map import early_stop_score
-from partial_map import goal_failures
-from partial_map import layout_snapshots
-from partial_map import manual_stop
-from partial_map import paired_comparison
-from partial_map import report_figures as figures
-from partial_map import strategy_comparison as comparison
-from partial_map.episode_matrix import format_alpha
+from exploration_experiments.reports import coverage_levels
+from exploration_experiments.reports import early_stop_score
+from exploration_experiments.reports import goal_failures
+from exploration_experiments.reports import layout_snapshots
+from exploration_experiments.reports import manual_stop
+from exploration_experiments.reports import paired_comparison
+from exploration_experiments.reports import report_figures as figures
+from exploration_experiments.reports import strategy_comparison as comparison
+from exploration_experiments.episodes.episode_matrix import format_alpha
 
 COMPARISON_FILE = "comparison.csv"
 WORLD_TABLE_LEVELS = (90.0, 95.0, 99.0)   # per-world tables (all levels are in comparison.csv)
@@ -391,7 +391,7 @@ def _how_to_read(levels):
             "pair (**never**, ∞). Each gain comes with the number of pairs, the median ratio and its 95 %% "
             "bootstrap interval over pairs, and the two-sided Wilcoxon signed-rank test on the log ratios (zeros "
             "kept, Pratt). With n pairs the smallest Wilcoxon p is 2/2ⁿ (0.25 for 3 pairs, 0.002 for 10). Every "
-            "row is in `comparison.csv`; the method is `doc/matched_coverage.md` of the partial_map package." % names,
+            "row is in `comparison.csv`; the method is `doc/matched_coverage.md` of the exploration_experiments package." % names,
             ""]
 
 

@@ -4,7 +4,7 @@ something the stack could fix."""
 import collections
 import os
 
-from partial_map.goal_outcomes import read_goals
+from exploration_experiments.reports.goal_outcomes import read_goals
 
 # (substring of the planner's / navigator's text, category) in the order they are tried.
 CATEGORIES = (

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from partial_map import coverage_levels
+from exploration_experiments.reports import coverage_levels
 
 MANUAL_LEVELS = (90.0, 95.0)
 

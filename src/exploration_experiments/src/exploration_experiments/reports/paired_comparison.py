@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import stats
 
-from partial_map import coverage_levels as levels_mod
+from exploration_experiments.reports import coverage_levels as levels_mod
 
 BOOTSTRAP_SAMPLES = 4000
 BOOTSTRAP_SEED = 20261218          # fixed: the report is a function of the data

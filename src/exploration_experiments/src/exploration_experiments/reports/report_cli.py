@@ -1,4 +1,4 @@
-"""`rosrun partial_map report DIR [--levels L[,L...]]`: summary.csv, comparison.csv and report.md
+"""`rosrun exploration_experiments report DIR [--levels L[,L...]]`: summary.csv, comparison.csv and report.md
 (with its figures) regenerated from a results folder's raw episode files alone (summary.json,
 timeseries.csv, goals.csv), so that a change to the report never needs a re-run."""
 import argparse
@@ -6,17 +6,17 @@ import os
 import shlex
 import sys
 
-from partial_map import coverage_levels
-from partial_map import summary_table
-from partial_map.experiment_cli import report_header
-from partial_map.report_outputs import build_outputs, world_paths
-from partial_map.results_lock import FolderBusy, ResultsLock
+from exploration_experiments.reports import coverage_levels
+from exploration_experiments.reports import summary_table
+from exploration_experiments.episodes.experiment_cli import report_header
+from exploration_experiments.reports.report_outputs import build_outputs, world_paths
+from exploration_experiments.episodes.results_lock import FolderBusy, ResultsLock
 
 
 def parser():
     p = argparse.ArgumentParser(prog="report", description="Regenerate DIR/summary.csv, DIR/comparison.csv and "
                                 "DIR/report.md from the episodes under DIR/episodes (no episode is run).")
-    p.add_argument("out", metavar="DIR", help="a results folder written by `rosrun partial_map experiment`")
+    p.add_argument("out", metavar="DIR", help="a results folder written by `rosrun exploration_experiments experiment`")
     p.add_argument("--levels", default=",".join(coverage_levels.level_name(l) for l in coverage_levels.DEFAULT_LEVELS),
                    help="coverage levels in percent of the free area; default %(default)s")
     return p

@@ -9,8 +9,8 @@ matplotlib.use("Agg")   # files only; no display on the experiment machine
 import matplotlib.pyplot as plt   # noqa: E402
 import numpy as np   # noqa: E402
 
-from partial_map import episode_results as results   # noqa: E402
-from partial_map.strategy_comparison import label   # noqa: E402
+from exploration_experiments.episodes import episode_results as results   # noqa: E402
+from exploration_experiments.reports.strategy_comparison import label   # noqa: E402
 
 CURVE_POINTS = 300
 DPI = 90                 # figures are committed with the results: small files

@@ -6,13 +6,13 @@ import os
 import subprocess
 import sys
 
-from partial_map import coverage_levels
-from partial_map import summary_table
-from partial_map.experiment_report import write_report
-from partial_map.ground_truth_grid import load_ground_truth
-from partial_map.oracle_bound import cached_oracle
-from partial_map.wall_time_estimate import format_duration
-from partial_map.world_resolution import repository_root, resolve_world
+from exploration_experiments.reports import coverage_levels
+from exploration_experiments.reports import summary_table
+from exploration_experiments.reports.experiment_report import write_report
+from exploration_experiments.oracle.ground_truth_grid import load_ground_truth
+from exploration_experiments.oracle.oracle_bound import cached_oracle
+from exploration_experiments.episodes.wall_time_estimate import format_duration
+from exploration_experiments.episodes.world_resolution import repository_root, resolve_world
 
 INVOCATIONS_FILE = "invocations.jsonl"
 

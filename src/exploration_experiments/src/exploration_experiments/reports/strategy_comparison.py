@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import stats
 
-from partial_map.paired_comparison import signed_rank_p
+from exploration_experiments.reports.paired_comparison import signed_rank_p
 
 BASELINE = "nbv"                       # *without L* (thesis [13], SPEC §4 item 4)
 COMPARED = ("layout", "layout_es")     # *with L*, *with L + ES*

@@ -6,9 +6,9 @@ import csv
 import glob
 import os
 
-from partial_map import coverage_levels
-from partial_map import episode_results as results
-from partial_map import goal_outcomes
+from exploration_experiments.reports import coverage_levels
+from exploration_experiments.episodes import episode_results as results
+from exploration_experiments.reports import goal_outcomes
 
 BASE_COLUMNS = ("world", "strategy", "alpha", "seed", "termination", "sim_time_s", "distance_m", "explored_pct",
            "goals_selected", "goals_failed", "goal_failure_ratio", "time_to_90_s", "time_to_95_s",

@@ -1,7 +1,6 @@
-#!/usr/bin/env python3
-"""rosrun partial_map tail_breakdown EPISODE_DIR [--from PCT] [--world PATH]: what the goals chosen after
+"""rosrun exploration_experiments tail_breakdown EPISODE_DIR [--from PCT] [--world PATH]: what the goals chosen after
 PCT % explored (default 99) were aimed at, from the episode's goals.csv and decisions.jsonl
-(doc/exploration_tail.md).
+(partial_map's doc/exploration_tail.md).
 
 Each goal: when chosen, explored %, the frontier's size (cells, m), the unknown cells behind it and the
 pocket they belong to, whether the robot's disc reaches it, the visible unknown area, straight / path
@@ -20,7 +19,6 @@ import csv
 import json
 import math
 import os
-import sys
 
 
 def classify(row):
@@ -76,7 +74,7 @@ def main(argv=None):
     by_time = {round(e["sim_time_s"], 2): e for e in requests}
     truth = None
     if args.world:
-        from partial_map.ground_truth_grid import load_ground_truth
+        from exploration_experiments.oracle.ground_truth_grid import load_ground_truth
         truth = load_ground_truth(args.world)
     summary = json.load(open(os.path.join(args.episode, "summary.json")))
     tail = [g for g in goals if g.get("chosen_explored_pct") and float(g["chosen_explored_pct"]) >= args.level]
@@ -143,6 +141,3 @@ def main(argv=None):
                                                           k["pct_x1000"] / 1000.0))
     return 0
 
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -1,0 +1,1 @@
+../src/exploration_experiments/scripts/benchmark_stack.py
