@@ -131,60 +131,61 @@ def test_the_harness_imports_nothing_from_partial_map():
 
 # The checks themselves, on small trees with violations.
 
-def write(root, relative, text):
-    path = os.path.join(str(root), relative)
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    with open(path, "w") as handle:
-        handle.write(text)
-
-
-def package(root, name):
-    write(root, "src/%s/package.xml" % name, "<package format=\"2\"><name>%s</name></package>\n" % name)
+def tree(root, packages_, files):
+    """Write catkin packages (names) and files ({path: text}) below root; returns root as a string."""
+    files = dict(files)
+    for name in packages_:
+        files["src/%s/package.xml" % name] = "<package format=\"2\"><name>%s</name></package>\n" % name
+    for relative, text in files.items():
+        path = os.path.join(str(root), relative)
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        with open(path, "w") as handle:
+            handle.write(text)
+    return str(root)
 
 
 def test_python_check_finds_ros_imports_in_library_modules(tmp_path):
-    package(tmp_path, "lib")
-    write(tmp_path, "src/lib/src/lib/grid.py", "import numpy\nimport rospy\n")
-    write(tmp_path, "src/lib/src/lib/sub/convert.py", "from nav_msgs.msg import OccupancyGrid\n")
-    write(tmp_path, "src/lib/src/lib/service.py", "from std_srvs.srv import Empty\nimport tf2_ros.buffer\n")
-    write(tmp_path, "src/lib/src/lib/inside.py", "def f():\n    import roslaunch.parent\n")
-    write(tmp_path, "src/lib/src/lib/words.py", '"""import rospy"""\n# from nav_msgs.msg import X\nimport os\n')
-    write(tmp_path, "src/lib/src/lib/ros_adapter.py", "import rospy\nfrom nav_msgs.msg import OccupancyGrid\n")
-    write(tmp_path, "src/lib/scripts/node.py", "import rospy\n")
-    write(tmp_path, "src/lib/nodes/node.py", "import rospy\n")
-    write(tmp_path, "src/lib/test/test_node.py", "import rospy\n")
-    assert sorted(ros_python_imports(str(tmp_path))) == [
+    root = tree(tmp_path, ["lib"], {
+        "src/lib/src/lib/grid.py": "import numpy\nimport rospy\n",
+        "src/lib/src/lib/sub/convert.py": "from nav_msgs.msg import OccupancyGrid\n",
+        "src/lib/src/lib/service.py": "from std_srvs.srv import Empty\nimport tf2_ros.buffer\n",
+        "src/lib/src/lib/inside.py": "def f():\n    import roslaunch.parent\n",
+        "src/lib/src/lib/words.py": '"""import rospy"""\n# from nav_msgs.msg import X\nimport os\n',
+        "src/lib/src/lib/ros_adapter.py": "import rospy\nfrom nav_msgs.msg import OccupancyGrid\n",
+        "src/lib/scripts/node.py": "import rospy\n",
+        "src/lib/nodes/node.py": "import rospy\n",
+        "src/lib/test/test_node.py": "import rospy\n"})
+    assert sorted(ros_python_imports(root)) == [
         ("src/lib/src/lib/grid.py", "rospy"), ("src/lib/src/lib/inside.py", "roslaunch.parent"),
         ("src/lib/src/lib/service.py", "std_srvs.srv"), ("src/lib/src/lib/service.py", "tf2_ros.buffer"),
         ("src/lib/src/lib/sub/convert.py", "nav_msgs.msg")]
 
 
 def test_cpp_check_finds_ros_includes_outside_nodes(tmp_path):
-    package(tmp_path, "lib")
-    write(tmp_path, "src/lib/src/grid.cpp", "#include <vector>\n#include <ros/ros.h>\n")
-    write(tmp_path, "src/lib/include/lib/grid.h", '#  include "nav_msgs/OccupancyGrid.h"\n')
-    write(tmp_path, "src/lib/test/test_grid.cpp", "#include <tf2_ros/buffer.h>\n#include <std_srvs/Empty.h>\n")
-    write(tmp_path, "src/lib/src/action.hpp", "#include <actionlib/client/simple_action_client.h>\n")
-    write(tmp_path, "src/lib/src/fine.cpp", "// #include <ros/ros.h> in a comment\n#include <lib/grid.h>\n"
-                                            "#include <rosbag_like/x.h>\n")
-    write(tmp_path, "src/lib/nodes/node.cpp", "#include <ros/ros.h>\n#include <nav_msgs/OccupancyGrid.h>\n")
-    assert sorted(f for f, _ in ros_cpp_includes(str(tmp_path))) == [
+    root = tree(tmp_path, ["lib"], {
+        "src/lib/src/grid.cpp": "#include <vector>\n#include <ros/ros.h>\n",
+        "src/lib/include/lib/grid.h": '#  include "nav_msgs/OccupancyGrid.h"\n',
+        "src/lib/test/test_grid.cpp": "#include <tf2_ros/buffer.h>\n#include <std_srvs/Empty.h>\n",
+        "src/lib/src/action.hpp": "#include <actionlib/client/simple_action_client.h>\n",
+        "src/lib/src/fine.cpp": "// #include <ros/ros.h> in a comment\n#include <lib/grid.h>\n"
+                                "#include <rosbag_like/x.h>\n",
+        "src/lib/nodes/node.cpp": "#include <ros/ros.h>\n#include <nav_msgs/OccupancyGrid.h>\n"})
+    assert sorted(f for f, _ in ros_cpp_includes(root)) == [
         "src/lib/include/lib/grid.h", "src/lib/src/action.hpp", "src/lib/src/grid.cpp",
         "src/lib/test/test_grid.cpp", "src/lib/test/test_grid.cpp"]
 
 
 def test_harness_check_finds_imports_of_partial_map(tmp_path):
-    package(tmp_path, LIBRARY)
-    package(tmp_path, HARNESS)
-    write(tmp_path, "src/partial_map/src/partial_map_tools/__init__.py", "")
-    write(tmp_path, "src/exploration_experiments/src/exploration_experiments/a.py", "from partial_map import x\n")
-    write(tmp_path, "src/exploration_experiments/src/exploration_experiments/b.py", "import partial_map_tools.y\n")
-    write(tmp_path, "src/exploration_experiments/src/exploration_experiments/c.py", "import partial_mapping\n")
-    write(tmp_path, "src/exploration_experiments/test/test_a.py", "import partial_map.z\n")
-    write(tmp_path, "src/exploration_experiments/scripts/run", "#!/usr/bin/env python3\nimport partial_map\n")
-    write(tmp_path, "src/exploration_experiments/scripts/notes", "import partial_map\n")
-    assert sorted(harness_library_imports(str(tmp_path))) == [
-        ("src/exploration_experiments/scripts/run", "partial_map"),
-        ("src/exploration_experiments/src/exploration_experiments/a.py", "partial_map"),
-        ("src/exploration_experiments/src/exploration_experiments/b.py", "partial_map_tools.y"),
-        ("src/exploration_experiments/test/test_a.py", "partial_map.z")]
+    harness = "src/exploration_experiments/"
+    root = tree(tmp_path, [LIBRARY, HARNESS], {
+        "src/partial_map/src/partial_map_tools/__init__.py": "",
+        harness + "src/exploration_experiments/a.py": "from partial_map import x\n",
+        harness + "src/exploration_experiments/b.py": "import partial_map_tools.y\n",
+        harness + "src/exploration_experiments/c.py": "import partial_mapping\n",
+        harness + "test/test_a.py": "import partial_map.z\n",
+        harness + "scripts/run": "#!/usr/bin/env python3\nimport partial_map\n",
+        harness + "scripts/notes": "import partial_map\n"})
+    assert sorted(harness_library_imports(root)) == [
+        (harness + "scripts/run", "partial_map"), (harness + "src/exploration_experiments/a.py", "partial_map"),
+        (harness + "src/exploration_experiments/b.py", "partial_map_tools.y"),
+        (harness + "test/test_a.py", "partial_map.z")]
