@@ -15,7 +15,7 @@
   <exec_depend>explore_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>roslaunch</exec_depend>
-  <exec_depend>rospkg</exec_depend>
+  <exec_depend>python3-rospkg</exec_depend>
   <exec_depend>partial_map</exec_depend>
   <exec_depend>map_analyzer</exec_depend>
   <exec_depend>stage_like_sim</exec_depend>
