@@ -6,8 +6,6 @@ import importlib
 import os
 import subprocess
 
-import pytest
-
 from exploration_experiments.moved_commands import MOVED_COMMANDS, moved_notice
 
 WS = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", ".."))
@@ -35,19 +33,18 @@ def test_every_alias_has_a_command_and_a_module():
     assert aliases == sorted(MOVED_COMMANDS)
     for name in aliases:
         assert os.access(os.path.join(WS, "src", "exploration_experiments", "scripts", name), os.X_OK), name
-        assert "run_moved(%r)" % name in open(os.path.join(WS, "src", "partial_map", "scripts", name)).read()
+        assert 'run_moved("%s")' % name in open(os.path.join(WS, "src", "partial_map", "scripts", name)).read()
         assert callable(importlib.import_module(MOVED_COMMANDS[name]).main), name
 
 
-@pytest.mark.parametrize("command", ["experiment", "report", "tail_breakdown"])
-def test_help_is_the_new_commands(command):
-    assert "usage:" in assert_same_as_new(command, "--help").stdout
+# Each call through rosrun takes seconds (the commands import numpy, scipy, dask): one call per behaviour.
+
+def test_help_is_the_new_commands():
+    assert "usage: experiment" in assert_same_as_new("experiment", "--help").stdout
 
 
 def test_exit_status_is_the_new_commands(tmp_path):
-    assert assert_same_as_new("experiment", "--worlds", "no_such_world", "--out", str(tmp_path / "out")).returncode == 2
     assert assert_same_as_new("report", str(tmp_path)).returncode == 2       # a folder without episodes
-    assert assert_same_as_new("experiment").returncode == 2                  # missing required arguments
 
 
 def test_tail_breakdown_reads_an_episode(tmp_path):
