@@ -48,9 +48,11 @@ def test_timeout_ends_roslaunch_master_and_nodes(tmp_path, monkeypatch):
     monkeypatch.delenv("PARTIAL_MAP_EPISODE_COMMAND", raising=False)
     episode = Episode("w", "/tmp/w.world", "hang", 0.5, 0)
     start = time.monotonic()
-    summary = run_episode(episode, _config(tmp_path, wall_timeout_s=8.0))
+    # The timeout must come after the node is up (it writes seen.json first): on a loaded machine roslaunch,
+    # the master and a rospy node have taken more than 8 s to start.
+    summary = run_episode(episode, _config(tmp_path, wall_timeout_s=20.0))
     assert summary["termination"] == "crashed" and "timeout" in summary["crash_reason"]
-    assert time.monotonic() - start < 45
+    assert time.monotonic() - start < 57
     info = json.load(open(os.path.join(episode.directory(str(tmp_path)), "seen.json")))
     assert not is_alive(info["pid"]), "the node (in its own session) survived"
     assert _port_free(info["master"])
