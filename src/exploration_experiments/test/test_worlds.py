@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from exploration_experiments.oracle.ground_truth_grid import load_ground_truth
-from exploration_experiments.oracle.stage_world import WorldFormatError, load_stage_world
+from map_formats.stage_world import WorldFormatError, load_stage_world
 from exploration_experiments.episodes.world_resolution import resolve_world, resolve_worlds
 
 WORLD = """# a Stage 4 world
@@ -70,7 +70,7 @@ def test_yaml_uses_its_sibling_world_for_the_start(tmp_path):
 
 @pytest.mark.parametrize("text, reason", [
     ("floorplan ( bitmap \"missing.png\" size [1 1 1] )", "does not exist"),
-    ("floorplan ( bitmap \"x.png\" size [1 1 1] ", "unbalanced"),
+    ("floorplan ( bitmap \"x.png\" size [1 1 1] ", "this \\( is never closed"),
     ("resolution 0.02\n", "no model with a bitmap"),
     ("define floorplan", "malformed define"),
 ])

@@ -4,11 +4,9 @@ import math
 import os
 from dataclasses import dataclass
 
-import cv2
 import numpy as np
-import yaml
-
-from exploration_experiments.oracle.stage_world import WorldFormatError, load_stage_world
+from map_formats import MapFormatError, map_server
+from map_formats.stage_world import WorldFormatError, load_stage_world, obstacle_mask
 
 
 @dataclass
@@ -31,28 +29,6 @@ class GroundTruthGrid:
         return float(self.free.sum()) * self.resolution ** 2
 
 
-def classify_image(path, negate=0, occupied_thresh=0.65, free_thresh=0.196):
-    """map_server's trinary rule: p = (255 - v) / 255 (negate flips); free if p < free_thresh.
-
-    Returns the free mask with row 0 at the image bottom.
-    """
-    image = cv2.imread(path, cv2.IMREAD_UNCHANGED)
-    if image is None:
-        raise WorldFormatError("cannot read image %s" % path)
-    if image.dtype != np.uint8:
-        image = (image.astype(np.float64) / np.iinfo(image.dtype).max * 255).astype(np.uint8)
-    if image.ndim == 3:
-        gray = image[:, :, :3].mean(axis=2)      # map_server averages the colour channels
-        if image.shape[2] == 4:
-            gray = np.where(image[:, :, 3] == 0, 255.0, gray)   # transparent pixels are free in Stage
-    else:
-        gray = image.astype(np.float64)
-    p = gray / 255.0 if negate else (255.0 - gray) / 255.0
-    if not (p < free_thresh).any():
-        raise WorldFormatError("%s has no free pixel" % path)
-    return np.flipud(p < free_thresh)
-
-
 def coarsen(free, resolution, target):
     """Block-reduce to about `target` m/cell: a coarse cell is free only if all its pixels are free."""
     factor = int(round(target / resolution))
@@ -64,34 +40,38 @@ def coarsen(free, resolution, target):
 
 
 def load_ground_truth(path, target_resolution=0.1):
-    """GroundTruthGrid of a .world or .yaml; WorldFormatError with a one-line reason on bad input."""
+    """GroundTruthGrid of a .world or .yaml; WorldFormatError with a one-line reason on bad input.
+
+    Both files are read by map_formats, with each format's own pixel rule: map_server's trinary rule
+    for a YAML map (unknown counts as blocked), Stage's for a world's floorplan bitmap, so the grid is
+    the one the simulator builds from the same file.
+    """
     if path.endswith(".yaml"):
         try:
-            with open(path) as handle:
-                spec = yaml.safe_load(handle)
-        except (OSError, yaml.YAMLError) as error:
-            raise WorldFormatError("cannot read %s: %s" % (path, error))
-        if not isinstance(spec, dict) or "image" not in spec or "resolution" not in spec:
-            raise WorldFormatError("%s: a map_server YAML needs image and resolution" % path)
-        image = os.path.join(os.path.dirname(os.path.abspath(path)), str(spec["image"]))
-        free = classify_image(image, int(spec.get("negate", 0)), float(spec.get("occupied_thresh", 0.65)),
-                              float(spec.get("free_thresh", 0.196)))
-        origin = spec.get("origin", [0.0, 0.0, 0.0])
-        resolution = float(spec["resolution"])
+            meta, occupancy = map_server.load(path)
+        except MapFormatError as error:
+            raise WorldFormatError(str(error))
+        free = occupancy == map_server.FREE
+        resolution, origin = meta.resolution, meta.origin[:2]
         start, laser_range = None, 10.0
         sibling = os.path.splitext(path)[0] + ".world"
         if os.path.isfile(sibling):   # a bundled world's YAML: its .world knows the robot
             world = load_stage_world(sibling)
             start, laser_range = world.robot_pose, world.laser_range
-        free, resolution = coarsen(free, resolution, target_resolution)
-        return GroundTruthGrid(free, resolution, (float(origin[0]), float(origin[1])), start, laser_range)
-    if path.endswith(".world"):
+    elif path.endswith(".world"):
         world = load_stage_world(path)
-        free = classify_image(world.bitmap)
+        try:
+            free = ~obstacle_mask(world.bitmap)
+        except MapFormatError as error:
+            raise WorldFormatError("%s: %s" % (path, error))
         resolution = world.size[0] / free.shape[1]
         if abs(world.size[1] / free.shape[0] - resolution) > 1e-6 * max(1.0, resolution) + 1e-9:
             # Stage stretches the bitmap to the size; keep square cells by taking the finer axis.
             resolution = min(resolution, world.size[1] / free.shape[0])
-        free, resolution = coarsen(free, resolution, target_resolution)
-        return GroundTruthGrid(free, resolution, world.origin, world.robot_pose, world.laser_range)
-    raise WorldFormatError("%s: expected a .world or .yaml file" % path)
+        origin, start, laser_range = world.origin, world.robot_pose, world.laser_range
+    else:
+        raise WorldFormatError("%s: expected a .world or .yaml file" % path)
+    if not free.any():
+        raise WorldFormatError("%s has no free pixel" % path)
+    free, resolution = coarsen(free, resolution, target_resolution)
+    return GroundTruthGrid(free, resolution, (float(origin[0]), float(origin[1])), start, laser_range)
