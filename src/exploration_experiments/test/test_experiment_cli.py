@@ -88,6 +88,14 @@ def test_launch_args_reach_every_episode_command_and_bad_ones_are_refused():
     command = launch_arguments(Episode("w", "/w.world", "nbv", 0.5, 1), "E", config)
     assert command[-2:] == ["goal_clearance:=0", "es_open_frontier_length:=1.0"]
     assert "seed:=1" in command
+    # Lockstep runs as fast as the stack allows unless a factor is given.
+    assert "real_time_factor:=0" in command
+    capped = RunnerConfig(out_dir="D", launch_file="L", time_limit_s=60, launch_args=("real_time_factor:=5",))
+    assert [a for a in launch_arguments(Episode("w", "/w.world", "nbv", 0.5, 1), "E", capped)
+            if a.startswith("real_time_factor")] == ["real_time_factor:=5"]
+    free = RunnerConfig(out_dir="D", launch_file="L", time_limit_s=60, sync=False)
+    assert not any(a.startswith("real_time_factor") for a in launch_arguments(Episode("w", "/w.world", "nbv", 0.5, 1),
+                                                                               "E", free))
 
 
 def test_oracles_only_for_worlds_with_episodes(tmp_path, fake_launch):

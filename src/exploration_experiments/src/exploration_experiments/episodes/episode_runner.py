@@ -63,6 +63,10 @@ def launch_arguments(episode, episode_dir, config):
             "sync:=" + ("true" if config.sync else "false")]
     if config.start:
         args.append("start:=" + config.start)
+    # In lockstep (sync) a run is the same at any speed, so it goes as fast as the slowest node allows;
+    # a --launch-arg real_time_factor:=F still caps it.
+    if config.sync and not any(a.startswith("real_time_factor:=") for a in config.launch_args):
+        args.append("real_time_factor:=0")
     return args + list(config.launch_args)
 
 
