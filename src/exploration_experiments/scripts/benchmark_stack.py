@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Whole-stack real-time factor: runs launch/explore.launch headless in sync mode (lockstep, SPEC §8:
+"""Whole-stack real-time factor: runs launch/explore.launch headless in sync mode (lockstep, doc/interfaces.md:
 the clock waits for grid_slam, the planner and the navigator at every step) with the simulator capped at
 --real-time-factor (0 = as fast as the slowest node allows), for each strategy on a world (default: the
 largest bundled one), and prints the achieved real-time factor (simulated s per wall s), where the wall

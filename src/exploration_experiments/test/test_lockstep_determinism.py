@@ -1,4 +1,4 @@
-"""Lockstep makes an episode reproducible on any load (SPEC §8; stage_like_sim README "Lockstep"): the
+"""Lockstep makes an episode reproducible on any load (doc/interfaces.md; stage_like_sim README "Lockstep"): the
 real stack (launch/explore.launch, sync:=true, real_time_factor:=0, i.e. as fast as the slowest node
 allows) runs the same short nbv episode on the bundled `small` world twice, once alone and once beside
 busy Python processes on every core, and both give the same summary.json (apart from the wall-time

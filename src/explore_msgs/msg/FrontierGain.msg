@@ -5,7 +5,7 @@ float64 gain
 # Path length d from the robot to the candidate location [m]; negative when
 # not computed.
 float64 distance
-# Utility u = alpha * d~ + (1 - alpha) * i~ (SPEC §4 item 1), or the strategy's
+# Utility u = alpha * d~ + (1 - alpha) * i~ (doc/thesis_choices.md item 1), or the strategy's
 # own score; higher is better.
 float64 utility
 # False when the strategy did not evaluate this frontier (e.g. *with L* skips

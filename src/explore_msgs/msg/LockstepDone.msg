@@ -1,4 +1,4 @@
-# Lockstep (SPEC §8; stage_like_sim README "Lockstep"): a consumer of the simulator is done with the
+# Lockstep (doc/interfaces.md; stage_like_sim README "Lockstep"): a consumer of the simulator is done with the
 # step whose clock stood at `stamp`, on /simulator/step_done. `keys` / `values` (same length) say what
 # it has published up to then, so the nodes that read it can wait until it has arrived:
 #   cmd_vel         /cmd_vel messages published (the simulator moves on only when it has them all)

@@ -1,4 +1,4 @@
-# Lockstep (SPEC §8; stage_like_sim README "Lockstep"), on /simulator/step (latched): the simulated
+# Lockstep (doc/interfaces.md; stage_like_sim README "Lockstep"), on /simulator/step (latched): the simulated
 # clock stands at `stamp`, and the consumers named in `consumers` (one stage) may handle this step now
 # and answer on /simulator/step_done. Stages go in order, so a later stage reads what the earlier ones
 # published for the same step; the clock moves on only after the last stage.

@@ -15,5 +15,5 @@ int32 frontier_id
 # Unknown area inside the polygon [m^2] (§4.3.5).
 float64 real_area
 # Polygon minus its intersection with the map contour, enclosed pockets
-# excluded [m^2] (§4.3.5, SPEC §4 item 5).
+# excluded [m^2] (§4.3.5, doc/thesis_choices.md item 5).
 float64 external_area

@@ -1,4 +1,4 @@
-# exploration node defaults (thesis §6.2; SPEC §3). Every key is documented in the package README.
+# exploration node defaults (thesis §6.2; doc/interfaces.md). Every key is documented in the package README.
 alpha: 0.5                 # criteria weight of Eq. 4.1
 frontier_min_size: 3       # cells; smaller frontiers are SLAM noise
 robot_radius: 0.2          # m, the lethal band of the path-distance costmap

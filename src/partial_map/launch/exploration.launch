@@ -5,7 +5,7 @@
   <arg name="layout_timeout" default="10.0" doc="seconds to wait for map_analyzer before the nbv fallback"/>
   <arg name="distance_metric" default="path" doc="d of Eq. 4.1: path | euclidean (thesis §4.2.4)"/>
   <arg name="goal_clearance" default="0.3" doc="m: candidates closer to a wall move to the nearest cell this far from one; 0 = Algorithm 3's middle cell"/>
-  <arg name="es_open_frontier_length" default="0" doc="m: layout_es / nbv_es do not stop while a frontier this long is tied to no partial room; 0 = SPEC §4 item 5 as written"/>
+  <arg name="es_open_frontier_length" default="0" doc="m: layout_es / nbv_es do not stop while a frontier this long is tied to no partial room; 0 = doc/thesis_choices.md item 5 as written"/>
   <arg name="profile" default="default" doc="default (frontier rules on) | thesis (every frontier is a goal): config/profiles/PROFILE/exploration.yaml"/>
   <node pkg="partial_map" type="exploration" name="exploration" output="screen">
     <rosparam command="load" file="$(find partial_map)/config/exploration.yaml"/>

@@ -1,4 +1,4 @@
-// The navigator's exploration/next_goal client (SPEC §3): one request at a time, made asynchronously
+// The navigator's exploration/next_goal client (doc/interfaces.md): one request at a time, made asynchronously
 // so the robot keeps driving while a goal is computed (thesis §5.3), over one persistent connection
 // that is re-opened when it broke (exploration restarted).
 #pragma once

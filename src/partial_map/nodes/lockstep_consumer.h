@@ -1,4 +1,4 @@
-// The navigator's end of the lockstep handshake (SPEC §8; stage_like_sim README "Lockstep"): the
+// The navigator's end of the lockstep handshake (doc/interfaces.md; stage_like_sim README "Lockstep"): the
 // simulator's steps addressed to it, one at a time and in order (LockstepStepFilter), and its answer
 // to each with the earliest step it needs next, so the simulator can pass the others.
 #pragma once

@@ -1,7 +1,7 @@
 // navigator node (thesis §5.3 "Navigator"): the ROS side of the goal loop (goal_loop.h), which holds
 // the goal life-cycle. This node turns topics, the move_base action and the exploration/next_goal
-// service into the loop's events and carries out the actions it returns; the measurements of SPEC §5
-// come from run_measurements.h. With ~lockstep (sync:=true, SPEC §8) it is the last stage of the
+// service into the loop's events and carries out the actions it returns; the measurements of doc/interfaces.md, Measurements
+// come from run_measurements.h. With ~lockstep (sync:=true, doc/interfaces.md) it is the last stage of the
 // simulator's steps (stage_like_sim README "Lockstep"): everything happens at a step, after grid_slam
 // and the planner have handled it, with the inputs they announced for it, so a run is the same on
 // any load.
@@ -158,7 +158,7 @@ class NavigatorNode {
     if (!poses_.pose(step_time_, &srv.request.robot_pose)) return false;
     for (const Point2& b : a.blacklist) srv.request.blacklist.push_back(toPointMsg(b));
     srv.request.strategy = s_.identity.strategy;
-    if (a.pause_sim) sim_clock_.pause();  // SPEC §4 item 7: simulated time stands still meanwhile
+    if (a.pause_sim) sim_clock_.pause();  // doc/thesis_choices.md item 7: simulated time stands still meanwhile
     requests_.start(srv, map_count);
     return true;
   }

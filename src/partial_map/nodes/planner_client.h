@@ -1,4 +1,4 @@
-// The navigator's move_base action client (SPEC §4 item 6). In lockstep (SPEC §8) the planner is
+// The navigator's move_base action client (doc/thesis_choices.md item 6). In lockstep (doc/interfaces.md) the planner is
 // idle during the navigator's stage of a step, so a goal is accepted and a cancel confirmed before
 // the next step: both are waited for (wall time), and a goal the planner's count has finished
 // (lockstep_view.h) is waited for until its result is in.

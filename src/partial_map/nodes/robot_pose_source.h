@@ -1,5 +1,5 @@
 // The robot's pose in the map frame from tf (grid_slam's map -> odom and the simulator's odometry).
-// In lockstep (SPEC §8) it is the pose at the step exactly, waited for up to a wall-clock limit.
+// In lockstep (doc/interfaces.md) it is the pose at the step exactly, waited for up to a wall-clock limit.
 #pragma once
 #include <optional>
 #include <string>

@@ -1,4 +1,4 @@
-// The navigator's measurements against the ground truth (thesis §6.1.2, SPEC §5), a ROS adapter
+// The navigator's measurements against the ground truth (thesis §6.1.2, doc/interfaces.md, Measurements), a ROS adapter
 // over exploration_metrics.h: it keeps the newest /map and ground-truth pose, loads the simulator's
 // reachable area, and measures the explored %, the distance driven, the SLAM pose error and the
 // final map's alignment with the true walls.

@@ -1,4 +1,4 @@
-// The navigator's hold on simulated time in sync mode (SPEC §4 item 7): the simulator is paused while
+// The navigator's hold on simulated time in sync mode (doc/thesis_choices.md item 7): the simulator is paused while
 // a goal is computed and resumed when the goal loop says so.
 #pragma once
 #include <ros/ros.h>

@@ -1,4 +1,4 @@
-// Wall-clock helpers of the navigator's ROS adapters. In lockstep (SPEC §8) simulated time stands
+// Wall-clock helpers of the navigator's ROS adapters. In lockstep (doc/interfaces.md) simulated time stands
 // still until the navigator answers its step, so every wait there is measured in wall time.
 #pragma once
 #include <chrono>

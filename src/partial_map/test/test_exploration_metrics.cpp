@@ -85,7 +85,7 @@ TEST(ExplorationRecord, FilesHaveTheSpecKeysAndColumns) {
   EXPECT_FALSE(r.writeTimeseriesCsv("/nonexistent-dir/x.csv"));
 }
 
-// SPEC §8: goals_preempted / goals_succeeded count goals.csv's outcomes; layout_early_stop_first is
+// doc/interfaces.md: goals_preempted / goals_succeeded count goals.csv's outcomes; layout_early_stop_first is
 // the first request at which the layout's early-stop rule held (§4.4), null when it never did.
 TEST(ExplorationRecord, GoalOutcomeCountsAndFirstLayoutEarlyStop) {
   ExplorationRecord r;
@@ -115,7 +115,7 @@ TEST(ExplorationRecord, GoalOutcomeCountsAndFirstLayoutEarlyStop) {
                       "\"explored_pct\": 93.5},\n"),
             std::string::npos)
       << json;
-  // The SPEC §7 keys are still there, in their order, before the extension keys.
+  // The doc/interfaces.md keys are still there, in their order, before the extension keys.
   std::size_t last = 0;
   for (const char* key : {"\"world\"", "\"termination\"", "\"goals_failed\"", "\"fallbacks\"", "\"wall_time_s\"",
                           "\"goals_repeated\"", "\"goals_preempted\"", "\"goals_succeeded\"",

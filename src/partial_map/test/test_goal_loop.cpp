@@ -180,7 +180,7 @@ TEST(GoalLoop, FailedGoalIsCountedAndBlacklisted) {
   EXPECT_EQ(h.loop->record().goals()[0].reason, "ABORTED: no path");
   ASSERT_EQ(h.loop->blacklist().size(), 1u);
   const LoopAction* req = find(as, LoopAction::kRequestGoal);
-  ASSERT_NE(req, nullptr);  // the next request carries the blacklist (SPEC §4 item 6)
+  ASSERT_NE(req, nullptr);  // the next request carries the blacklist (doc/thesis_choices.md item 6)
   ASSERT_EQ(req->blacklist.size(), 1u);
   EXPECT_DOUBLE_EQ(req->blacklist[0].x, 2.0);
 }
@@ -361,7 +361,7 @@ TEST(GoalLoop, SyncModeResumesTheClockAfterEachGoalAnswer) {
   Harness h(p);
   LoopActions as = h.tick(0.0);
   ASSERT_NE(find(as, LoopAction::kRequestGoal), nullptr);
-  EXPECT_TRUE(find(as, LoopAction::kRequestGoal)->pause_sim);  // SPEC §4 item 7
+  EXPECT_TRUE(find(as, LoopAction::kRequestGoal)->pause_sim);  // doc/thesis_choices.md item 7
   as = h.tick(0.0, goalAt(2.0, 1.0));
   EXPECT_EQ(count(as, LoopAction::kResumeSim), 1u);
   EXPECT_LT(indexOf(as, LoopAction::kResumeSim), indexOf(as, LoopAction::kSendGoal));

@@ -142,7 +142,7 @@ TEST_F(StrategiesTest, OpenFrontierGuardVetoesAVacuousEarlyStop) {
   EXPECT_FALSE(vetoed.strategy.early_stop);
   sp.es_open_frontier_length = right_length + 0.05;  // shorter than the guard: a small gap, stop
   EXPECT_EQ(run("layout_es").status, GoalStatus::kEarlyStop);
-  sp.es_open_frontier_length = 0.0;  // SPEC §4 item 5 as written
+  sp.es_open_frontier_length = 0.0;  // doc/thesis_choices.md item 5 as written
   EXPECT_EQ(run("layout_es").status, GoalStatus::kEarlyStop);
   oracle->answer.gains[right] = 2.0;  // tied to a partial room: the analyzer's verdict stands
   sp.es_open_frontier_length = right_length - 0.05;

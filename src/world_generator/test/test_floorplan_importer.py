@@ -1,6 +1,6 @@
 """import_floorplan on small hand-made plans of each kind the real maps come in (drawn with a grey
 outside and anti-aliased, light-grey-filled walls; a scan with the unknown grey 205 outside; a plan
-on white; an alpha channel) and on bad input (SPEC §8)."""
+on white; an alpha channel) and on bad input (doc/interfaces.md)."""
 import csv
 import json
 import os

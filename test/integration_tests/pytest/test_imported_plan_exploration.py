@@ -1,6 +1,6 @@
 """A floor plan drawn like the real ones (grey outside, anti-aliased walls), imported with
 `import_floorplan` and explored by the real stack (`rosrun exploration_experiments experiment`) to
-`no_frontiers`: an imported plan is a world like a bundled one (SPEC §6, §8). About 60-90 s."""
+`no_frontiers`: an imported plan is a world like a bundled one (doc/interfaces.md, Worlds). About 60-90 s."""
 import csv
 import os
 

@@ -1,4 +1,4 @@
-"""The harness commands moved from partial_map to exploration_experiments; their old names stay (SPEC §7, §8:
+"""The harness commands moved from partial_map to exploration_experiments; their old names stay (doc/interfaces.md:
 users' scripts call `rosrun partial_map experiment` etc.). Through rosrun, as users call them: the alias
 prints one line on stderr naming the new command, then behaves exactly as the new command (output, exit
 status)."""

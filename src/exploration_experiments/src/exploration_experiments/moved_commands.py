@@ -1,5 +1,5 @@
 """The commands that moved here from partial_map, by name, for the aliases partial_map keeps
-(`rosrun partial_map experiment` etc., SPEC §7 and §8: users' scripts call them)."""
+(`rosrun partial_map experiment` etc., doc/interfaces.md: users' scripts call them)."""
 import importlib
 import sys
 

@@ -76,7 +76,7 @@ class NavigatorFrontierCheckTest(unittest.TestCase):
 
     def on_next_goal(self, req):
         with self.lock:
-            # SPEC §4 item 7: every request, a check included, runs with the clock paused.
+            # doc/thesis_choices.md item 7: every request, a check included, runs with the clock paused.
             self.paused_at_request.append(self.paused)
             self.requests.append(req)
             return self.answer(req, len(self.requests))

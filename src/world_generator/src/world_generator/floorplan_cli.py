@@ -1,4 +1,4 @@
-"""``rosrun world_generator import_floorplan``: floor-plan images with a GT segmentation as worlds (SPEC §8).
+"""``rosrun world_generator import_floorplan``: floor-plan images with a GT segmentation as worlds (doc/interfaces.md).
 
     import_floorplan MAP --gt GT [--resolution R] --out DIR [--name N]      -> DIR/<name>.world, ...
     import_floorplan --batch FOLDER [--out CACHE] [--resolution R] [--force] -> CACHE/<name>/<name>.world, ...,

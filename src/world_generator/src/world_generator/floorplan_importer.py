@@ -1,4 +1,4 @@
-"""Importer of a floor-plan image with a ground-truth room segmentation image (SPEC §8), in the
+"""Importer of a floor-plan image with a ground-truth room segmentation image (doc/interfaces.md), in the
 conventions of the IPA room-segmentation test maps (ipa320/ipa_coverage_planning):
 
 - the plan is read as grey; an alpha channel is composited over the ROS unknown grey 205, so
@@ -9,7 +9,7 @@ conventions of the IPA room-segmentation test maps (ipa320/ipa_coverage_planning
   light-grey wall fill free, so it is not used here;
 - the outside becomes solid: free components touching the image border are the outside of a
   plan drawn on white; of the rest only the largest 4-connected component (the building) stays
-  free, so specks and sealed pockets cannot count in the explored-% denominator (SPEC §5);
+  free, so specks and sealed pockets cannot count in the explored-% denominator (doc/interfaces.md, Measurements);
 - ground-truth rooms: 4-connected components of the GT's white (grey > 250) pixels, restricted
   to the building; a segment covering less than 1 m² there is dropped; ids 1..K in raster order
   of the components' first pixel;
@@ -38,7 +38,7 @@ FREE_MIN_GREY = 250         # IPA: < 250 occupied, >= 250 free
 GT_WHITE_MIN_GREY = 251     # IPA's GT rooms: white means > 250
 ALPHA_BACKGROUND = 205      # ROS unknown grey: what a transparent pixel shows
 MIN_ROOM_M2 = 1.0
-ROBOT_RADIUS = 0.2          # the robot of SPEC §3 / stage_world_writer
+ROBOT_RADIUS = 0.2          # the robot of doc/interfaces.md / stage_world_writer
 START_RULE = ("largest GT room where the robot fits; its pixel farthest from the room's outside "
               "(distance transform) with wall clearance > robot radius; yaw 0")
 

@@ -1,5 +1,5 @@
 """Stage 4 ``.world`` writer: floorplan model (bitmap, size, pose), a differential-drive
-disc robot of radius 0.2 m and its 270-degree, 541-beam, 10 m ranger (the robot of SPEC §3).
+disc robot of radius 0.2 m and its 270-degree, 541-beam, 10 m ranger (the robot of doc/interfaces.md).
 
 The floorplan is posed at the image centre, so world coordinates equal the map_server
 coordinates of the same image with the YAML origin (the bottom-left corner).

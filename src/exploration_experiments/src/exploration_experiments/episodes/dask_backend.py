@@ -1,4 +1,4 @@
-"""Run a sweep's episodes on Dask: `experiment --cluster local:N` or `--scheduler tcp://HOST:PORT` (SPEC §8).
+"""Run a sweep's episodes on Dask: `experiment --cluster local:N` or `--scheduler tcp://HOST:PORT` (doc/interfaces.md).
 
 Each episode is one task. The worker runs it exactly as the local pool does (EpisodeRun: own master on a
 free 127.0.0.1 port, own ROS_LOG_DIR and ROS_HOME, every process marked and ended with it), but in a scratch

@@ -1,7 +1,7 @@
 """The experiment matrix (thesis §6.3): worlds x strategies x alpha values x seeds, and episode keys.
 
 An episode is identified by (world, strategy, alpha, seed); its results live in
-DIR/episodes/<world>/<strategy>/a<alpha>/s<seed>/ (SPEC §7), so a sweep can be
+DIR/episodes/<world>/<strategy>/a<alpha>/s<seed>/ (doc/interfaces.md), so a sweep can be
 interrupted and resumed, and strategies run on the same seeds can be paired.
 """
 import itertools

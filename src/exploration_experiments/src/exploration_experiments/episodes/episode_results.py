@@ -1,4 +1,4 @@
-"""The per-episode result files of SPEC §7: summary.json and timeseries.csv (thesis §6.1.2 measurements)."""
+"""The per-episode result files of doc/interfaces.md: summary.json and timeseries.csv (thesis §6.1.2 measurements)."""
 import csv
 import json
 import math

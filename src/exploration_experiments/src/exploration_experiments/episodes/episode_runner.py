@@ -33,7 +33,7 @@ class RunnerConfig:
     launch_file: str
     time_limit_s: float
     start: str = None                 # "X,Y,YAW" in the world frame, or None for the world's pose
-    sync: bool = True                 # SPEC §4 item 7: experiments default to sync mode
+    sync: bool = True                 # doc/thesis_choices.md item 7: experiments default to sync mode
     wall_timeout_s: float = None      # None: derived from the simulated time limit
     stall_timeout_s: float = 300.0    # no new timeseries row / launch output for this long = hung
     died_grace_s: float = 20.0        # after a node dies, wait this long for the navigator's summary

@@ -1,5 +1,5 @@
 """`rosrun exploration_experiments experiment` (alias `rosrun partial_map experiment`): the command line of
-SPEC §7 (thesis chapter 6 as one command).
+doc/interfaces.md (thesis chapter 6 as one command).
 
     experiment --worlds W[,W...] --strategies S[,S...] [--alpha A[,A...]] [--runs N] [--seed S0]
                [--jobs J | --cluster local:N | --scheduler tcp://HOST:PORT] [--time-limit SECONDS]

@@ -1,4 +1,4 @@
-"""Resolve the --worlds argument (SPEC §7): a bundled name, a Stage .world path or a map_server .yaml path."""
+"""Resolve the --worlds argument (doc/interfaces.md): a bundled name, a Stage .world path or a map_server .yaml path."""
 import os
 import re
 

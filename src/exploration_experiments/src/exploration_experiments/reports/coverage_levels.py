@@ -3,7 +3,7 @@
 Strategies end at different coverage (an early stop at 97 %, a time limit at 99.5 %), so comparing
 end times rewards stopping short. What a user needs is the time and the distance a strategy takes
 to map a fixed share of the building; explored % is the share of the reachable ground-truth free
-cells known in /map (SPEC §5), so these levels are comparable across strategies and seeds.
+cells known in /map (doc/interfaces.md, Measurements), so these levels are comparable across strategies and seeds.
 
 A run that never reached a level is one of two kinds:
 - *censored*: it was cut (time limit or crash) before getting there; its end time is a lower bound;
@@ -38,7 +38,7 @@ def level_name(level):
 
 
 def column(measure, level):
-    """summary.csv column (SPEC §8): time_to_<L> [s] or distance_to_<L> [m]."""
+    """summary.csv column (doc/interfaces.md): time_to_<L> [s] or distance_to_<L> [m]."""
     return "%s_to_%s" % (measure, level_name(level))
 
 

@@ -217,7 +217,7 @@ def _all_strategies(cells, worlds, strategies, alpha):
     out = ["### Every strategy (α = %s)" % format_alpha(alpha), "",
            "Layout calls and fallbacks are means per averaged run; a fallback is a goal request scored "
            "with the *without L* gain because the layout service was unavailable, failed, timed out or tied "
-           "no frontier (SPEC §4 item 3), so many fallbacks make *with L* closer to *without L*.", "",
+           "no frontier (doc/thesis_choices.md item 3), so many fallbacks make *with L* closer to *without L*.", "",
            "| world | strategy | averaged/runs | time | distance | g.f.r. | layout calls | fallbacks | "
            "layout latency p50 / p95 [ms] |", "|---|---|---|---|---|---|---|---|---|"]
     for world in worlds:
@@ -275,7 +275,7 @@ def _termination_bars(out_dir, fig_dir, worlds, strategies, alphas, cells):
 
 
 def _alpha_sweep(fig_dir, cells, worlds, strategies, alphas):
-    out = ["## α sweep", "", "Mean ± std time to termination against α (SPEC §4 item 1: u = α·d̃ + (1−α)·ĩ).", "",
+    out = ["## α sweep", "", "Mean ± std time to termination against α (doc/thesis_choices.md item 1: u = α·d̃ + (1−α)·ĩ).", "",
            "| world | strategy | " + " | ".join("α=%s" % format_alpha(a) for a in alphas) + " |",
            "|---|---|" + "---|" * len(alphas)]
     for world in worlds:

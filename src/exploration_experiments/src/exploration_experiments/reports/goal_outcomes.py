@@ -1,7 +1,7 @@
 """Goal counts of one episode by how each goal ended (goals.csv `outcome`), and the goal failure
 ratio under both definitions (doc/matched_coverage.md):
 
-- failed / selected: thesis Eq. 6.1 and SPEC §5, the summary's `goal_failure_ratio`; its
+- failed / selected: thesis Eq. 6.1 and doc/interfaces.md, Measurements, the summary's `goal_failure_ratio`; its
   denominator includes the goals preempted because their frontier vanished on the way, which are
   most goals of a run;
 - failed / ended: over the goals that ran to an outcome (succeeded or failed, timeouts included

@@ -1,5 +1,5 @@
 """Layout snapshots for the report (thesis Figs 6.38/6.39): the maps an episode saved at 20..95 %
-explored (map_snapshots), each reconstructed and predicted by the offline layout CLI of SPEC §7
+explored (map_snapshots), each reconstructed and predicted by the offline layout CLI of doc/interfaces.md
 (`rosrun map_analyzer layout MAP --out DIR`, which writes DIR/layout.png)."""
 import glob
 import os

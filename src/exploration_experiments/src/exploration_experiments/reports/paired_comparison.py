@@ -216,7 +216,7 @@ def format_value(value):
 
 
 def write_csv(items, path):
-    """DIR/comparison.csv (SPEC §8), one row per Comparison; pooled rows have world `all`."""
+    """DIR/comparison.csv (doc/interfaces.md), one row per Comparison; pooled rows have world `all`."""
     with open(path, "w", newline="") as handle:
         writer = csv.writer(handle)
         writer.writerow(CSV_COLUMNS)

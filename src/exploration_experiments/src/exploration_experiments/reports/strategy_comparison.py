@@ -16,7 +16,7 @@ from scipy import stats
 
 from exploration_experiments.reports.paired_comparison import signed_rank_p
 
-BASELINE = "nbv"                       # *without L* (thesis [13], SPEC §4 item 4)
+BASELINE = "nbv"                       # *without L* (thesis [13], doc/thesis_choices.md item 4)
 COMPARED = ("layout", "layout_es")     # *with L*, *with L + ES*
 COMPLETED = ("no_frontiers", "early_stop")
 AT_LIMIT = ("time_limit",)            # in the means at the limit: a lower bound

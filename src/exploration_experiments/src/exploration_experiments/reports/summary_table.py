@@ -1,6 +1,6 @@
 """Aggregation of every episode's summary.json (and its timeseries.csv and goals.csv) into
-DIR/summary.csv, one row per episode: the SPEC §7 keys flattened, then the matched-coverage columns
-of SPEC §8 (time and distance to each coverage level, reached_end, censored) and the goal counts
+DIR/summary.csv, one row per episode: the doc/interfaces.md keys flattened, then the matched-coverage columns
+of doc/interfaces.md (time and distance to each coverage level, reached_end, censored) and the goal counts
 under both failure-ratio definitions (doc/matched_coverage.md)."""
 import csv
 import glob
