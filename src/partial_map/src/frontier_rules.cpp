@@ -38,7 +38,8 @@ void applyFrontierRules(const GridMap& grid, const Cell& start, const FrontierRu
       if (!d.properties.footprint_reachable) d.reason = kDropUnreachable;
     }
     if (d.reason.empty() && rules.min_visible_unknown_m2 > 0.0) {
-      d.properties.visible_unknown_m2 = visible(grid, f.candidate);
+      // Counting stops at the threshold: a kept frontier's area is not reported, a dropped one's is exact.
+      d.properties.visible_unknown_m2 = visible(grid, f.candidate, rules.min_visible_unknown_m2);
       if (d.properties.visible_unknown_m2 < rules.min_visible_unknown_m2) d.reason = kDropLittleUnknown;
     }
     if (d.reason.empty()) {

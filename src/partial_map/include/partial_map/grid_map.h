@@ -56,6 +56,7 @@ class GridMap {
     return v >= 0 && v < occupied_threshold_;
   }
   bool isFree(const Cell& c) const { return inBounds(c) && isFree(c.x, c.y); }
+  int occupiedThreshold() const { return occupied_threshold_; }
 
   // Map frame [m] -> cell; false when outside the grid.
   bool worldToCell(double wx, double wy, Cell* cell) const;

@@ -1,6 +1,10 @@
 // Next-Best-View information gain (thesis §2.3.1, [13]; SPEC §4 item 4): the unknown area visible
 // within laser range from n positions sampled around a candidate, by ray casting on the current map.
 #pragma once
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
 #include <vector>
 
 #include "partial_map/grid_map.h"
@@ -23,13 +27,61 @@ class VisibleAreaGain {
   explicit VisibleAreaGain(const VisibleAreaParams& params) : params_(params) {}
   // Area [m^2] of the distinct unknown cells hit by the rays cast from every sampled position.
   // Rays stop at occupied cells and pass through unknown ones (optimistic, as in [13]).
-  double operator()(const GridMap& grid, const Cell& candidate);
+  // With `enough` finite the casting stops as soon as the area reaches it, and the area counted so
+  // far (>= enough) is returned: a test "area < enough" gets the same answer as with the full
+  // count, and any area below `enough` is the exact one (the frontier rules, frontier_rules.h).
+  double operator()(const GridMap& grid, const Cell& candidate,
+                    double enough = std::numeric_limits<double>::infinity());
+
+  // The cells a ray visits from a cell centre depend only on its angle, the resolution and the
+  // range, not on where it starts: each ray's cell offsets, in order, up to the range.
+  struct RayTable {
+    int rays = 0;
+    double resolution = 0.0, range = 0.0;
+    std::vector<std::int32_t> begin;  // ray k's offsets are [begin[k], begin[k + 1])
+    std::vector<std::int16_t> dx, dy;
+  };
+  // The table of `rays` rays at angles 2 pi (k + 0.5) / rays (shared by every evaluation in the
+  // process with the same parameters; built once).
+  static std::shared_ptr<const RayTable> rayTable(int rays, double resolution, double range);
+
+  // One ray by exact grid traversal (Amanatides & Woo) from the centre of `from` (the reference the
+  // table is checked against, test_visible_area_gain): calls visit(x, y) for every cell entered within
+  // the range, in order, until it returns false or the ray leaves the grid.
+  template <typename Visit>
+  static void traverse(double resolution, double range, const Cell& from, double angle, Visit&& visit);
 
  private:
-  void castRay(const GridMap& grid, const Cell& from, double angle, int* count);
   VisibleAreaParams params_;
+  std::shared_ptr<const RayTable> table_;
   std::vector<unsigned> stamp_;  // per-cell mark of the current evaluation (avoids clearing the grid)
   unsigned generation_ = 0;
 };
+
+template <typename Visit>
+void VisibleAreaGain::traverse(double res, double range, const Cell& from, double angle, Visit&& visit) {
+  const double dx = std::cos(angle), dy = std::sin(angle);
+  int x = from.x, y = from.y;
+  const int step_x = dx > 0 ? 1 : -1, step_y = dy > 0 ? 1 : -1;
+  const double inf = std::numeric_limits<double>::infinity();
+  // Distances along the ray [m] to the next vertical / horizontal cell boundary (start at the centre).
+  double t_max_x = std::abs(dx) < 1e-12 ? inf : 0.5 * res / std::abs(dx);
+  double t_max_y = std::abs(dy) < 1e-12 ? inf : 0.5 * res / std::abs(dy);
+  const double t_dx = std::abs(dx) < 1e-12 ? inf : res / std::abs(dx);
+  const double t_dy = std::abs(dy) < 1e-12 ? inf : res / std::abs(dy);
+  while (true) {
+    double t;
+    if (t_max_x < t_max_y) {
+      t = t_max_x;
+      t_max_x += t_dx;
+      x += step_x;
+    } else {
+      t = t_max_y;
+      t_max_y += t_dy;
+      y += step_y;
+    }
+    if (t > range || !visit(x, y)) return;
+  }
+}
 
 }  // namespace partial_map
