@@ -11,13 +11,13 @@ namespace stage_like_sim {
 LaserModel::LaserModel(const LaserConfig& config) : config_(config) {}
 
 void LaserModel::scan(const GridMap& grid, const Pose2D& robot, std::mt19937_64& rng,
-                      std::vector<float>& ranges) const {
+                      std::vector<float>& ranges, const float* clearance_m) const {
   const Pose2D laser = compose(robot, config_.mount);
   ranges.resize(config_.samples);
   std::normal_distribution<double> noise(0.0, 1.0);
   const double a0 = laser.yaw + config_.angleMin(), inc = config_.angleIncrement();
   for (int i = 0; i < config_.samples; ++i) {
-    const double d = castRay(grid, laser.x, laser.y, a0 + i * inc, config_.range_max);
+    const double d = castRayWithClearance(grid, laser.x, laser.y, a0 + i * inc, config_.range_max, clearance_m);
     double r;
     if (std::isinf(d)) {
       r = config_.range_max;  // no return, as Stage reports it

@@ -34,7 +34,8 @@ Simulation::Events Simulation::step() {
   ++steps_;
   const double t = time(), eps = 1e-9;
   if (t + eps >= next_scan_) {
-    laser_.scan(grid_, robot_->pose(), rng_, ranges_);
+    // The collision checker's clearance field doubles as the laser's skip distance (same ranges).
+    laser_.scan(grid_, robot_->pose(), rng_, ranges_, checker_.clearance().data());
     scan_time_ = t;
     ev.scan = true;
     next_scan_ += 1.0 / config_.laser_rate;

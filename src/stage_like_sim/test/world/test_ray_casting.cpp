@@ -4,6 +4,7 @@
 #include <random>
 
 #include "stage_like_sim/world/ray_casting.h"
+#include "stage_like_sim/world/disc_collision.h"
 #include "stage_like_sim/world/laser_model.h"
 #include "test_helpers.h"
 
@@ -121,4 +122,61 @@ TEST(LaserModel, StageConventionsAndNoise) {
   const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
   EXPECT_NEAR(mean, 0.45, 0.001);
   EXPECT_NEAR(sd, 0.01, 0.001);
+}
+
+// The clearance skip must not change a single range: random rooms (walls, pillars and clutter of
+// several densities), robots anywhere (inside walls, outside the grid too), every angle and range;
+// equality of the doubles, not a tolerance.
+TEST(RayCasting, ClearanceSkipGivesTheSameDistancesBitForBit) {
+  std::mt19937 rng(11);
+  long compared = 0, finite = 0, skipped_far = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    const int w = 60 + 13 * trial, h = 50 + 7 * trial;
+    const double res = trial % 2 ? 0.02 : 0.05;
+    GridMap g(w, h, res, {-1.3 + 0.1 * trial, 0.7});
+    std::uniform_int_distribution<int> X(0, w - 1), Y(0, h - 1), len(1, 40);
+    const int walls = 2 + trial % 5, clutter = (trial % 3) * w * h / 200;
+    for (int k = 0; k < walls; ++k) {  // long axis-parallel walls
+      const int x = X(rng), y = Y(rng), n = len(rng) * 3;
+      for (int j = 0; j < n; ++j) {
+        if (k % 2 && x + j < w) g.cells()[g.index(x + j, y)] = 1;
+        if (!(k % 2) && y + j < h) g.cells()[g.index(x, y + j)] = 1;
+      }
+    }
+    for (int k = 0; k < clutter; ++k) g.cells()[g.index(X(rng), Y(rng))] = 1;
+    const DiscCollisionChecker checker(g, 0.2);
+    const float* clearance = checker.clearance().data();
+    std::uniform_real_distribution<double> px(g.origin().x - 0.3, g.origin().x + w * res + 0.3),
+        py(g.origin().y - 0.3, g.origin().y + h * res + 0.3), angle(-M_PI, M_PI), range(0.05, 12.0);
+    for (int q = 0; q < 400; ++q) {
+      double x = px(rng), y = py(rng);
+      if (q % 7 == 0) x = g.origin().x + std::floor((x - g.origin().x) / res) * res;  // on a cell boundary
+      const double a = q % 11 == 0 ? M_PI / 2 * (q % 4) : angle(rng);              // axis-parallel too
+      const double r = range(rng);
+      const double want = castRay(g, x, y, a, r), got = castRayWithClearance(g, x, y, a, r, clearance);
+      if (std::isinf(want)) EXPECT_TRUE(std::isinf(got)) << trial << " " << q;
+      else EXPECT_EQ(got, want) << "trial " << trial << " from (" << x << ", " << y << ") angle " << a;
+      ++compared;
+      finite += std::isfinite(want);
+      skipped_far += std::isfinite(want) && want > 10 * res;
+    }
+  }
+  EXPECT_EQ(compared, 24 * 400);
+  EXPECT_GT(finite, 2000);
+  EXPECT_GT(skipped_far, 1000);  // long beams, where the skip does its work
+}
+
+TEST(RayCasting, LaserScanWithClearanceEqualsThePlainScan) {
+  const GridMap g = room();
+  const DiscCollisionChecker checker(g, 0.2);
+  LaserConfig c;
+  c.samples = 181;
+  c.range_max = 5.0;
+  c.noise_sigma = 0.01;
+  const LaserModel laser(c);
+  std::mt19937_64 a(3), b(3);
+  std::vector<float> plain, skipped;
+  laser.scan(g, {0.25, 0.35, 0.3}, a, plain);
+  laser.scan(g, {0.25, 0.35, 0.3}, b, skipped, checker.clearance().data());
+  EXPECT_EQ(plain, skipped);
 }

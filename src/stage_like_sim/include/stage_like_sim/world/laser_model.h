@@ -24,8 +24,11 @@ struct LaserConfig {
 class LaserModel {
  public:
   explicit LaserModel(const LaserConfig& config);
-  // Ranges for a robot at `robot` (world frame), written to `ranges`.
-  void scan(const GridMap& grid, const Pose2D& robot, std::mt19937_64& rng, std::vector<float>& ranges) const;
+  // Ranges for a robot at `robot` (world frame), written to `ranges`. `clearance_m`, when given,
+  // is the grid's clearance field (DiscCollisionChecker::clearance), with which the beams skip free
+  // space (castRayWithClearance: the same ranges, bit for bit).
+  void scan(const GridMap& grid, const Pose2D& robot, std::mt19937_64& rng, std::vector<float>& ranges,
+            const float* clearance_m = nullptr) const;
   const LaserConfig& config() const { return config_; }
 
  private:
