@@ -79,7 +79,12 @@ class PlannerNode {
     cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
     plan_pub_ = pnh_.advertise<nav_msgs::Path>("plan", 1, true);
     // Same name as move_base's global costmap, so rviz configurations carry over.
-    if (publish_costmap_) costmap_pub_ = pnh_.advertise<nav_msgs::OccupancyGrid>("global_costmap/costmap", 1, true);
+    // Converted and sent only while someone listens (rviz): a latched publication is serialised on
+    // every map even without subscribers. A subscriber that connects later gets the newest one at once.
+    if (publish_costmap_)
+      costmap_pub_ = pnh_.advertise<nav_msgs::OccupancyGrid>(
+          "global_costmap/costmap", 1, [this](const ros::SingleSubscriberPublisher& pub) { onCostmapSubscriber(pub); },
+          ros::SubscriberStatusCallback(), ros::VoidConstPtr(), false);
     map_sub_ = nh_.subscribe("map", 1, &PlannerNode::onMap, this);
     // As move_base: a PoseStamped on /move_base_simple/goal (rviz's 2D Nav Goal) becomes an action goal.
     simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &PlannerNode::onSimpleGoal, this);
@@ -123,6 +128,7 @@ class PlannerNode {
       while (buffered_maps_.size() > 4) buffered_maps_.erase(buffered_maps_.begin());
       return;
     }
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
     applyMap(msg);
   }
 
@@ -148,16 +154,28 @@ class PlannerNode {
       executive_->setCostmap(costmap);
       map_seconds_ += (ros::WallTime::now() - t0).toSec();
       ++maps_;
-      if (publish_costmap_) {  // latched, so rviz started later still gets it
-        nav_msgs::OccupancyGrid out;
-        out.header = msg->header;
-        out.info = msg->info;
-        out.data = sp::costmapToOccupancyValues(*costmap);
-        costmap_pub_.publish(out);
+      if (publish_costmap_) {
+        costmap_header_ = msg->header;
+        costmap_info_ = msg->info;
+        costmap_ = costmap;
+        if (costmap_pub_.getNumSubscribers() > 0) costmap_pub_.publish(costmapMessage());
       }
     } catch (const std::exception& e) {
       ROS_ERROR("ignoring a bad /map (keeping the previous one): %s", e.what());
     }
+  }
+
+  nav_msgs::OccupancyGrid costmapMessage() const {  // mutex_ held
+    nav_msgs::OccupancyGrid out;
+    out.header = costmap_header_;
+    out.info = costmap_info_;
+    out.data = sp::costmapToOccupancyValues(*costmap_);
+    return out;
+  }
+
+  void onCostmapSubscriber(const ros::SingleSubscriberPublisher& pub) {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    if (costmap_) pub.publish(costmapMessage());
   }
 
   // The newest pose, or in lockstep the pose at `stamp` exactly (grid_slam's map -> odom and the
@@ -410,6 +428,9 @@ class PlannerNode {
   actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction> server_;
   ros::Publisher cmd_pub_, plan_pub_, costmap_pub_;
   bool publish_costmap_ = true;
+  std_msgs::Header costmap_header_;  // the newest costmap and its map's header, for a new subscriber
+  nav_msgs::MapMetaData costmap_info_;
+  std::shared_ptr<const sp::Costmap> costmap_;
   ros::Subscriber map_sub_, simple_goal_sub_;
   ros::Publisher action_goal_pub_;
   ros::ServiceServer make_plan_srv_;
