@@ -20,6 +20,8 @@
 #include <tf2_msgs/TFMessage.h>
 #include <tf2_ros/buffer.h>
 
+#include "stage_like_sim/lockstep/lockstep_barrier.h"
+
 namespace lockstep_consumer {
 
 using Counters = std::map<std::string, std::uint64_t>;
@@ -72,8 +74,10 @@ class LockstepConsumer {
   LockstepConsumer(ros::NodeHandle& nh, const std::string& name, Handler handler)
       : name_(name), handler_(std::move(handler)), spinner_(1, &queue_) {
     done_pub_ = nh.advertise<explore_msgs::LockstepDone>("/simulator/step_done", 10, true);
+    // Its own topic: the shared /simulator/step would bring every stage's messages (answered in
+    // join(), so the simulator sends this consumer's there).
     ros::SubscribeOptions ops = ros::SubscribeOptions::create<explore_msgs::LockstepStep>(
-        "/simulator/step", 10, [this](const explore_msgs::LockstepStep::ConstPtr& m) { onStep(*m); },
+        "/simulator/step/" + name_, 10, [this](const explore_msgs::LockstepStep::ConstPtr& m) { onStep(*m); },
         ros::VoidPtr(), &queue_);
     step_sub_ = nh.subscribe(ops);
     spinner_.start();
@@ -87,9 +91,9 @@ class LockstepConsumer {
   // answer for stamp 0 tells the simulator this consumer is there. The simulator runs no physics
   // before every consumer has joined (~lockstep_start_timeout).
   void join(const std::function<bool()>& connected, double wall_timeout_s) {
-    if (!waitFor(connected, wall_timeout_s))
+    if (!waitFor([&] { return connected() && step_sub_.getNumPublishers() >= 1; }, wall_timeout_s))
       ROS_ERROR("%s: lockstep: inputs still not connected after %.0f s; joining anyway", name_.c_str(), wall_timeout_s);
-    done(ros::Time(0), {});
+    done(ros::Time(0), {{stage_like_sim::lockstep::LockstepBarrier::kOwnStepTopic, 1}});
   }
 
   // join() once /clock, /tf (at least `tf_publishers` publishers: the simulator's odometry and the

@@ -30,6 +30,7 @@
 #include <cmath>
 #include <iostream>
 #include <mutex>
+#include <set>
 #include <sstream>
 
 #include "stage_like_sim/lockstep/lockstep_barrier.h"
@@ -311,14 +312,23 @@ int main(int argc, char** argv) {
   });
   ros::Subscriber done_sub;
   ros::Publisher step_pub;
+  // Consumers that said when joining (key kOwnStepTopic) that they listen on /simulator/step/<name>
+  // get their stage's messages there only; /simulator/step carries the stages of the others. Each
+  // consumer then receives just its own stage's message instead of every stage's.
+  std::map<std::string, ros::Publisher> own_step_pubs;
+  std::set<std::string> own_topic;  // under lock_mtx
   if (lockstep) {
     // Latched, so a consumer that subscribes late still gets the step it is waited for.
     step_pub = nh.advertise<explore_msgs::LockstepStep>("/simulator/step", 10, true);
+    for (const auto& c : consumers)
+      own_step_pubs[c.first] = nh.advertise<explore_msgs::LockstepStep>("/simulator/step/" + c.first, 10, true);
     done_sub = nh.subscribe<explore_msgs::LockstepDone>(
         "/simulator/step_done", 100, [&](const explore_msgs::LockstepDone::ConstPtr& m) {
           sls::lockstep::Counters c;
           for (std::size_t i = 0; i < m->keys.size() && i < m->values.size(); ++i) c[m->keys[i]] = m->values[i];
           std::lock_guard<std::mutex> l(lock_mtx);
+          if (c.count(sls::lockstep::LockstepBarrier::kOwnStepTopic) && own_step_pubs.count(m->consumer))
+            own_topic.insert(m->consumer);
           const bool was_lost = barrier.lost(m->consumer);
           if (!barrier.done(m->consumer, static_cast<sls::lockstep::Stamp>(m->stamp.toNSec()), c))
             ROS_WARN_THROTTLE(30.0, "simulator: lockstep answer from '%s', which is not in ~lockstep_consumers",
@@ -391,6 +401,7 @@ int main(int argc, char** argv) {
     double t = 0.0, v = 0.0, w = 0.0;
     sls::Pose2D truth, odom;
     bool stall = false;
+    bool release = false;  // lockstep: the consumers are released for this step
   };
   // The step's sensor messages (not /clock), all stamped with its time; caller holds mtx.
   auto publishData = [&](const StepOutput& s) {
@@ -463,7 +474,14 @@ int main(int argc, char** argv) {
     o.w = sim.angularVelocity();
     o.stall = sim.stalledSinceLastOdom();
     if (o.ev.scan) scan.ranges = sim.ranges();
-    if (lockstep ? (o.ev.scan || o.ev.odom)
+    // In lockstep the clock moves only to the steps the consumers are released for (the first one,
+    // then scans and the steps someone announced): no node handles a step in between, and each
+    // /clock message reaches every node of the stack, so the passed steps' clock was pure cost.
+    if (lockstep && (o.ev.scan || o.ev.odom)) {
+      std::lock_guard<std::mutex> l(lock_mtx);
+      o.release = hold_data || barrier.needsRelease(static_cast<sls::lockstep::Stamp>(ros::Time(o.t).toNSec()), o.ev.scan);
+    }
+    if (lockstep ? o.release
                  : (o.ev.scan || o.ev.odom || (ros::WallTime::now() - last_clock).toSec() >= 1.0 / clock_rate))
       publishClock(o.t);
     if (!hold_data) publishData(o);
@@ -518,7 +536,12 @@ int main(int argc, char** argv) {
       }
       m.done.push_back(d);
     }
-    step_pub.publish(m);
+    bool shared = false;
+    for (const auto& c : m.consumers) {
+      if (own_topic.count(c)) own_step_pubs[c].publish(m);
+      else shared = true;
+    }
+    if (shared) step_pub.publish(m);
     stage_index = index;
     watchdog.setTimeout(lockstep_timeout);
     watchdog.arm(steadySeconds());
@@ -607,7 +630,7 @@ int main(int argc, char** argv) {
     std::lock_guard<std::mutex> l(lock_mtx);
     // A step no consumer needs (no scan, before everyone's announced next step) is published and
     // passed: they read its messages with the next release.
-    if (!barrier.needsRelease(static_cast<sls::lockstep::Stamp>(ros::Time(o.t).toNSec()), o.ev.scan)) continue;
+    if (!o.release) continue;
     step_stamp = ros::Time(o.t);
     step_ev = o.ev;
     waiting = true;

@@ -72,6 +72,9 @@ class LockstepBarrier {
   // topic, same order), and the clock only stands still where someone has work.
   bool needsRelease(Stamp stamp, bool scan) const;
   static constexpr const char* kNextKey = "next_step";
+  // In a consumer's join answer (stamp 0): it listens on /simulator/step/<its name>, where the
+  // simulator then sends its stage's messages instead of on the shared /simulator/step.
+  static constexpr const char* kOwnStepTopic = "own_step_topic";
 
  private:
   struct State {
