@@ -44,6 +44,22 @@ class Arrangement:
         return self.edge_faces[inner, 0], self.edge_faces[inner, 1], inner
 
 
+def translate_arrangement(arr, window, shape, resolution):
+    """The arrangement of a window at (row, col) `window` of a grid of `shape` cells, in the
+    grid's frame (pipeline._crop_window): polygons, edges and extent moved, labels placed."""
+    r0, c0 = window
+    if (r0, c0) == (0, 0) and arr.labels.shape == tuple(shape):
+        return arr
+    o = np.array([c0 * resolution, r0 * resolution])
+    labels = np.full(shape, -1, dtype=np.int32)
+    h, w = arr.labels.shape
+    labels[r0:r0 + h, c0:c0 + w] = arr.labels
+    polys = list(shapely.transform(np.asarray(arr.polygons, dtype=object), lambda xy: xy + o)) if arr.polygons else []
+    x0, y0, x1, y1 = arr.extent
+    return Arrangement(polys, arr.areas, labels, arr.edge_a + o, arr.edge_b + o, arr.edge_length, arr.edge_line,
+                       arr.edge_covered, arr.edge_faces, arr.face_edges, (x0 + o[0], y0 + o[1], x1 + o[0], y1 + o[1]))
+
+
 def working_extent(img_known, resolution, margin):
     rows, cols = np.nonzero(img_known)
     h, w = img_known.shape

@@ -8,6 +8,7 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
+import shapely
 
 from . import angular_clustering, areas, contour, faces, geometric_prediction, grid_image
 from . import partial_rooms, representative_lines, room_clustering, spatial_clustering, wall_segments
@@ -33,10 +34,24 @@ class LayoutResult:
     timing: dict                    # step -> seconds, and "total"
     segments: np.ndarray = None
     lines: list = None
-    arrangement: object = None
     internal: np.ndarray = None
     frontier_ids: list = field(default_factory=list)
     frontier_cells: list = field(default_factory=list)
+    # The face arrangement as computed, in the analysed window (see _crop_window), and where
+    # that window lies: `arrangement` gives it in the grid frame on first use (the node never
+    # needs it, so a large map's label raster is not copied per call).
+    window_arrangement: object = None
+    window: tuple = (0, 0)          # (row, col) of the window's first cell in the grid
+    grid_shape: tuple = None
+    resolution: float = 1.0
+    _arrangement: object = None
+
+    @property
+    def arrangement(self):
+        if self._arrangement is None and self.window_arrangement is not None:
+            self._arrangement = faces.translate_arrangement(self.window_arrangement, self.window,
+                                                            self.grid_shape, self.resolution)
+        return self._arrangement
 
 
 class _Clock:
@@ -71,12 +86,58 @@ def frontier_cells_of(grid, frontiers):
     return cells, ids
 
 
+def _crop_window(data, resolution, params):
+    """Rows and columns of the grid the pipeline analyses: the known cells' bounding box grown
+    by `window_margin` cells, or None for the whole grid (issue 23: a SLAM map grows with
+    slack around what is known, often several times the known part). Every step sees the
+    same thing there: the faces live in the known box grown by `extent_margin` (§4.3.1,
+    faces.working_extent), the doorway and wall probes reach 0.5 m beyond a wall, and the
+    filters of the wall image are 1-3 cells wide; beyond the window all is unknown."""
+    m = window_margin(resolution, params)
+    known_rows = np.flatnonzero((data >= 0).any(axis=1))
+    if known_rows.size == 0:
+        return None
+    known_cols = np.flatnonzero((data[known_rows[0]:known_rows[-1] + 1] >= 0).any(axis=0))
+    h, w = data.shape
+    r0, r1 = max(0, known_rows[0] - m), min(h, known_rows[-1] + 1 + m)
+    c0, c1 = max(0, known_cols[0] - m), min(w, known_cols[-1] + 1 + m)
+    if (r1 - r0) * (c1 - c0) >= 0.9 * h * w:
+        return None  # little to gain; the whole grid, exactly as before
+    return r0, r1, c0, c1
+
+
+def window_margin(resolution, params):
+    """Cells of unknown kept around the known part: the faces' margin or the 0.5 m reach of the
+    wall probes (representative_lines), whichever is larger, plus two cells."""
+    return int(math.ceil(max(params.extent_margin, 1.0) / resolution)) + 2
+
+
 def predict_layout(grid, frontiers=(), params=None):
     p = params or LayoutParams()
     clock = _Clock()
     cells, ids = frontier_cells_of(grid, frontiers)
     res = grid.resolution
-    img = grid_image.grid_to_image(grid.data, p.occupied_threshold)
+    window = _crop_window(grid.data, res, p)
+    if window is None:
+        r0 = c0 = 0
+        data, wcells = grid.data, cells
+    else:
+        r0, r1, c0, c1 = window
+        data = grid.data[r0:r1, c0:c1]
+        # Frontier points outside the window lie outside every face (the extent is inside it).
+        wcells = []
+        for r, c in cells:
+            inside = (r >= r0) & (r < r1) & (c >= c0) & (c < c1)
+            wcells.append((r[inside] - r0, c[inside] - c0))
+    result = _predict_window(data, res, wcells, ids, p, clock, (r0, c0), grid.data.shape)
+    result.frontier_cells = cells
+    return result
+
+
+def _predict_window(data, res, cells, ids, p, clock, window, grid_shape):
+    """The pipeline of §4.3 on `data`, the window at (row, col) `window` of a grid of
+    `grid_shape` cells; outputs are translated back to the grid frame."""
+    img = grid_image.grid_to_image(data, p.occupied_threshold)
     free = img == grid_image.FREE
     if not free.any():
         raise MapError("map has no free cells")
@@ -85,7 +146,7 @@ def predict_layout(grid, frontiers=(), params=None):
     clock.lap("grid_to_image")
 
     walls = wall_segments.wall_image(img, res, p)
-    segs = wall_segments.detect_wall_segments(img, res, p, walls)
+    segs = wall_segments.detect_wall_segments(img, res, p, walls, frame=(window, grid_shape))
     clutter = wall_segments.clutter_mask(walls, unknown, res, p.clutter_max_length)
     if clutter.any() and len(segs):
         # Segments on furniture and columns are no walls (no direction, no line).
@@ -109,7 +170,7 @@ def predict_layout(grid, frontiers=(), params=None):
     lines = representative_lines.representative_lines(segs, w_lab, w_ang, a_cent, p.min_wall_length,
                                                       p.door_width, (walls > 0) & ~clutter, res,
                                                       p.line_wall_band, p.line_wall_min_run, p.line_offset_window,
-                                                      unknown)
+                                                      unknown, frame=(window, grid_shape))
     clock.lap("representative_lines")
 
     extent = faces.working_extent(~unknown, res, p.extent_margin)
@@ -136,10 +197,25 @@ def predict_layout(grid, frontiers=(), params=None):
     areas.fill_room_geometry(rooms, arr, unk_pf, out_pf, res)
     gains = areas.frontier_gains(rooms, ids)
     stop = areas.early_stop(rooms, p.early_stop_threshold)
+    contour_poly = polys[0] if polys else None
+    if window != (0, 0):
+        ox, oy = window[1] * res, window[0] * res
+        for r in rooms:
+            r.polygon = _shifted(r.polygon, ox, oy)
+            r.observed_polygon = _shifted(r.observed_polygon, ox, oy)
+        contour_poly = _shifted(contour_poly, ox, oy)
+        segs = segs + np.array([ox, oy, ox, oy]) if len(segs) else segs
+        lines = [ln.translated(ox, oy) for ln in lines]
     clock.lap("areas")
-    return LayoutResult(rooms=rooms, contour=polys[0] if polys else None, gains=gains, early_stop=stop,
-                        timing=clock.done(), segments=segs, lines=lines, arrangement=arr,
-                        internal=internal, frontier_ids=ids, frontier_cells=cells)
+    return LayoutResult(rooms=rooms, contour=contour_poly, gains=gains, early_stop=stop,
+                        timing=clock.done(), segments=segs, lines=lines, internal=internal, frontier_ids=ids,
+                        window_arrangement=arr, window=window, grid_shape=grid_shape, resolution=res)
+
+
+def _shifted(geom, ox, oy):
+    if geom is None:
+        return None
+    return shapely.transform(geom, lambda xy: xy + np.array([ox, oy]))
 
 
 def polygon_rings(poly):

@@ -56,6 +56,12 @@ class WallLine:
     def direction(self):
         return np.array([np.cos(self.alpha), np.sin(self.alpha)])
 
+    def translated(self, dx, dy):
+        """The same line moved by (dx, dy) (a window's frame -> the grid frame)."""
+        d = np.array([dx, dy])
+        return WallLine(self.alpha, self.offset + float(self.normal @ d), self.intervals + float(self.direction @ d),
+                        self.length)
+
     @property
     def normal(self):
         return line_normal(self.alpha)
@@ -191,7 +197,7 @@ def _walled_beside(runs, alpha, offset, occ, resolution, probe=0.4):
     return out
 
 
-def occupied_runs(alpha, offset, occ, resolution, band, min_run, own=None, box=None):
+def occupied_runs(alpha, offset, occ, resolution, band, min_run, own=None, box=None, frame=None):
     """Stretches [t0, t1] of the line with wall cells within `band` across (see the module doc).
 
     A run with wall beside it (probed off the line on either side) is a wall meeting or
@@ -208,7 +214,11 @@ def occupied_runs(alpha, offset, occ, resolution, band, min_run, own=None, box=N
     step = 0.5 * resolution
     # Samples on the grid of the whole map's stretch of the line (the same samples with or
     # without the box), from the box's first one.
-    t_map = (np.array([[0.0, 0.0], [w, 0.0], [0.0, h], [w, h]]) * resolution @ u).min()
+    # `frame` = ((row, col), (rows, cols)): occ is that window of a larger grid, whose samples
+    # these are (pipeline._crop_window).
+    (r0, c0), (gh, gw) = ((0, 0), (h, w)) if frame is None else frame
+    t_map = (np.array([[-c0, -r0], [gw - c0, -r0], [-c0, gh - r0], [gw - c0, gh - r0]], dtype=float)
+             * resolution @ u).min()
     tc = np.array([[x0, y0], [x1, y0], [x0, y1], [x1, y1]]) @ u
     k0, k1 = int(np.floor((tc.min() - t_map) / step)), int(np.ceil((tc.max() - t_map) / step))
     t = t_map + step * np.arange(max(0, k0), k1 + 2)
@@ -296,7 +306,7 @@ def _union(intervals):
 
 
 def representative_lines(segments, wall_labels, wall_angle_ids, centres, min_wall_length, door_width=0.0,
-                         occ=None, resolution=0.1, band=0.0, min_run=0.2, window=0.45, unknown=None):
+                         occ=None, resolution=0.1, band=0.0, min_run=0.2, window=0.45, unknown=None, frame=None):
     """Build the WallLine of every wall cluster whose covered length reaches min_wall_length
     (by its segments); with `band` > 0 the wall cells along the line add to its intervals.
     `unknown`: unknown cells, wall for the doorway tests (close_doorways)."""
@@ -330,7 +340,8 @@ def representative_lines(segments, wall_labels, wall_angle_ids, centres, min_wal
         if covered >= min_wall_length:
             own = wall_extent(iv, alpha, offset, occ, resolution) if occ is not None else (0.0, 0.0)
             if band > 0 and occ is not None:
-                runs = occupied_runs(alpha, offset, occ, resolution, max(band, 0.5 * resolution), min_run, own, box)
+                runs = occupied_runs(alpha, offset, occ, resolution, max(band, 0.5 * resolution), min_run, own, box,
+                                     frame)
                 iv = _union(np.vstack([iv, runs]))
             lines.append(WallLine(alpha, offset, close_doorways(iv, alpha, offset, door_width, occ, resolution, own,
                                                                 blocked), covered))

@@ -55,8 +55,15 @@ def segments_on(seg_m, mask, resolution):
     return segment_support(seg_m / resolution - 0.5, mask.astype(np.uint8))
 
 
-def detect_wall_segments(img, resolution, params, occ=None):
-    """Return segments as an (N, 4) array [x1, y1, x2, y2] in grid-frame metres."""
+def detect_wall_segments(img, resolution, params, occ=None, frame=None):
+    """Return segments as an (N, 4) array [x1, y1, x2, y2] in grid-frame metres.
+
+    `frame` = ((row, col), (rows, cols)): `img` is the window at (row, col) of a grid of that
+    size (pipeline._crop_window). Hough then runs on the edges placed in the whole grid's frame:
+    its accumulator bins rho = x cos + y sin of absolute pixel coordinates, so a window's shifted
+    coordinates would round into other bins and give other segments; with the edges in place it
+    returns exactly the whole grid's segments (no edges lie outside the window), at the cost of
+    one zeroed image of the grid's size."""
     # Hough sees the closed walls, so broken walls give continuous lines.
     occ = wall_image(img, resolution, params) if occ is None else occ
     walls = np.where(occ > 0, 0, 255).astype(np.uint8)
@@ -76,17 +83,23 @@ def detect_wall_segments(img, resolution, params, occ=None):
     # test then rejects, and the wall under them is lost. A second pass on the edge pixels that
     # no accepted segment explains recovers those walls.
     found = []
-    remaining = edges.copy()
+    (r0, c0), shape = ((0, 0), img.shape) if frame is None else frame
+    if (r0, c0) == (0, 0) and tuple(shape) == img.shape:
+        remaining = edges.copy()
+    else:
+        remaining = np.zeros((shape[0] + 2, shape[1] + 2), np.uint8)
+        remaining[r0:r0 + edges.shape[0], c0:c0 + edges.shape[1]] = edges
+    shift = np.array([c0, r0, c0, r0], dtype=float)
     for _ in range(2):
         lines = cv2.HoughLinesP(remaining, rho, theta, votes, minLineLength=min_len, maxLineGap=gap)
         if lines is None:
             break
-        seg = lines.reshape(-1, 4).astype(float) - 1.0  # undo the border
+        seg = lines.reshape(-1, 4).astype(float) - 1.0 - shift  # undo the border, into the window
         seg = seg[segment_support(seg, occ) >= params.segment_min_support]
         if len(seg) == 0:
             break
         found.append(seg)
-        for x1, y1, x2, y2 in np.round(seg + 1.0).astype(int):
+        for x1, y1, x2, y2 in np.round(seg + 1.0 + shift).astype(int):
             cv2.line(remaining, (x1, y1), (x2, y2), 0, 5)
     if not found:
         return np.zeros((0, 4))
