@@ -1,8 +1,7 @@
 """The pipeline analyses the known part's window of a large, mostly unknown grid (issue 23:
 a SLAM map grows with slack around the known part); the answer must be the whole grid's: the
-same rooms (faces, partial / predicted flags, frontiers), areas and gains to 1e-9, polygons and
-lines within 0.1 mm (the window's shifted coordinates change the last bits of the segments, and
-MeanShift's iterated centres move by ~1e-7 rad: measured, not a tolerance of the method)."""
+same rooms, polygons, areas, gains, segments and lines, bit for bit (every step computes in the
+grid frame; only image filters and cell look-ups use the window)."""
 import numpy as np
 import pytest
 import shapely
@@ -27,19 +26,19 @@ def _same(a, b):
     for ra, rb in zip(a.rooms, b.rooms):
         assert ra.faces == rb.faces and ra.partial == rb.partial and ra.predicted == rb.predicted
         assert ra.frontier == rb.frontier
-        assert shapely.equals_exact(ra.polygon, rb.polygon, tolerance=1e-4)
-        assert shapely.equals_exact(ra.observed_polygon, rb.observed_polygon, tolerance=1e-4)
-        assert ra.real_area == pytest.approx(rb.real_area, abs=1e-9)
-        assert ra.external_area == pytest.approx(rb.external_area, abs=1e-9)
+        assert shapely.equals_exact(ra.polygon, rb.polygon, tolerance=0.0)
+        assert shapely.equals_exact(ra.observed_polygon, rb.observed_polygon, tolerance=0.0)
+        assert ra.real_area == rb.real_area
+        assert ra.external_area == rb.external_area
     assert a.gains.keys() == b.gains.keys()
-    assert all(a.gains[k] == pytest.approx(b.gains[k], abs=1e-9) for k in a.gains)
+    assert a.gains == b.gains
     assert a.early_stop == b.early_stop
-    assert shapely.equals_exact(a.contour, b.contour, tolerance=1e-4)
-    assert np.allclose(a.segments, b.segments, atol=1e-9)
+    assert shapely.equals_exact(a.contour, b.contour, tolerance=0.0)
+    assert np.array_equal(a.segments, b.segments)
     assert len(a.lines) == len(b.lines)
     for la, lb in zip(a.lines, b.lines):
-        assert la.alpha == pytest.approx(lb.alpha, abs=1e-6) and la.offset == pytest.approx(lb.offset, abs=1e-4)
-        assert np.allclose(la.intervals, lb.intervals, atol=1e-4)
+        assert la.alpha == lb.alpha and la.offset == lb.offset
+        assert np.array_equal(la.intervals, lb.intervals)
 
 
 @pytest.mark.parametrize("angle", [0.0, 23.0])
@@ -61,8 +60,8 @@ def test_window_gives_the_whole_grids_answer(monkeypatch, angle, pad):
     # The arrangement in the grid frame, as offline tools and tests read it.
     arr_a, arr_b = a.arrangement, b.arrangement
     assert arr_a.labels.shape == d.shape and np.array_equal(arr_a.labels, arr_b.labels)
-    assert np.allclose(arr_a.extent, arr_b.extent, atol=1e-9)
-    assert np.allclose(arr_a.edge_a, arr_b.edge_a, atol=1e-9)
+    assert arr_a.extent == arr_b.extent
+    assert np.array_equal(arr_a.edge_a, arr_b.edge_a)
 
 
 def test_window_keeps_a_margin_of_unknown_and_skips_small_gains():

@@ -13,10 +13,12 @@ from shapely.geometry import Polygon
 from .grid_image import UNKNOWN
 
 
-def explored_contour(img, resolution, min_area=1.0):
+def explored_contour(img, resolution, min_area=1.0, origin=(0, 0)):
     """Return (filled mask uint8 {0,1}, list of shapely Polygons in grid metres, largest first).
 
     Components of known cells smaller than `min_area` [m^2] (stray laser hits) are ignored.
+    `origin`: (row, col) of `img` in the grid when it is a window of it (the mask is the
+    window's, the polygons in the grid frame).
     """
     known = (img != UNKNOWN).astype(np.uint8)
     contours, _ = cv2.findContours(known, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
@@ -27,7 +29,7 @@ def explored_contour(img, resolution, min_area=1.0):
         cv2.drawContours(mask, keep, -1, 1, thickness=cv2.FILLED)
     polys = []
     for c in keep:
-        pts = c.reshape(-1, 2).astype(float)
+        pts = (c.reshape(-1, 2) + np.array([origin[1], origin[0]])).astype(float)
         if len(pts) < 3:
             continue
         poly = Polygon((pts + 0.5) * resolution)

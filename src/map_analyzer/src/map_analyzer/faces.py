@@ -45,24 +45,27 @@ class Arrangement:
 
 
 def translate_arrangement(arr, window, shape, resolution):
-    """The arrangement of a window at (row, col) `window` of a grid of `shape` cells, in the
-    grid's frame (pipeline._crop_window): polygons, edges and extent moved, labels placed."""
+    """The arrangement of a window at (row, col) `window` of a grid of `shape` cells, with its
+    label raster placed in the grid (pipeline._crop_window; everything else is in the grid's
+    frame already)."""
     r0, c0 = window
     if (r0, c0) == (0, 0) and arr.labels.shape == tuple(shape):
         return arr
-    o = np.array([c0 * resolution, r0 * resolution])
     labels = np.full(shape, -1, dtype=np.int32)
     h, w = arr.labels.shape
     labels[r0:r0 + h, c0:c0 + w] = arr.labels
-    polys = list(shapely.transform(np.asarray(arr.polygons, dtype=object), lambda xy: xy + o)) if arr.polygons else []
-    x0, y0, x1, y1 = arr.extent
-    return Arrangement(polys, arr.areas, labels, arr.edge_a + o, arr.edge_b + o, arr.edge_length, arr.edge_line,
-                       arr.edge_covered, arr.edge_faces, arr.face_edges, (x0 + o[0], y0 + o[1], x1 + o[0], y1 + o[1]))
+    return Arrangement(arr.polygons, arr.areas, labels, arr.edge_a, arr.edge_b, arr.edge_length, arr.edge_line,
+                       arr.edge_covered, arr.edge_faces, arr.face_edges, arr.extent)
 
 
-def working_extent(img_known, resolution, margin):
+def working_extent(img_known, resolution, margin, window=None):
+    """Bounding box of the known cells grown by `margin`, inside the grid [grid metres];
+    `window` = ((row, col), grid shape) when `img_known` is a window of the grid."""
     rows, cols = np.nonzero(img_known)
     h, w = img_known.shape
+    if window is not None:
+        (r0, c0), (h, w) = window
+        rows, cols = rows + r0, cols + c0
     if rows.size == 0:
         return (0.0, 0.0, w * resolution, h * resolution)
     xmin = max(0.0, cols.min() * resolution - margin)
@@ -72,7 +75,9 @@ def working_extent(img_known, resolution, margin):
     return (xmin, ymin, xmax, ymax)
 
 
-def build_arrangement(lines, extent, shape, resolution):
+def build_arrangement(lines, extent, shape, resolution, origin=(0, 0)):
+    """Faces of the lines in `extent` [grid metres]; the label raster has `shape` and starts at
+    cell `origin` (row, col) of the grid (a window of it, pipeline._crop_window)."""
     xmin, ymin, xmax, ymax = extent
     frame = box(xmin, ymin, xmax, ymax)
     diag = np.hypot(xmax - xmin, ymax - ymin) + 1.0
@@ -89,10 +94,10 @@ def build_arrangement(lines, extent, shape, resolution):
     noded = shapely.union_all(geoms)
     parts = shapely.get_parts(noded)
     faces = [f for f in shapely.get_parts(shapely.polygonize(parts)) if f.area > 1e-10]
-    return _edges_and_raster(faces, lines, extent, shape, resolution)
+    return _edges_and_raster(faces, lines, extent, shape, resolution, origin)
 
 
-def _edges_and_raster(faces, lines, extent, shape, resolution):
+def _edges_and_raster(faces, lines, extent, shape, resolution, origin=(0, 0)):
     # Elementary edges of all face rings at once: consecutive ring vertices, keyed by their
     # endpoints rounded to a micrometre (noding makes shared vertices bit-identical anyway).
     rings = shapely.get_exterior_ring(np.asarray(faces, dtype=object))
@@ -142,6 +147,8 @@ def _edges_and_raster(faces, lines, extent, shape, resolution):
     labels = np.full(shape, -1, dtype=np.int32)
     # Rings from the vectorized coordinates (no per-face shapely calls); 4 fractional bits.
     pts_all = np.round(xy * (16.0 / resolution) - 8.0).astype(np.int32)  # -0.5 px: pixel centres
+    if tuple(origin) != (0, 0):  # into the window: a whole number of pixels, exact
+        pts_all -= np.array([16 * origin[1], 16 * origin[0]], dtype=np.int32)
     ring_bounds = np.searchsorted(owner, np.arange(len(faces) + 1))
     for fi in range(len(faces)):
         cv2.fillPoly(labels, [pts_all[ring_bounds[fi]:ring_bounds[fi + 1] - 1]], int(fi), lineType=cv2.LINE_8, shift=4)
@@ -150,7 +157,7 @@ def _edges_and_raster(faces, lines, extent, shape, resolution):
                        edge_faces, face_edges, extent)
 
 
-def classify_faces(arr, contour_mask, threshold, resolution):
+def classify_faces(arr, contour_mask, threshold, resolution, origin=(0, 0)):
     """Internal faces: more than `threshold` of the face inside the contour (§4.3.1).
 
     The overlap is measured on cells (face raster against the filled contour mask), which is
@@ -167,7 +174,7 @@ def classify_faces(arr, contour_mask, threshold, resolution):
     if tiny.size:
         c = shapely.centroid(np.asarray(arr.polygons, dtype=object)[tiny])
         xy = shapely.get_coordinates(c)
-        r = np.clip((xy[:, 1] / resolution).astype(int), 0, contour_mask.shape[0] - 1)
-        q = np.clip((xy[:, 0] / resolution).astype(int), 0, contour_mask.shape[1] - 1)
+        r = np.clip((xy[:, 1] / resolution).astype(int) - origin[0], 0, contour_mask.shape[0] - 1)
+        q = np.clip((xy[:, 0] / resolution).astype(int) - origin[1], 0, contour_mask.shape[1] - 1)
         frac[tiny] = contour_mask[r, q]
     return frac > threshold, frac

@@ -8,7 +8,6 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
-import shapely
 
 from . import angular_clustering, areas, contour, faces, geometric_prediction, grid_image
 from . import partial_rooms, representative_lines, room_clustering, spatial_clustering, wall_segments
@@ -136,7 +135,9 @@ def predict_layout(grid, frontiers=(), params=None):
 
 def _predict_window(data, res, cells, ids, p, clock, window, grid_shape):
     """The pipeline of §4.3 on `data`, the window at (row, col) `window` of a grid of
-    `grid_shape` cells; outputs are translated back to the grid frame."""
+    `grid_shape` cells. Every step computes in the grid frame (metres from the grid's corner),
+    exactly as on the whole grid; only image filters and cell look-ups use the window."""
+    frame = (window, grid_shape)
     img = grid_image.grid_to_image(data, p.occupied_threshold)
     free = img == grid_image.FREE
     if not free.any():
@@ -146,13 +147,13 @@ def _predict_window(data, res, cells, ids, p, clock, window, grid_shape):
     clock.lap("grid_to_image")
 
     walls = wall_segments.wall_image(img, res, p)
-    segs = wall_segments.detect_wall_segments(img, res, p, walls, frame=(window, grid_shape))
+    segs = wall_segments.detect_wall_segments(img, res, p, walls, frame=frame)
     clutter = wall_segments.clutter_mask(walls, unknown, res, p.clutter_max_length)
     if clutter.any() and len(segs):
         # Segments on furniture and columns are no walls (no direction, no line).
-        segs = segs[wall_segments.segments_on(segs, clutter, res) < 0.5]
+        segs = segs[wall_segments.segments_on(segs, clutter, res, frame) < 0.5]
     clock.lap("wall_segments")
-    mask, polys = contour.explored_contour(img, res)
+    mask, polys = contour.explored_contour(img, res, origin=window)
     clock.lap("contour")
 
     if len(segs):
@@ -170,12 +171,12 @@ def _predict_window(data, res, cells, ids, p, clock, window, grid_shape):
     lines = representative_lines.representative_lines(segs, w_lab, w_ang, a_cent, p.min_wall_length,
                                                       p.door_width, (walls > 0) & ~clutter, res,
                                                       p.line_wall_band, p.line_wall_min_run, p.line_offset_window,
-                                                      unknown, frame=(window, grid_shape))
+                                                      unknown, frame=frame)
     clock.lap("representative_lines")
 
-    extent = faces.working_extent(~unknown, res, p.extent_margin)
-    arr = faces.build_arrangement(lines, extent, img.shape, res)
-    internal, _ = faces.classify_faces(arr, mask, p.face_overlap_threshold, res)
+    extent = faces.working_extent(~unknown, res, p.extent_margin, frame)
+    arr = faces.build_arrangement(lines, extent, img.shape, res, window)
+    internal, _ = faces.classify_faces(arr, mask, p.face_overlap_threshold, res, window)
     clock.lap("faces")
 
     groups = room_clustering.cluster_rooms(arr, internal, p.room_dbscan_eps)
@@ -198,24 +199,11 @@ def _predict_window(data, res, cells, ids, p, clock, window, grid_shape):
     gains = areas.frontier_gains(rooms, ids)
     stop = areas.early_stop(rooms, p.early_stop_threshold)
     contour_poly = polys[0] if polys else None
-    if window != (0, 0):
-        ox, oy = window[1] * res, window[0] * res
-        for r in rooms:
-            r.polygon = _shifted(r.polygon, ox, oy)
-            r.observed_polygon = _shifted(r.observed_polygon, ox, oy)
-        contour_poly = _shifted(contour_poly, ox, oy)
-        segs = segs + np.array([ox, oy, ox, oy]) if len(segs) else segs
-        lines = [ln.translated(ox, oy) for ln in lines]
     clock.lap("areas")
     return LayoutResult(rooms=rooms, contour=contour_poly, gains=gains, early_stop=stop,
                         timing=clock.done(), segments=segs, lines=lines, internal=internal, frontier_ids=ids,
                         window_arrangement=arr, window=window, grid_shape=grid_shape, resolution=res)
 
-
-def _shifted(geom, ox, oy):
-    if geom is None:
-        return None
-    return shapely.transform(geom, lambda xy: xy + np.array([ox, oy]))
 
 
 def polygon_rings(poly):

@@ -42,6 +42,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .grid_image import as_grid
 from .spatial_clustering import line_normal
 
 
@@ -55,12 +56,6 @@ class WallLine:
     @property
     def direction(self):
         return np.array([np.cos(self.alpha), np.sin(self.alpha)])
-
-    def translated(self, dx, dy):
-        """The same line moved by (dx, dy) (a window's frame -> the grid frame)."""
-        d = np.array([dx, dy])
-        return WallLine(self.alpha, self.offset + float(self.normal @ d), self.intervals + float(self.direction @ d),
-                        self.length)
 
     @property
     def normal(self):
@@ -197,7 +192,7 @@ def _walled_beside(runs, alpha, offset, occ, resolution, probe=0.4):
     return out
 
 
-def occupied_runs(alpha, offset, occ, resolution, band, min_run, own=None, box=None, frame=None):
+def occupied_runs(alpha, offset, occ, resolution, band, min_run, own=None, box=None):
     """Stretches [t0, t1] of the line with wall cells within `band` across (see the module doc).
 
     A run with wall beside it (probed off the line on either side) is a wall meeting or
@@ -214,11 +209,7 @@ def occupied_runs(alpha, offset, occ, resolution, band, min_run, own=None, box=N
     step = 0.5 * resolution
     # Samples on the grid of the whole map's stretch of the line (the same samples with or
     # without the box), from the box's first one.
-    # `frame` = ((row, col), (rows, cols)): occ is that window of a larger grid, whose samples
-    # these are (pipeline._crop_window).
-    (r0, c0), (gh, gw) = ((0, 0), (h, w)) if frame is None else frame
-    t_map = (np.array([[-c0, -r0], [gw - c0, -r0], [-c0, gh - r0], [gw - c0, gh - r0]], dtype=float)
-             * resolution @ u).min()
+    t_map = (np.array([[0.0, 0.0], [w, 0.0], [0.0, h], [w, h]]) * resolution @ u).min()
     tc = np.array([[x0, y0], [x1, y0], [x0, y1], [x1, y1]]) @ u
     k0, k1 = int(np.floor((tc.min() - t_map) / step)), int(np.ceil((tc.max() - t_map) / step))
     t = t_map + step * np.arange(max(0, k0), k1 + 2)
@@ -309,18 +300,25 @@ def representative_lines(segments, wall_labels, wall_angle_ids, centres, min_wal
                          occ=None, resolution=0.1, band=0.0, min_run=0.2, window=0.45, unknown=None, frame=None):
     """Build the WallLine of every wall cluster whose covered length reaches min_wall_length
     (by its segments); with `band` > 0 the wall cells along the line add to its intervals.
-    `unknown`: unknown cells, wall for the doorway tests (close_doorways)."""
+    `unknown`: unknown cells, wall for the doorway tests (close_doorways). `frame` = ((row, col),
+    grid shape) when the images are a window of the grid; the lines are in the grid frame."""
     lines = []
     if len(segments) == 0:
         return lines
     blocked = occ | unknown if (occ is not None and unknown is not None) else occ
     box = None
+    (r0, c0), shape = ((0, 0), None if occ is None else occ.shape) if frame is None else frame
     if occ is not None and unknown is not None and (~unknown).any():
         rr, cc = np.nonzero(~unknown)
+        rr, cc = rr + r0, cc + c0
         m = band + resolution
         box = (max(0.0, cc.min() * resolution - m), max(0.0, rr.min() * resolution - m),
-               min(occ.shape[1] * resolution, (cc.max() + 1) * resolution + m),
-               min(occ.shape[0] * resolution, (rr.max() + 1) * resolution + m))
+               min(shape[1] * resolution, (cc.max() + 1) * resolution + m),
+               min(shape[0] * resolution, (rr.max() + 1) * resolution + m))
+    if frame is not None and occ is not None:
+        # The window of the grid (pipeline._crop_window) read as the grid: unknown beyond it.
+        occ = as_grid(occ, frame, False)
+        blocked = as_grid(blocked, frame, True)
     mids = 0.5 * (segments[:, 0:2] + segments[:, 2:4])
     seg_len = np.hypot(*(segments[:, 2:4] - segments[:, 0:2]).T)
     for w_id, a_id in enumerate(wall_angle_ids):
@@ -340,8 +338,7 @@ def representative_lines(segments, wall_labels, wall_angle_ids, centres, min_wal
         if covered >= min_wall_length:
             own = wall_extent(iv, alpha, offset, occ, resolution) if occ is not None else (0.0, 0.0)
             if band > 0 and occ is not None:
-                runs = occupied_runs(alpha, offset, occ, resolution, max(band, 0.5 * resolution), min_run, own, box,
-                                     frame)
+                runs = occupied_runs(alpha, offset, occ, resolution, max(band, 0.5 * resolution), min_run, own, box)
                 iv = _union(np.vstack([iv, runs]))
             lines.append(WallLine(alpha, offset, close_doorways(iv, alpha, offset, door_width, occ, resolution, own,
                                                                 blocked), covered))

@@ -9,7 +9,7 @@ import math
 import cv2
 import numpy as np
 
-from .grid_image import OCCUPIED
+from .grid_image import OCCUPIED, as_grid, block
 
 
 def wall_image(img, resolution, params):
@@ -50,20 +50,21 @@ def clutter_mask(walls, unknown, resolution, max_length):
     return small[lab]
 
 
-def segments_on(seg_m, mask, resolution):
-    """Fraction of each segment (grid metres) within one cell of `mask`."""
-    return segment_support(seg_m / resolution - 0.5, mask.astype(np.uint8))
+def segments_on(seg_m, mask, resolution, window=None):
+    """Fraction of each segment (grid metres) within one cell of `mask` (a window of the grid
+    at `window`, see detect_wall_segments)."""
+    return segment_support(seg_m / resolution - 0.5, mask.astype(np.uint8), window)
 
 
 def detect_wall_segments(img, resolution, params, occ=None, frame=None):
     """Return segments as an (N, 4) array [x1, y1, x2, y2] in grid-frame metres.
 
     `frame` = ((row, col), (rows, cols)): `img` is the window at (row, col) of a grid of that
-    size (pipeline._crop_window). Hough then runs on the edges placed in the whole grid's frame:
-    its accumulator bins rho = x cos + y sin of absolute pixel coordinates, so a window's shifted
-    coordinates would round into other bins and give other segments; with the edges in place it
-    returns exactly the whole grid's segments (no edges lie outside the window), at the cost of
-    one zeroed image of the grid's size."""
+    size (pipeline._crop_window). The image filters run on the window (beyond it all is
+    unknown, and the window's margin is wider than the filters); Hough runs on the edges placed
+    in the whole grid's frame (its accumulator bins rho = x cos + y sin of the pixel
+    coordinates, which shifted coordinates would round into other bins), and the support test
+    and the refit work in grid pixel coordinates: the segments are the whole grid's, bit for bit."""
     # Hough sees the closed walls, so broken walls give continuous lines.
     occ = wall_image(img, resolution, params) if occ is None else occ
     walls = np.where(occ > 0, 0, 255).astype(np.uint8)
@@ -89,41 +90,41 @@ def detect_wall_segments(img, resolution, params, occ=None, frame=None):
     else:
         remaining = np.zeros((shape[0] + 2, shape[1] + 2), np.uint8)
         remaining[r0:r0 + edges.shape[0], c0:c0 + edges.shape[1]] = edges
-    shift = np.array([c0, r0, c0, r0], dtype=float)
     for _ in range(2):
         lines = cv2.HoughLinesP(remaining, rho, theta, votes, minLineLength=min_len, maxLineGap=gap)
         if lines is None:
             break
-        seg = lines.reshape(-1, 4).astype(float) - 1.0 - shift  # undo the border, into the window
-        seg = seg[segment_support(seg, occ) >= params.segment_min_support]
+        seg = lines.reshape(-1, 4).astype(float) - 1.0  # undo the border
+        seg = seg[segment_support(seg, occ, frame) >= params.segment_min_support]
         if len(seg) == 0:
             break
         found.append(seg)
-        for x1, y1, x2, y2 in np.round(seg + 1.0 + shift).astype(int):
+        for x1, y1, x2, y2 in np.round(seg + 1.0).astype(int):
             cv2.line(remaining, (x1, y1), (x2, y2), 0, 5)
     if not found:
         return np.zeros((0, 4))
     seg = np.vstack(found)
-    seg = refine_segments(seg, edges[1:-1, 1:-1])
+    seg = refine_segments(seg, as_grid(edges[1:-1, 1:-1], frame, 0))
     # Pixel (col, row) centre -> grid-frame metres.
     return (seg + 0.5) * resolution
 
 
-def segment_support(seg_px, occ):
-    """Fraction of each segment (pixel coords) lying within one cell of a wall cell.
+def segment_support(seg_px, occ, window=None):
+    """Fraction of each segment (grid pixel coords) lying within one cell of a wall cell
+    (`occ`: the window at `window` of the grid, or the whole grid).
 
     Probabilistic Hough may chain edge pixels of different walls into a slanted segment that
     crosses free space (e.g. through a doorway); such a segment has low support.
     """
     if len(seg_px) == 0:
         return np.zeros(0)
-    near = cv2.dilate(occ, np.ones((3, 3), np.uint8)) > 0
+    near = as_grid(cv2.dilate(occ, np.ones((3, 3), np.uint8)) > 0, window, False)
     length = np.hypot(seg_px[:, 2] - seg_px[:, 0], seg_px[:, 3] - seg_px[:, 1])
     n = np.maximum(2, np.ceil(length).astype(int) + 1)       # one sample per pixel
     idx = np.repeat(np.arange(len(seg_px)), n)
     start = np.repeat(np.cumsum(n) - n, n)
     t = (np.arange(idx.size) - start) / (n[idx] - 1.0)
-    h, w = occ.shape
+    h, w = near.shape
     x = np.clip(np.round(seg_px[idx, 0] + t * (seg_px[idx, 2] - seg_px[idx, 0])).astype(int), 0, w - 1)
     y = np.clip(np.round(seg_px[idx, 1] + t * (seg_px[idx, 3] - seg_px[idx, 1])).astype(int), 0, h - 1)
     return np.bincount(idx, near[y, x], minlength=len(seg_px)) / n
@@ -148,7 +149,7 @@ def refine_segments(seg_px, edges, band=3, max_turn_deg=1.5):
         roi = np.zeros((r1 - r0, c1 - c0), np.uint8)
         cv2.line(roi, (int(round(x1)) - c0, int(round(y1)) - r0), (int(round(x2)) - c0, int(round(y2)) - r0),
                  1, 2 * band + 1)
-        ys, xs = np.nonzero(roi & (edges[r0:r1, c0:c1] > 0))
+        ys, xs = np.nonzero(roi & (block(edges, r0, r1, c0, c1) > 0))
         if xs.size < 3:
             continue
         vx, vy, px, py = cv2.fitLine(np.column_stack([xs + c0, ys + r0]).astype(np.float32),
