@@ -8,7 +8,6 @@ chord 2 sin(b) between doubled angles 2b apart.
 import math
 
 import numpy as np
-from sklearn.cluster import MeanShift
 
 
 def segment_directions(segments):
@@ -36,13 +35,55 @@ def cluster_directions(angles, bandwidth_deg, weights=None):
         # Seeds: the peaks of the weighted direction histogram, so MeanShift climbs from a
         # dozen starts instead of one per segment (or per bin); it still finds the modes.
         seeds = _histogram_peaks(angles, weights, bandwidth_deg)
-        labels = MeanShift(bandwidth=bw, seeds=seeds, cluster_all=True).fit_predict(pts)
+        labels = mean_shift(pts, seeds, bw)
         labels = np.unique(labels, return_inverse=True)[1]
     k = labels.max() + 1
     sx = np.bincount(labels, weights * pts[:, 0], minlength=k)
     sy = np.bincount(labels, weights * pts[:, 1], minlength=k)
     centres = np.mod(0.5 * np.arctan2(sy, sx), math.pi)
     return labels, centres
+
+
+def mean_shift(points, seeds, bandwidth, max_iter=300):
+    """Labels of scikit-learn's MeanShift(bandwidth, seeds, cluster_all=True).fit_predict, the
+    same algorithm step for step (flat kernel: each seed climbs to the mean of the points
+    within `bandwidth` until it moves less than 1e-3 bandwidth; converged means closer than
+    `bandwidth` to a denser one are dropped; every point takes its nearest mean), on the few
+    hundred 2-D points and dozen seeds of one map in NumPy: scikit-learn's ball trees, input
+    validation and joblib dispatch cost ~150 ms per call here (issue 23 profile) and 1.4 s of
+    imports at start-up. Ties and the order of summation may differ in the last bits only
+    (test_angular_mean_shift_matches_scikit_learn)."""
+    points = np.asarray(points, dtype=float)
+    stop = 1e-3 * bandwidth
+    found = {}
+    for seed in np.asarray(seeds, dtype=float):
+        mean = seed
+        it = 0
+        n = 0
+        while True:
+            within = points[np.sqrt(((points - mean) ** 2).sum(axis=1)) <= bandwidth]
+            n = len(within)
+            if n == 0:
+                break
+            old = mean
+            mean = within.mean(axis=0)
+            if np.linalg.norm(mean - old) < stop or it == max_iter:
+                break
+            it += 1
+        if n:
+            found[tuple(mean)] = n
+    if not found:
+        raise ValueError("no point within the bandwidth of a seed")
+    ranked = sorted(found.items(), key=lambda kv: (kv[1], kv[0]), reverse=True)
+    centres = np.array([c for c, _ in ranked])
+    unique = np.ones(len(centres), dtype=bool)
+    for i in range(len(centres)):
+        if unique[i]:
+            unique[np.sqrt(((centres - centres[i]) ** 2).sum(axis=1)) <= bandwidth] = False
+            unique[i] = True
+    centres = centres[unique]
+    d = ((points[:, None, :] - centres[None, :, :]) ** 2).sum(axis=2)
+    return np.argmin(d, axis=1)
 
 
 def _histogram_peaks(angles, weights, bandwidth_deg, max_peaks=12):

@@ -5,15 +5,14 @@ edge, w(o, o') = (length of the edge covered by observed wall segments) / (edge 
 well-covered edge means a wall separates them. Non-adjacent faces have no distance (a sparse
 precomputed matrix, so DBSCAN only sees adjacencies and memory stays linear in the faces).
 With min_samples = 1 every face is a core point, so a room is a set of faces linked by
-edges with coverage at most eps.
+edges with coverage at most eps: DBSCAN's clusters are then the connected components of that
+graph, numbered in the order of their lowest face, which is what is computed here (SciPy's
+connected components; scikit-learn's DBSCAN gave the same labels, test_dbscan_labels, at the
+cost of its imports and input checks).
 """
-import warnings
-
 import numpy as np
 from scipy.sparse import csr_matrix
-from sklearn.cluster import DBSCAN
-from sklearn.exceptions import EfficiencyWarning
-from sklearn.neighbors import sort_graph_by_row_values
+from scipy.sparse.csgraph import connected_components
 
 _EPS0 = 1e-6  # explicit zero distances must stay stored entries of the sparse matrix
 
@@ -52,12 +51,15 @@ def cluster_rooms(arr, internal, eps):
     pos = np.full(arr.n_faces, -1)
     pos[idx] = np.arange(idx.size)
     n = idx.size
-    rows = np.concatenate([pos[i], pos[j]])
-    cols = np.concatenate([pos[j], pos[i]])
-    data = np.concatenate([w, w]) + _EPS0
-    dist = sort_graph_by_row_values(csr_matrix((data, (rows, cols)), shape=(n, n)), warn_when_not_sorted=False)
-    with warnings.catch_warnings():
-        # sklearn re-checks the (already sorted) graph and may still warn; it is only advice.
-        warnings.simplefilter("ignore", EfficiencyWarning)
-        labels = DBSCAN(eps=eps + _EPS0, min_samples=1, metric="precomputed").fit_predict(dist)
+    labels = dbscan_labels(pos[i], pos[j], w, n, eps)
     return [idx[labels == k] for k in range(labels.max() + 1)]
+
+
+def dbscan_labels(a, b, dist, n, eps):
+    """DBSCAN(eps, min_samples=1, metric="precomputed") labels of `n` points whose only finite
+    distances are `dist` between the pairs (a, b): the components of the pairs within eps (the
+    +_EPS0 keeps a zero distance a stored entry, as the sparse matrix given to scikit-learn had)."""
+    near = dist + _EPS0 <= eps + _EPS0
+    g = csr_matrix((np.ones(int(near.sum())), (a[near], b[near])), shape=(n, n))
+    _, labels = connected_components(g, directed=False)
+    return labels
