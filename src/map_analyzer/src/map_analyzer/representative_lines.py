@@ -73,6 +73,43 @@ class WallLine:
         return np.clip(np.minimum(hi[:, None], b) - np.maximum(lo[:, None], a), 0, None).sum(axis=1)
 
 
+def _clip(idx, n):
+    """np.clip(idx, 0, n - 1) for integer arrays, without np.clip's Python-level argument checks
+    (~5 % of the whole call's profiled time on the env03 laser tour, issue 23)."""
+    return np.minimum(np.maximum(idx, 0), n - 1)
+
+
+_LINSPACE = {}
+
+
+def _linspace(a, b, n):
+    """np.linspace(a, b, n), computed once per (a, b, n): these are constants of the probes."""
+    key = (a, b, n)
+    if key not in _LINSPACE:
+        if len(_LINSPACE) > 512:
+            _LINSPACE.clear()
+        _LINSPACE[key] = np.linspace(a, b, n)
+        _LINSPACE[key].setflags(write=False)
+    return _LINSPACE[key]
+
+
+def _group_medians(values, sizes):
+    """np.median of each consecutive group of `sizes` values (0.0 for an empty group), at once:
+    the same middle element, or the same mean of the two middle ones, (a + b) / 2."""
+    out = np.zeros(len(sizes))
+    sizes = np.asarray(sizes)
+    if values.size == 0:
+        return out
+    group = np.repeat(np.arange(len(sizes)), sizes)
+    v = values[np.lexsort((values, group))]
+    start = np.cumsum(sizes) - sizes
+    ok = sizes > 0
+    lo = start + (sizes - 1) // 2
+    hi = start + sizes // 2
+    out[ok] = (v[lo[ok]] + v[hi[ok]]) / 2.0
+    return out
+
+
 def _densest_window(values, weights, width):
     """Mask of the values in the window of `width` holding the most weight."""
     order = np.argsort(values)
@@ -97,7 +134,7 @@ def _walled_sides(points, normal, direction, occ, resolution, near, far, half=0.
     `half` along it), between `near[side]` and `far` across."""
     points = np.atleast_2d(points)
     h, w = occ.shape
-    ks = np.linspace(-half, half, 7)
+    ks = _linspace(-half, half, 7)
     out = np.zeros((len(points), 2), dtype=bool)
     for j, (side, e) in enumerate(((-1.0, near[0]), (1.0, near[1]))):
         d = np.arange(e, far + 1e-9, resolution)
@@ -110,7 +147,7 @@ def _walled_sides(points, normal, direction, occ, resolution, near, far, half=0.
         c = np.floor(pts[..., 0] / resolution).astype(int)
         r = np.floor(pts[..., 1] / resolution).astype(int)
         ok = (r >= 0) & (r < h) & (c >= 0) & (c < w)
-        out[:, j] = (occ[np.clip(r, 0, h - 1), np.clip(c, 0, w - 1)] & ok).any(axis=1)
+        out[:, j] = (occ[_clip(r, h), _clip(c, w)] & ok).any(axis=1)
     return out
 
 
@@ -143,7 +180,7 @@ def wall_extent(iv, alpha, offset, occ, resolution, reach=0.5, stat=np.median):
     if t.size == 0:
         return 0.0, 0.0
     if t.size > 100:
-        t = t[np.linspace(0, t.size - 1, 100).astype(int)]
+        t = t[_linspace(0, t.size - 1, 100).astype(int)]
     e_minus, e_plus = _extent_samples(t, alpha, offset, occ, resolution, reach)
     return float(stat(e_minus)), float(stat(e_plus))
 
@@ -157,8 +194,8 @@ def _extent_samples(t, alpha, offset, occ, resolution, reach=0.5):
     m = int(reach / step)
     ks = np.arange(-m, m + 1) * step                                   # across, 0 on the line
     q = t[:, None, None] * u + (offset + ks)[None, :, None] * n
-    c = np.clip(np.floor(q[..., 0] / resolution).astype(int), 0, w - 1)
-    r = np.clip(np.floor(q[..., 1] / resolution).astype(int), 0, h - 1)
+    c = _clip(np.floor(q[..., 0] / resolution).astype(int), w)
+    r = _clip(np.floor(q[..., 1] / resolution).astype(int), h)
     o = occ[r, c]                                                      # (T, 2m+1)
     starts = o & ~np.c_[np.zeros((o.shape[0], 1), bool), o[:, :-1]]
     run_id = np.cumsum(starts, axis=1) * o                              # 0 on free cells
@@ -179,7 +216,7 @@ def _walled_beside(runs, alpha, offset, occ, resolution, probe=0.4):
     (within 0.1 m of its ends along the line), on either side?"""
     u = np.array([np.cos(alpha), np.sin(alpha)])
     n = line_normal(alpha)
-    f = np.linspace(0.0, 1.0, 7)
+    f = _linspace(0.0, 1.0, 7)
     ks = (runs[:, :1] - 0.1) + f[None, :] * (runs[:, 1:2] - runs[:, :1] + 0.2)     # (R, 7)
     h, w = occ.shape
     out = np.zeros(len(runs), dtype=bool)
@@ -188,7 +225,7 @@ def _walled_beside(runs, alpha, offset, occ, resolution, probe=0.4):
         c = np.floor(pts[..., 0] / resolution).astype(int)
         r = np.floor(pts[..., 1] / resolution).astype(int)
         ok = (r >= 0) & (r < h) & (c >= 0) & (c < w)
-        out |= (occ[np.clip(r, 0, h - 1), np.clip(c, 0, w - 1)] & ok).any(axis=1)
+        out |= (occ[_clip(r, h), _clip(c, w)] & ok).any(axis=1)
     return out
 
 
@@ -220,22 +257,20 @@ def occupied_runs(alpha, offset, occ, resolution, band, min_run, own=None, box=N
         return np.zeros((0, 2))
     ks = np.arange(-band, band + 1e-9, step)
     q = pts[:, None, :] + ks[None, :, None] * n[None, None, :]
-    c = np.clip(np.floor(q[..., 0] / resolution).astype(int), 0, w - 1)
-    r = np.clip(np.floor(q[..., 1] / resolution).astype(int), 0, h - 1)
+    c = _clip(np.floor(q[..., 0] / resolution).astype(int), w)
+    r = _clip(np.floor(q[..., 1] / resolution).astype(int), h)
     walled = occ[r, c].any(axis=1)
     if not walled.any():
         return np.zeros((0, 2))
     d = np.diff(np.r_[0, walled.astype(np.int8), 0])
     starts, ends = np.flatnonzero(d == 1), np.flatnonzero(d == -1) - 1
-    runs = []
-    for a, b in zip(starts, ends):
-        t0, t1 = t[a] - 0.5 * step, t[b] + 0.5 * step
-        if runs and t0 - runs[-1][1] <= resolution:  # a one-cell hole is not a gap
-            runs[-1][1] = t1
-        else:
-            runs.append([t0, t1])
+    t0, t1 = t[starts] - 0.5 * step, t[ends] + 0.5 * step
+    # A one-cell hole is not a gap: a run joins the previous one when it starts within a cell
+    # of its end (the previous run's own end, also after joins).
+    head = np.r_[True, t0[1:] - t1[:-1] > resolution]
+    last = np.r_[np.flatnonzero(head)[1:] - 1, len(t0) - 1]
+    runs = np.column_stack([t0[head], t1[last]])
     own = (band, band) if own is None else own
-    runs = np.array(runs).reshape(-1, 2)
     keep = _walled_beside(runs, alpha, offset, occ, resolution)
     cand = np.flatnonzero(~keep & (runs[:, 1] - runs[:, 0] >= min_run))
     if cand.size:
@@ -243,9 +278,8 @@ def occupied_runs(alpha, offset, occ, resolution, band, min_run, own=None, box=N
         ts = [np.arange(runs[i, 0], runs[i, 1], resolution) for i in cand]
         sizes = np.array([x.size for x in ts])
         e_minus, e_plus = _extent_samples(np.concatenate(ts), alpha, offset, occ, resolution)
-        bounds = np.cumsum(sizes)[:-1]
-        med = lambda e: np.array([np.median(x) if x.size else 0.0 for x in np.split(e, bounds)])
-        thin = (med(e_minus) <= max(own[0], band) + 2 * resolution) & (med(e_plus) <= max(own[1], band) + 2 * resolution)
+        thin = (_group_medians(e_minus, sizes) <= max(own[0], band) + 2 * resolution) & \
+            (_group_medians(e_plus, sizes) <= max(own[1], band) + 2 * resolution)
         keep[cand[thin]] = True
     return runs[keep]
 

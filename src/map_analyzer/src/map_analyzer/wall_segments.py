@@ -9,7 +9,7 @@ import math
 import cv2
 import numpy as np
 
-from .grid_image import OCCUPIED, as_grid, block
+from .grid_image import OCCUPIED, GridWindow, as_grid, block
 
 
 def wall_image(img, resolution, params):
@@ -143,16 +143,21 @@ def refine_segments(seg_px, edges, band=3, max_turn_deg=1.5):
     cos_max = np.cos(np.radians(max_turn_deg))
     out = seg_px.copy()
     h, w = edges.shape
-    for i, (x1, y1, x2, y2) in enumerate(seg_px):
+    edge_mask = (edges > 0).astype(np.uint8) if not isinstance(edges, GridWindow) else \
+        GridWindow((edges.arr > 0).astype(np.uint8), (edges.r0, edges.c0), edges.shape, 0)
+    # The loop runs over Python floats and OpenCV calls (findNonZero gives the edge pixels in
+    # the row-major order np.nonzero did, so fitLine sums the same float32 points in the same
+    # order): the same refit with less NumPy overhead per segment (issue 23 profile).
+    for i, (x1, y1, x2, y2) in enumerate(seg_px.tolist()):
         c0 = int(max(0, min(x1, x2) - band - 1)); c1 = int(min(w, max(x1, x2) + band + 2))
         r0 = int(max(0, min(y1, y2) - band - 1)); r1 = int(min(h, max(y1, y2) + band + 2))
         roi = np.zeros((r1 - r0, c1 - c0), np.uint8)
         cv2.line(roi, (int(round(x1)) - c0, int(round(y1)) - r0), (int(round(x2)) - c0, int(round(y2)) - r0),
                  1, 2 * band + 1)
-        ys, xs = np.nonzero(roi & (block(edges, r0, r1, c0, c1) > 0))
-        if xs.size < 3:
+        nz = cv2.findNonZero(cv2.bitwise_and(roi, block(edge_mask, r0, r1, c0, c1)))
+        if nz is None or len(nz) < 3:
             continue
-        vx, vy, px, py = cv2.fitLine(np.column_stack([xs + c0, ys + r0]).astype(np.float32),
+        vx, vy, px, py = cv2.fitLine((nz.reshape(-1, 2) + np.array([c0, r0], np.int32)).astype(np.float32),
                                      cv2.DIST_L2, 0, 0.01, 0.01).ravel()
         d = np.array([vx, vy])
         p0 = np.array([px, py])
