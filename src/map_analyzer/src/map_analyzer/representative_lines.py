@@ -113,7 +113,7 @@ def _group_medians(values, sizes):
 def _densest_window(values, weights, width):
     """Mask of the values in the window of `width` holding the most weight."""
     order = np.argsort(values)
-    v, cw = values[order], np.r_[0.0, np.cumsum(weights[order])]
+    v, cw = values[order], np.concatenate([[0.0], np.cumsum(weights[order])])
     hi = np.searchsorted(v, v + width, side="right")
     best = int(np.argmax(cw[hi] - cw[np.arange(v.size)]))
     keep = np.zeros(v.size, dtype=bool)
@@ -197,7 +197,8 @@ def _extent_samples(t, alpha, offset, occ, resolution, reach=0.5):
     c = _clip(np.floor(q[..., 0] / resolution).astype(int), w)
     r = _clip(np.floor(q[..., 1] / resolution).astype(int), h)
     o = occ[r, c]                                                      # (T, 2m+1)
-    starts = o & ~np.c_[np.zeros((o.shape[0], 1), bool), o[:, :-1]]
+    starts = o.copy()
+    starts[:, 1:] &= ~o[:, :-1]                                         # a run starts after a free cell
     run_id = np.cumsum(starts, axis=1) * o                              # 0 on free cells
     j = np.arange(o.shape[1])
     dist = np.where(o & (np.abs(j - m) <= 2)[None, :], np.abs(j - m)[None, :], 99)
@@ -262,13 +263,13 @@ def occupied_runs(alpha, offset, occ, resolution, band, min_run, own=None, box=N
     walled = occ[r, c].any(axis=1)
     if not walled.any():
         return np.zeros((0, 2))
-    d = np.diff(np.r_[0, walled.astype(np.int8), 0])
+    d = np.diff(np.concatenate([[0], walled.astype(np.int8), [0]]))
     starts, ends = np.flatnonzero(d == 1), np.flatnonzero(d == -1) - 1
     t0, t1 = t[starts] - 0.5 * step, t[ends] + 0.5 * step
     # A one-cell hole is not a gap: a run joins the previous one when it starts within a cell
     # of its end (the previous run's own end, also after joins).
-    head = np.r_[True, t0[1:] - t1[:-1] > resolution]
-    last = np.r_[np.flatnonzero(head)[1:] - 1, len(t0) - 1]
+    head = np.concatenate([[True], t0[1:] - t1[:-1] > resolution])
+    last = np.concatenate([np.flatnonzero(head)[1:] - 1, [len(t0) - 1]])
     runs = np.column_stack([t0[head], t1[last]])
     own = (band, band) if own is None else own
     keep = _walled_beside(runs, alpha, offset, occ, resolution)
