@@ -36,7 +36,17 @@ class RoomScorer:
         bounds = np.searchsorted(owner, np.arange(len(arr.polygons) + 1))
         self.vertices = [xy[a:max(a, b - 1)].astype(np.float32) for a, b in zip(bounds[:-1], bounds[1:])]
 
-    def score(self, faces):
+    def hull_points(self, faces):
+        """Vertices of the convex hull of `faces` (float32): the hull of a room plus an
+        extension is the hull of these plus the extension's vertices, so the beam search
+        (best_extension) passes them instead of every vertex of the room's faces."""
+        if not faces:
+            return np.zeros((0, 2), np.float32)
+        return cv2.convexHull(np.concatenate([self.vertices[f] for f in faces])).reshape(-1, 2)
+
+    def score(self, faces, hull_of=None, base_hull=None):
+        """Phi of the face set `faces`; with `base_hull` (hull_points of a subset of it), the
+        convex hull (Psi) is taken over those points and the vertices of `hull_of`, the rest."""
         arr = self.arr
         faces = np.fromiter(faces, dtype=int)
         edges = np.concatenate([arr.face_edges[f] for f in faces])
@@ -49,7 +59,10 @@ class RoomScorer:
         upsilon = float(np.sum(cov[1:][present[1:]] / length[1:][present[1:]]))
         omega = int(np.count_nonzero(present))
         area = float(arr.areas[faces].sum())
-        hull = cv2.convexHull(np.concatenate([self.vertices[f] for f in faces]))
+        if base_hull is None:
+            hull = cv2.convexHull(np.concatenate([self.vertices[f] for f in faces]))
+        else:
+            hull = cv2.convexHull(np.concatenate([base_hull] + [self.vertices[f] for f in hull_of]))
         psi = max(0.0, (float(cv2.contourArea(hull)) - area) / max(area, 1e-12))
         return self.p.k_upsilon * upsilon - self.p.k_psi * psi - self.p.k_omega * omega
 
@@ -78,6 +91,7 @@ def best_extension(room_faces, candidates, graph, scorer, params):
     cand = set(candidates)
     eps = params.room_dbscan_eps
     best_set, best_score = frozenset(), scorer.score(base)
+    base_hull = scorer.hull_points(base)
     beam = [(best_score, frozenset())]
     evaluated = 1
     for _ in range(min(params.prediction_max_added_faces, len(cand))):
@@ -88,7 +102,7 @@ def best_extension(room_faces, candidates, graph, scorer, params):
             for g in reach:
                 s = ext | {g}
                 if s not in nxt:
-                    nxt[s] = scorer.score(base | s)
+                    nxt[s] = scorer.score(base | s, s, base_hull)
                     evaluated += 1
         if not nxt:
             break
