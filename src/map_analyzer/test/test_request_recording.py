@@ -34,7 +34,7 @@ def _node(monkeypatch, record_dir):
     mod = types.ModuleType(node.name)
     node.exec_module(mod)
     mod.load_pipeline()
-    params = {"~record_dir": str(record_dir)}
+    params = {"~": {"record_dir": str(record_dir)}}
     monkeypatch.setattr(mod.rospy, "get_param", lambda name, default=None: params.get(name, default))
     monkeypatch.setattr(mod.rospy, "get_name", lambda: "/map_analyzer")
     monkeypatch.setattr(mod.rospy, "Publisher", _FakePublisher)
