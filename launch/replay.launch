@@ -1,4 +1,4 @@
-<!-- Replay a recorded exploration run into rviz with the bundled configuration (issue 8).
+<!-- Replay a recorded exploration run into rviz with the bundled configuration.
      roslaunch launch/replay.launch bag:=/abs/path/run.bag [rate:=2] [start:=30] [loop:=true] [gui:=false]
      The bag carries sim-time stamps; rosbag play -clock republishes /clock from them, so every
      node here runs with /use_sim_time (set before the nodes start, as they read it at start-up). -->

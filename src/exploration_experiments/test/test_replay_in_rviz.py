@@ -1,4 +1,4 @@
-"""Replay (issue 8): record a short real run (launch/explore.launch + rosbag record), play it with
+"""Replay: record a short real run (launch/explore.launch + rosbag record), play it with
 launch/replay.launch into rviz under Xvfb with software GL, take a screenshot and check that the map,
 the robot and the predicted rooms are drawn. The screenshot is kept in build/test_artifacts/."""
 import os

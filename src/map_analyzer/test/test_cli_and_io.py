@@ -1,4 +1,4 @@
-"""The offline tool (SPEC §7), map loading, GeoJSON and the evaluation measures."""
+"""The offline tool (doc/interfaces.md), map loading, GeoJSON and the evaluation measures."""
 import json
 import os
 import subprocess

@@ -1,5 +1,5 @@
-"""The NumPy MeanShift and the components-based DBSCAN give scikit-learn's labels (issue 23:
-both replaced scikit-learn calls whose overhead dominated the steps on real maps)."""
+"""The NumPy MeanShift and the components-based DBSCAN give scikit-learn's labels (both
+replaced scikit-learn calls whose overhead dominated the steps on real maps)."""
 import math
 
 import numpy as np

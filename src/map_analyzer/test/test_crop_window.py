@@ -1,4 +1,4 @@
-"""The pipeline analyses the known part's window of a large, mostly unknown grid (issue 23:
+"""The pipeline analyses the known part's window of a large, mostly unknown grid (
 a SLAM map grows with slack around the known part); the answer must be the whole grid's: the
 same rooms, polygons, areas, gains, segments and lines, bit for bit (every step computes in the
 grid frame; only image filters and cell look-ups use the window)."""

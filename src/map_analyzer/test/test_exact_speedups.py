@@ -1,4 +1,4 @@
-"""Vectorised replacements of Python loops (issue 23) compute exactly what the loops did."""
+"""Vectorised replacements of Python loops compute exactly what the loops did."""
 import numpy as np
 import pytest
 

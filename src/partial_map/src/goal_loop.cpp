@@ -190,7 +190,7 @@ void GoalLoop::startRequest(bool frontiers_only) {
   LoopAction a;
   a.type = LoopAction::kRequestGoal;
   a.frontiers_only = frontiers_only;
-  a.pause_sim = p_.sync;  // SPEC §4 item 7: simulated time stands still while the goal is computed
+  a.pause_sim = p_.sync;  // doc/thesis_choices.md item 7: simulated time stands still while the goal is computed
   a.blacklist = blacklist_;
   out_.push_back(std::move(a));
   request_in_flight_ = true;
@@ -400,7 +400,7 @@ void GoalLoop::checkCurrentGoal(const PlannerStatus& planner) {
     emit(LoopAction::kLogWarn, format("no progress towards goal (%.2f, %.2f) for %.0f s, counted as a failure",
                                       current_->position.x, current_->position.y, p_.progress_timeout));
   } else if (!planner.succeeded) {
-    outcome = "failed";  // ABORTED (no path / no progress), REJECTED or LOST (SPEC §4 item 6)
+    outcome = "failed";  // ABORTED (no path / no progress), REJECTED or LOST (doc/thesis_choices.md item 6)
     reason = planner.text;
     emit(LoopAction::kLogWarn, format("goal (%.2f, %.2f) failed: %s", current_->position.x, current_->position.y,
                                       planner.text.c_str()));

@@ -1,4 +1,4 @@
-# Lockstep (SPEC §8; README "Lockstep"): the ROS-free handshake library ${PROJECT_NAME}_lockstep
+# Lockstep (doc/interfaces.md; README "Lockstep"): the ROS-free handshake library ${PROJECT_NAME}_lockstep
 # (the simulator's barrier and watchdog, the consumers' step schedule) and its gtests. The ROS side
 # is in the nodes (simulator_node.cpp; nodes/lockstep_consumer.h for grid_slam and the planner).
 

@@ -1,4 +1,4 @@
-<!-- Simulator + grid_slam + planner: the stand-in for a Stage + gmapping + move_base bring-up (SPEC §7).
+<!-- Simulator + grid_slam + planner: the stand-in for a Stage + gmapping + move_base bring-up (doc/interfaces.md).
        roslaunch stage_like_sim navigation.launch world:=PATH [real_time_factor:=F] [seed:=N] [lockstep:=true]
      Ready for move_base goals (move_base_msgs/MoveBaseAction on /move_base) in the map frame.
      Parameters: doc/simulator.md, doc/grid_slam.md, doc/planner.md. -->

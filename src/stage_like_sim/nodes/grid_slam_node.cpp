@@ -3,7 +3,7 @@
 //   in:  /scan (sensor_msgs/LaserScan), tf odom -> base_link, tf base_link -> <laser frame>
 //   out: /map + /map_metadata (latched), tf map -> odom, service dynamic_map (nav_msgs/GetMap)
 // Parameter names follow gmapping where a gmapping parameter means the same thing.
-// With ~lockstep (sync:=true, SPEC §8) it is a consumer of the simulator's steps (README "Lockstep"):
+// With ~lockstep (sync:=true, doc/interfaces.md) it is a consumer of the simulator's steps (README "Lockstep"):
 // every scan is integrated (or skipped by the motion gate) before the simulator moves on, and /map
 // and map -> odom are published at steps fixed by the step stamps, not by timers.
 #include <atomic>

@@ -1,4 +1,4 @@
-// The consumer's side of the lockstep handshake (README "Lockstep"; SPEC §8) for grid_slam and the
+// The consumer's side of the lockstep handshake (README "Lockstep"; doc/interfaces.md) for grid_slam and the
 // planner: the /simulator/step messages meant for this node, handled one at a time on a thread of
 // their own (so the handler may wait for inputs the node's other callbacks receive), the answer on
 // /simulator/step_done, and the waits every consumer needs. Every wait is bounded in wall time, so a

@@ -1,7 +1,7 @@
 // move_base stand-in (thesis §5.2.1): a thin ROS adapter around planning::NavigationExecutive.
 // /map -> costmap (inflation), tf map->base_link -> robot pose, move_base action goals -> executive,
 // executive outputs -> /cmd_vel, /move_base/plan and the action result (with the abort reason).
-// With ~lockstep (sync:=true, SPEC §8) the control cycle runs on the simulator's steps instead of a
+// With ~lockstep (sync:=true, doc/interfaces.md) the control cycle runs on the simulator's steps instead of a
 // timer (README "Lockstep"): the newest /map grid_slam announced for the step, the pose at the step's
 // stamp, one command per cycle, counted in the answer so the simulator waits for it.
 #include <actionlib/server/simple_action_server.h>

@@ -1,7 +1,7 @@
 // ROS adapter for the stage_like_sim simulation (the Stage stand-in, thesis §5.1.2):
 // parameters -> SimulationConfig, the simulation loop paced by wall time with
 // /clock published by this node, messages out, /cmd_vel and services in.
-// With ~lockstep (what sync:=true means, SPEC §8) the clock moves to the next step only when every
+// With ~lockstep (what sync:=true means, doc/interfaces.md) the clock moves to the next step only when every
 // consumer has answered for the previous one (README "Lockstep"; the handshake is the ROS-free
 // LockstepBarrier, this file only translates messages).
 // All algorithms live in the stage_like_sim_world and stage_like_sim_lockstep libraries.
@@ -586,7 +586,7 @@ int main(int argc, char** argv) {
     if (waiting) {
       std::unique_lock<std::mutex> l(lock_mtx);
       const double now = steadySeconds();
-      if (paused) {  // the navigator's pause (SPEC §4 item 7): no step, and no watchdog either
+      if (paused) {  // the navigator's pause (doc/thesis_choices.md item 7): no step, and no watchdog either
         watchdog.suspend(now);
         lock_cv.wait_for(l, std::chrono::milliseconds(2));
         continue;

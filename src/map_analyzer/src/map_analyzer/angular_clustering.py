@@ -50,7 +50,7 @@ def mean_shift(points, seeds, bandwidth, max_iter=300):
     within `bandwidth` until it moves less than 1e-3 bandwidth; converged means closer than
     `bandwidth` to a denser one are dropped; every point takes its nearest mean), on the few
     hundred 2-D points and dozen seeds of one map in NumPy: scikit-learn's ball trees, input
-    validation and joblib dispatch cost ~150 ms per call here (issue 23 profile) and 1.4 s of
+    validation and joblib dispatch cost ~150 ms per call here (profiled on the laser tours, doc/measurements/2026-12-18-layout-latency.md) and 1.4 s of
     imports at start-up. Ties and the order of summation may differ in the last bits only
     (test_angular_mean_shift_matches_scikit_learn)."""
     points = np.asarray(points, dtype=float)

@@ -1,4 +1,4 @@
-"""rooms.geojson (SPEC §7): a FeatureCollection of room Polygons in map-frame metres."""
+"""rooms.geojson (doc/interfaces.md): a FeatureCollection of room Polygons in map-frame metres."""
 import json
 
 from .pipeline import polygon_rings

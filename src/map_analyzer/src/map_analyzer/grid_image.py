@@ -39,7 +39,7 @@ def remove_speckle(img, max_cells):
 class GridWindow:
     """A window of a larger grid that reads like the whole grid: `shape` is the grid's, and
     `win[rows, cols]` (integer arrays, grid cells inside the grid) gives the window's values,
-    `fill` outside it (issue 23: the pipeline analyses the known part's window of a SLAM map,
+    `fill` outside it (the pipeline analyses the known part's window of a SLAM map,
     pipeline._crop_window). The steps compute in grid-frame coordinates, bit for bit as on the
     whole grid, and only their cell look-ups go through the window."""
 

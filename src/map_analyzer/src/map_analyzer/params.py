@@ -1,4 +1,4 @@
-"""Parameters of the layout pipeline (thesis §4.3, defaults from SPEC §3 / thesis §6.2).
+"""Parameters of the layout pipeline (thesis §4.3, defaults from doc/interfaces.md / thesis §6.2).
 
 Every length is in metres and every area in square metres; the pipeline converts them to
 cells with the map resolution, so the same parameters work at any resolution.

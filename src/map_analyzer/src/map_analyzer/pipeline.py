@@ -87,7 +87,7 @@ def frontier_cells_of(grid, frontiers):
 
 def _crop_window(data, resolution, params):
     """Rows and columns of the grid the pipeline analyses: the known cells' bounding box grown
-    by `window_margin` cells, or None for the whole grid (issue 23: a SLAM map grows with
+    by `window_margin` cells, or None for the whole grid (a SLAM map grows with
     slack around what is known, often several times the known part). Every step sees the
     same thing there: the faces live in the known box grown by `extent_margin` (§4.3.1,
     faces.working_extent), the doorway and wall probes reach 0.5 m beyond a wall, and the

@@ -75,7 +75,7 @@ class WallLine:
 
 def _clip(idx, n):
     """np.clip(idx, 0, n - 1) for integer arrays, without np.clip's Python-level argument checks
-    (~5 % of the whole call's profiled time on the env03 laser tour, issue 23)."""
+    (~5 % of the whole call's profiled time on the env03 laser tour, doc/measurements/2026-12-18-layout-latency.md)."""
     return np.minimum(np.maximum(idx, 0), n - 1)
 
 

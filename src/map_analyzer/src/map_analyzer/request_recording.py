@@ -1,4 +1,4 @@
-"""Recording and loading of layout-service requests (issue 23: latency on real buildings).
+"""Recording and loading of layout-service requests (doc/measurements/2026-12-18-layout-latency.md).
 
 The node (`layout_service`, `~record_dir`) writes one file pair per call, so a change of the
 pipeline can be measured on the maps an exploration really sent, without re-running it:

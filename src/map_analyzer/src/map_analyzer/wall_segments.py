@@ -147,7 +147,7 @@ def refine_segments(seg_px, edges, band=3, max_turn_deg=1.5):
         GridWindow((edges.arr > 0).astype(np.uint8), (edges.r0, edges.c0), edges.shape, 0)
     # The loop runs over Python floats and OpenCV calls (findNonZero gives the edge pixels in
     # the row-major order np.nonzero did, so fitLine sums the same float32 points in the same
-    # order): the same refit with less NumPy overhead per segment (issue 23 profile).
+    # order): the same refit with less NumPy overhead per segment (profiled on the laser tours, doc/measurements/2026-12-18-layout-latency.md).
     for i, (x1, y1, x2, y2) in enumerate(seg_px.tolist()):
         c0 = int(max(0, min(x1, x2) - band - 1)); c1 = int(min(w, max(x1, x2) + band + 2))
         r0 = int(max(0, min(y1, y2) - band - 1)); r1 = int(min(h, max(y1, y2) + band + 2))

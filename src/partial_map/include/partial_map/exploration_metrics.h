@@ -1,4 +1,4 @@
-// Measurements of thesis §6.1.2 / SPEC §5 and the result files of SPEC §7.
+// Measurements of thesis §6.1.2 / doc/interfaces.md, Measurements and the result files of doc/interfaces.md.
 #pragma once
 #include <map>
 #include <optional>
@@ -94,7 +94,7 @@ class ExplorationRecord {
   const std::vector<GoalRecord>& goals() const { return goals_; }
   const std::vector<double>& layoutLatencies() const { return layout_latencies_s_; }
 
-  // timeseries.csv with the SPEC §7 columns.
+  // timeseries.csv with the doc/interfaces.md columns.
   bool writeTimeseriesCsv(const std::string& path) const;
 
  private:
@@ -122,7 +122,7 @@ struct RunSummary {
   std::optional<LocalizationErrorSummary> localization;
   // The final map's walls against the true walls (extension key "map_alignment").
   std::optional<MapAlignment> map_alignment;
-  // Lockstep (sync:=true, SPEC §8; extension key "lockstep", null without it): scans the simulator
+  // Lockstep (sync:=true, doc/interfaces.md; extension key "lockstep", null without it): scans the simulator
   // published that grid_slam never got, and watchdog expiries; with either above 0 the run is not
   // reproducible.
   bool lockstep = false;
@@ -135,7 +135,7 @@ struct RunSummary {
   std::optional<ReturnToStart> return_to_start;
 };
 
-// summary.json with the SPEC §7 keys plus "goals_repeated", "goals_preempted", "goals_succeeded",
+// summary.json with the doc/interfaces.md keys plus "goals_repeated", "goals_preempted", "goals_succeeded",
 // "layout_early_stop_first", "lockstep", "localization", "map_alignment", "frontiers_dropped" and
 // "return_to_start"; goals.csv beside it lists every goal, its
 // outcome and, for failures, the reason.

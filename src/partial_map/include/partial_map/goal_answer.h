@@ -1,4 +1,4 @@
-// The answer to one exploration/next_goal request (SPEC §3; thesis §5.3) as the goal loop reads it,
+// The answer to one exploration/next_goal request (doc/interfaces.md; thesis §5.3) as the goal loop reads it,
 // without ROS, and what the navigator derives from it: how the goal was chosen (goals.csv), the
 // decisions.jsonl line, and the distances the frontier watch compares (goal_monitor.h).
 #pragma once

@@ -1,4 +1,4 @@
-// Failed goals (SPEC §4 item 6): the frontier cells within a radius of a failed goal are not
+// Failed goals (doc/thesis_choices.md item 6): the frontier cells within a radius of a failed goal are not
 // used again, so the frontier that produced the failure is not chosen again.
 #pragma once
 #include <vector>

@@ -1,11 +1,11 @@
 // The navigator's goal life-cycle (thesis §5.3 "Navigator"), free of ROS: it asks for goals while the
 // robot drives (asynchronous requests), sends them to the planner, stores a goal that arrives early
-// until the current one is finished, counts failed goals and blacklists them (SPEC §4 item 6), drops a
+// until the current one is finished, counts failed goals and blacklists them (doc/thesis_choices.md item 6), drops a
 // goal whose frontier is gone (goal_monitor.h) or that the robot stopped getting closer to, and ends
 // the run on NO_FRONTIERS / EARLY_STOP (§4.4) / the time limit, optionally after driving back to the
-// start. It records the measurements of SPEC §5 (exploration_metrics.h) and decisions.jsonl
-// (decision_log.h). In sync mode (SPEC §4 item 7) the clock stands still while a goal is computed;
-// in lockstep (SPEC §8; stage_like_sim README "Lockstep") a goal is finished when the planner's own
+// start. It records the measurements of doc/interfaces.md, Measurements (exploration_metrics.h) and decisions.jsonl
+// (decision_log.h). In sync mode (doc/thesis_choices.md item 7) the clock stands still while a goal is computed;
+// in lockstep (doc/interfaces.md; stage_like_sim README "Lockstep") a goal is finished when the planner's own
 // count says so (lockstep_view.h), and every request due at a step is answered within it.
 //
 // The node feeds it events (tick, answers, lockstep steps, explore/resume) and carries out the
@@ -27,8 +27,8 @@
 namespace partial_map {
 
 struct GoalLoopParams {
-  bool sync = false;       // SPEC §4 item 7: the simulator is paused during each goal request
-  bool lockstep = false;   // SPEC §8
+  bool sync = false;       // doc/thesis_choices.md item 7: the simulator is paused during each goal request
+  bool lockstep = false;   // doc/interfaces.md
   double time_limit = 0.0;       // simulated s; 0 = none
   double sample_period = 1.0;    // simulated s between timeseries samples
   double replan_period = 5.0;    // simulated s between requests while driving

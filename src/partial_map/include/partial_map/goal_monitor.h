@@ -1,7 +1,7 @@
 // The navigator's two judgements about the goal it is driving to, ROS-free so they can be tested on
 // hand-made grids: is the goal's frontier still there (with hysteresis), and is the robot still
 // getting closer (explore_lite's progress_timeout). Neither is in the thesis, whose goals are kept
-// until reached (§5.3) and whose failures are the planner's (SPEC §4 item 6).
+// until reached (§5.3) and whose failures are the planner's (doc/thesis_choices.md item 6).
 #pragma once
 #include <limits>
 #include <vector>

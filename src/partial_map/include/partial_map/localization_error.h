@@ -1,4 +1,4 @@
-// SLAM pose error against ground truth over a run (issue 4: "after a full exploration of the
+// SLAM pose error against ground truth over a run ("after a full exploration of the
 // largest world, measure the robot pose error"), so every episode of an experiment measures the
 // localization it explored with. The map and odom frames start at the robot's start pose, so a
 // world-frame ground-truth pose p_w is start^-1 * p_w in the map frame.

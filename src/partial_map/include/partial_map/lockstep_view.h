@@ -1,4 +1,4 @@
-// The navigator's side of the lockstep handshake (SPEC §8; stage_like_sim README "Lockstep"), without
+// The navigator's side of the lockstep handshake (doc/interfaces.md; stage_like_sim README "Lockstep"), without
 // ROS: what the earlier stages of a step announced (grid_slam's newest /map, the planner's goal
 // counts), read from the step message the simulator passes them on with, and what the navigator may
 // conclude from them. The navigator handles a step only after the planner has, so "the planner has

@@ -1,4 +1,4 @@
-// How well the SLAM map's walls lie on the true walls (issue 4: "the map's alignment with the
+// How well the SLAM map's walls lie on the true walls ("the map's alignment with the
 // true walls"), measured at the end of every episode like stage_like_sim's evaluate_slam: an
 // occupied map cell is aligned when its centre, taken into the world frame, is within one map
 // cell of a ground-truth obstacle cell (centre to centre).

@@ -1,5 +1,5 @@
 // Path distances from the robot to every cell, by one Dijkstra search over a costmap-like grid
-// (SPEC §4 item 4: the L of the utility). Computed once per request, read for every candidate.
+// (doc/thesis_choices.md item 4: the L of the utility). Computed once per request, read for every candidate.
 #pragma once
 #include <limits>
 #include <vector>

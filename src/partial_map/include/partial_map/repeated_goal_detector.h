@@ -2,7 +2,7 @@
 // cells cannot be seen from where the robot can stand (unknown cells inside a thick wall, or
 // behind a gap narrower than the robot) survives every visit; a goal kept back from walls and
 // from the unknown (goal_clearance.h) is then reached and re-chosen forever, since only failed
-// goals are blacklisted (SPEC §4 item 6). The navigator blacklists such a goal too.
+// goals are blacklisted (doc/thesis_choices.md item 6). The navigator blacklists such a goal too.
 #pragma once
 #include <vector>
 

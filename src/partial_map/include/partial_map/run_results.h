@@ -1,4 +1,4 @@
-// The result files of a run (SPEC §7): summary.json, timeseries.csv, goals.csv and, with the decision
+// The result files of a run (doc/interfaces.md): summary.json, timeseries.csv, goals.csv and, with the decision
 // log on, decisions.jsonl, written into `dir` (created when missing). False when one failed.
 #pragma once
 #include <string>

@@ -1,4 +1,4 @@
-// Multi-criteria utility, thesis §4.2.4 Eq. 4.1-4.3 as resolved by SPEC §4 items 1-2.
+// Multi-criteria utility, thesis §4.2.4 Eq. 4.1-4.3 as resolved by doc/thesis_choices.md items 1–2.
 #pragma once
 #include <vector>
 

@@ -1,4 +1,4 @@
-// Next-Best-View information gain (thesis §2.3.1, [13]; SPEC §4 item 4): the unknown area visible
+// Next-Best-View information gain (thesis §2.3.1, [13]; doc/thesis_choices.md item 4): the unknown area visible
 // within laser range from n positions sampled around a candidate, by ray casting on the current map.
 #pragma once
 #include <cmath>

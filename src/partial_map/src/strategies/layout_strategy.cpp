@@ -29,7 +29,7 @@ StrategyResult LayoutStrategy::evaluate(const StrategyContext& ctx) {
     any_tied = true;
   }
   if (!any_tied) {
-    // SPEC §4 item 3: F' is empty while reachable frontiers may remain, so exploration still completes.
+    // doc/thesis_choices.md item 3: F' is empty while reachable frontiers may remain, so exploration still completes.
     r.fallback = true;
     r.fallback_reason = "no reachable frontier tied to a partial room";
     nbv_.scoreWithVisibleArea(ctx, &r.evaluations);

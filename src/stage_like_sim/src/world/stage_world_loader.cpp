@@ -101,7 +101,7 @@ class StageDescriber {
 
   // Stage keeps apart what rangers see (ranger_return, < 0 = transparent) and what position models
   // collide with (obstacle_return). The simulator has one ground-truth grid for the laser and for
-  // collisions (SPEC §6), so a model is an obstacle when either sees it: a wall the laser sees is
+  // collisions (doc/interfaces.md, Worlds), so a model is an obstacle when either sees it: a wall the laser sees is
   // solid (Stage's stock map.inc sets the floorplan's obstacle_return 0, and a robot would otherwise
   // drive through every stock floorplan), and only a model neither sees (a `zone`) is left out.
   bool isObstacle(const Entity& e) {
@@ -264,7 +264,7 @@ class StageDescriber {
     r.where = e.where;
     r.pose_where = e.locationOf("pose");
     r.pose = readPose(e, "pose");
-    if (e.has("ctrl"))  // e.g. simple.world's "wander": /cmd_vel drives our robot (SPEC §2)
+    if (e.has("ctrl"))  // e.g. simple.world's "wander": /cmd_vel drives our robot (doc/interfaces.md)
       warn(e.locationOf("ctrl"), "controller '" + e.string("ctrl", "") + "' (ctrl) is not run; the robot follows /cmd_vel");
     const auto vb = e.tuple("velocity_bounds");  // [xmin xmax ymin ymax zmin zmax amin amax]
     if (vb.size() == 8) {

@@ -1,4 +1,4 @@
-"""Run one episode as an isolated ROS graph (issue 8): own master on a free 127.0.0.1 port,
+"""Run one episode as an isolated ROS graph: own master on a free 127.0.0.1 port,
 own ROS_LOG_DIR and ROS_HOME, the whole stack started by launch/explore.launch, stopped by
 process group on completion, crash, hang or timeout. Results land in the episode folder.
 """

@@ -1,4 +1,4 @@
-"""Estimated wall time of a sweep, printed before it starts (issue 8).
+"""Estimated wall time of a sweep, printed before it starts.
 
 Per episode: the mean wall time of finished episodes of the same world and strategy in DIR,
 else scaled by free area from finished episodes of the same strategy (layout strategies cost more

@@ -1,4 +1,4 @@
-"""The oracle bound of a world (issue 8): with the full map known, a short tour that sees every
+"""The oracle bound of a world: with the full map known, a short tour that sees every
 reachable free cell within laser range; its time at the robot's maximum speed is the yardstick
 for the strategies' times (ratio strategy / oracle).
 

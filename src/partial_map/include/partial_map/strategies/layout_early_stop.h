@@ -1,4 +1,4 @@
-// The layout-service call and the early-stop rule of thesis §4.4 (SPEC §4 item 5), shared by every
+// The layout-service call and the early-stop rule of thesis §4.4 (doc/thesis_choices.md item 5), shared by every
 // strategy that consults the layout: `layout` (reports the rule), `layout_es` and `nbv_es` (act on it).
 #pragma once
 #include "partial_map/strategies/exploration_strategy.h"
@@ -7,7 +7,7 @@
 namespace partial_map {
 
 // Calls the oracle (none configured counts as a failure) and records the call in *r: layout_called,
-// layout_latency_s, and on failure fallback with its reason (SPEC §4 item 3: every fallback is logged).
+// layout_latency_s, and on failure fallback with its reason (doc/thesis_choices.md item 3: every fallback is logged).
 LayoutPrediction consultLayout(LayoutOracle* oracle, const StrategyContext& ctx, StrategyResult* r);
 
 // A reachable frontier at least min_length_m long that the layout ties to no partial room (an opening

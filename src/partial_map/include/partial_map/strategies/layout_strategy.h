@@ -1,5 +1,5 @@
-// `layout` (*with L*, thesis §4.2.3-4.2.4, SPEC §4 items 1-3) and `layout_es` (plus the early stop
-// of §4.4, SPEC §4 item 5).
+// `layout` (*with L*, thesis §4.2.3-4.2.4, doc/thesis_choices.md items 1–3) and `layout_es` (plus the early stop
+// of §4.4, doc/thesis_choices.md item 5).
 #pragma once
 #include <memory>
 

@@ -1,4 +1,4 @@
-// `nbv` (*without L*, SPEC §4 item 4): gain = visible unknown area, utility alpha*d~ + (1-alpha)*i~.
+// `nbv` (*without L*, doc/thesis_choices.md item 4): gain = visible unknown area, utility alpha*d~ + (1-alpha)*i~.
 #pragma once
 #include "partial_map/strategies/exploration_strategy.h"
 #include "partial_map/visible_area_gain.h"

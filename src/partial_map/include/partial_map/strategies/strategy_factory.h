@@ -16,7 +16,7 @@ struct StrategyParams {
   VisibleAreaParams view;
   // layout_es / nbv_es (and the rule `layout` reports): no early stop while a reachable frontier at
   // least this long [m] is tied to no partial room (an opening the layout does not describe);
-  // 0 = SPEC §4 item 5 as written.
+  // 0 = doc/thesis_choices.md item 5 as written.
   double es_open_frontier_length = 0.0;
 };
 

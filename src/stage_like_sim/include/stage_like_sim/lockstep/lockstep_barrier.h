@@ -1,4 +1,4 @@
-// Lockstep (SPEC §8, "Lockstep is what sync:=true means"; README "Lockstep"): the simulator's side
+// Lockstep (doc/interfaces.md, "Lockstep is what sync:=true means"; README "Lockstep"): the simulator's side
 // of the handshake, without ROS. The simulator publishes a step (its clock standing at one stamp),
 // releases the consumers stage by stage (stage 0 first, so a later stage reads what the earlier ones
 // published for the same step), and moves on only when every consumer of every stage has said

@@ -32,7 +32,7 @@ struct LoopClosureParams {
   // async, >= 0: the result of an attempt started at a scan stamped s is swapped in at the first scan
   // stamped s + apply_after or later, waiting for the worker if needed, and max_duty is not applied:
   // which scans see the closure then depends on the scans alone, not on how fast the worker ran
-  // (lockstep, SPEC §8). < 0: as soon as the worker is done (wall time decides).
+  // (lockstep, doc/interfaces.md). < 0: as soon as the worker is done (wall time decides).
   double apply_after = -1.0;       // [s of scan time]
   double min_correction = 0.05;    // an accepted loop moving the pose less than this [m] ...
   double min_correction_yaw = 0.005;  // ... and this [rad] only adds its constraint (no re-render)

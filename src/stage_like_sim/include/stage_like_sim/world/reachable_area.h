@@ -1,4 +1,4 @@
-// The ground truth used to measure exploration (SPEC §5): the free cells the
+// The ground truth used to measure exploration (doc/interfaces.md, Measurements): the free cells the
 // robot can reach from its start pose. Configuration space: cells whose centre
 // is at least robot radius + half a cell from every obstacle cell centre
 // (exact distance transform). Flood fill (4-connected) from the start cell
