@@ -3,8 +3,8 @@
   <name>map_formats</name>
   <version>0.1.0</version>
   <description>
-    The one Python reader of each map file format the tools share: map_server maps (YAML + image, with
-    map_server's trinary classification) and the subset of Stage worldfiles the Python tools need
+    Readers of the map file formats the Python tools share, one per format: map_server maps (YAML +
+    image, with map_server's trinary classification) and the subset of Stage worldfiles the tools need
     (floorplan bitmap and placement, robot pose, laser range). ROS-free.
   </description>
   <maintainer email="dev@example.com">Exploration team</maintainer>

@@ -26,7 +26,8 @@ def test_default_command_is_roslaunch_with_the_contract_arguments(tmp_path, monk
     command = episode_command(_episode(), "/r/e", config, 12345)
     assert command[:4] == ["roslaunch", "-p", "12345", "/nowhere/explore.launch"]
     assert set(command[4:]) == {"world:=/tmp/w.world", "strategy:=nbv", "alpha:=0.5", "seed:=0",
-                                "results_dir:=/r/e", "time_limit:=600", "sync:=true", "start:=1,2,0.5"}
+                                "results_dir:=/r/e", "time_limit:=600", "sync:=true", "start:=1,2,0.5",
+                                "real_time_factor:=0"}
 
 
 def test_finished_episode_is_isolated_and_summarised(tmp_path, fake_launch):

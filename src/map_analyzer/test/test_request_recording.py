@@ -1,7 +1,7 @@
 """Recording of layout-service requests (~record_dir) and their replay (benchmark_latency --replay).
 
 The node's handler records real requests; loading them back must give the same grid and
-frontiers, and replaying them through service_call.answer (the function the node calls) must
+frontiers, and replaying them through ros_service_call.answer (the function the node calls) must
 give the very answer the node gave.
 """
 import glob
@@ -73,7 +73,7 @@ def test_save_and_load_round_trip(tmp_path):
 def test_node_records_and_replay_gives_the_same_answers(tmp_path, monkeypatch):
     from explore_msgs.srv import PredictLayoutResponse
     from map_analyzer import LayoutParams
-    from map_analyzer.service_call import answer, request_message
+    from map_analyzer.ros_service_call import answer, request_message
     mod, svc = _node(monkeypatch, tmp_path)
     assert svc.recorder is not None
     sent, resps = [], []
