@@ -1,5 +1,5 @@
 # profile:=default (launch/explore.launch): the frontier rules of frontier_rules.h, chosen once for
-# every world from doc/measurements/2026-12-18-exploration-tail.md (env01 and env06, nbv); each key is in the package README.
+# every world from doc/measurements/2026-12-18-exploration-tail.md (env01 and env06, nbv); each key is in doc/exploration_node.md.
 min_frontier_size: 0.3           # m (explore_lite's min_frontier_size): the old 3 cells at 0.1 m, now in metres
 drop_unreachable_frontiers: true # the robot's disc cannot get there through known free space
 min_visible_unknown: 0.5         # m^2 visible from the goal: below it, goals added 0.1 % explored in 2300 s
