@@ -1,4 +1,4 @@
-# Defaults of every map_analyzer parameter (see README). Lengths in m, areas in m^2.
+# Defaults of every map_analyzer parameter (see doc/parameters.md). Lengths in m, areas in m^2.
 occupied_threshold: 65
 speckle_max_area: 0.03
 clutter_max_length: 1.5
