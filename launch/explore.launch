@@ -11,7 +11,7 @@
   <arg name="goal_clearance" default="0.3" doc="m: candidates closer to a wall move to the nearest cell this far from one; 0 = Algorithm 3's middle cell"/>
   <arg name="es_open_frontier_length" default="0" doc="m: layout_es / nbv_es do not stop while a frontier this long is tied to no partial room; 0 = doc/thesis_choices.md item 5 as written"/>
   <arg name="profile" default="default"
-       doc="default: frontier rules and goal handling of doc/exploration_tail.md (small / unreachable / explored frontiers dropped, preemption confirmed on a second map, progress timeout); thesis: every frontier is a goal, goals preempted at once and failed after 180 s (config/profiles/PROFILE/)"/>
+       doc="default: frontier rules and goal handling of doc/measurements/2026-12-18-exploration-tail.md (small / unreachable / explored frontiers dropped, preemption confirmed on a second map, progress timeout); thesis: every frontier is a goal, goals preempted at once and failed after 180 s (config/profiles/PROFILE/)"/>
   <arg name="seed" default="0" doc="simulator noise seed"/>
   <arg name="loop_closure" default="true" doc="grid_slam closes loops (pose graph + re-render); false = scan matching only"/>
   <arg name="sync" default="true" doc="lockstep (doc/interfaces.md): the clock advances a step only when grid_slam, the planner and the navigator are done with the previous one, and stands still while a goal / layout is computed; false = free-running (interactive)"/>

@@ -27,7 +27,7 @@ class ExplorationNode {
     pnh.param("nbv_rays", strategy_params_.view.num_rays, 0);
     pnh.param("nbv_threads", strategy_params_.view.num_threads, 2);
     pnh.param("frontier_min_size", goal_params_.frontier.min_size, 3);
-    // Frontier rules (frontier_rules.h, doc/exploration_tail.md); each is off at 0 / false, which
+    // Frontier rules (frontier_rules.h, doc/measurements/2026-12-18-exploration-tail.md); each is off at 0 / false, which
     // is the thesis's behaviour (config/profiles/thesis).
     pnh.param("min_frontier_size", goal_params_.rules.min_size_m, 0.3);
     pnh.param("drop_unreachable_frontiers", goal_params_.rules.drop_unreachable, true);

@@ -58,7 +58,7 @@ TEST(FrontierRules, OneCellSpeckAlongAWallIsTooSmall) {
   EXPECT_EQ(explorableFrontiers(g, robot, GoalBlacklist{}, p).frontiers.size(), 1u);
 }
 
-// What most of the tail of doc/exploration_tail.md is: the unseen inside of a thick wall. Its
+// What most of the tail of doc/measurements/2026-12-18-exploration-tail.md is: the unseen inside of a thick wall. Its
 // frontier runs 0.5 m along the wall, long enough for every size rule, but only 5 unknown cells lie
 // behind it, so it is explored as far as the laser can tell.
 TEST(FrontierRules, UnseenInsideOfAThickWallIsLittleUnknown) {

@@ -1,7 +1,7 @@
 // The navigator's per-request log (decisions.jsonl beside goals.csv): every goal request with the
 // frontiers it saw and what became of its answer, and every frontier check while driving with how
 // far the current goal was from the nearest frontier cell. One JSON object a line. It is what
-// doc/exploration_tail.md reads to tell what the goals after 99 % explored were aimed at.
+// doc/measurements/2026-12-18-exploration-tail.md reads to tell what the goals after 99 % explored were aimed at.
 #pragma once
 #include <string>
 #include <vector>

@@ -2,7 +2,7 @@
 // robot drives to it, how much unknown it borders, and whether the robot's disc can get to it through
 // known free space. Logged with every goal decision (navigator goals.csv / decisions.jsonl) and read
 // by the frontier rules (frontier_rules.h). Not part of the thesis: the data behind
-// doc/exploration_tail.md.
+// doc/measurements/2026-12-18-exploration-tail.md.
 #pragma once
 #include <vector>
 

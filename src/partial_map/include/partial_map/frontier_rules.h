@@ -2,7 +2,7 @@
 // minimum size; after ~99 % of a building is mapped that leaves frontiers that lead nowhere: the
 // unseen inside of thick walls and the shadows of corners along mapped walls (a few cells of
 // unknown behind them), and openings the laser sees through but the robot's disc cannot pass.
-// doc/exploration_tail.md measured them: half of an exploration's time went to such goals. Each
+// doc/measurements/2026-12-18-exploration-tail.md measured them: half of an exploration's time went to such goals. Each
 // rule drops a frontier with its reason (counted in summary.json frontiers_dropped); every rule is
 // off at its zero value, which is the thesis's behaviour (launch profile:=thesis).
 #pragma once

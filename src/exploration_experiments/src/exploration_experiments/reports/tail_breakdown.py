@@ -1,6 +1,6 @@
 """rosrun exploration_experiments tail_breakdown EPISODE_DIR [--from PCT] [--world PATH]: what the goals chosen after
 PCT % explored (default 99) were aimed at, from the episode's goals.csv and decisions.jsonl
-(partial_map's doc/exploration_tail.md).
+(partial_map's doc/measurements/2026-12-18-exploration-tail.md).
 
 Each goal: when chosen, explored %, the frontier's size (cells, m), the unknown cells behind it and the
 pocket they belong to, whether the robot's disc reaches it, the visible unknown area, straight / path
