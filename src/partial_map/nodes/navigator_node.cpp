@@ -233,6 +233,7 @@ class NavigatorNode {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "navigator");
   ros::NodeHandle nh, pnh("~");
+  if (!partial_map::runArgumentsUsable(pnh)) return 2;  // the navigator is required: the launch ends
   ros::AsyncSpinner spinner(2);
   spinner.start();
   partial_map::NavigatorNode node(nh, pnh);

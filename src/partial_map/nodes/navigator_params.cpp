@@ -1,6 +1,9 @@
 #include "navigator_params.h"
 
+#include <ros/console.h>
 #include <ros/this_node.h>
+
+#include "partial_map/run_arguments.h"
 
 namespace partial_map {
 
@@ -50,6 +53,13 @@ NavigatorSettings loadNavigatorSettings(ros::NodeHandle& pnh) {
   pnh.param("lockstep_input_timeout", s.lockstep_input_timeout, 10.0);
   s.lockstep_name = pnh.param<std::string>("lockstep_name", ros::this_node::getName().substr(1));
   return s;
+}
+
+bool runArgumentsUsable(ros::NodeHandle& pnh) {
+  const NavigatorSettings s = loadNavigatorSettings(pnh);
+  const std::string error = checkRunArguments(s.identity.strategy, s.identity.alpha, s.loop.time_limit);
+  if (!error.empty()) ROS_FATAL("navigator: %s", error.c_str());
+  return error.empty();
 }
 
 }  // namespace partial_map

@@ -21,4 +21,8 @@ struct NavigatorSettings {
 
 NavigatorSettings loadNavigatorSettings(ros::NodeHandle& pnh);
 
+// False, after one ROS_FATAL line saying which, when the strategy, α or time limit cannot be used
+// (a typo on the launch line; checkRunArguments).
+bool runArgumentsUsable(ros::NodeHandle& pnh);
+
 }  // namespace partial_map
