@@ -1,7 +1,10 @@
 // Format dispatch and start-pose validation (see world_loader.h).
 #include "stage_like_sim/world/world_loader.h"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <vector>
 
 #include "stage_like_sim/world/disc_collision.h"
 #include "stage_like_sim/world/map_server_loader.h"
@@ -13,6 +16,26 @@ namespace {
 
 bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// explore.launch turns a bundled name into worlds/NAME/NAME.world; for a name that is not there, say
+// which names are (the folders of worlds/ holding their own NAME.world).
+std::string bundledNamesHint(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  const fs::path folder = p.parent_path(), worlds = folder.parent_path();
+  if (p.stem() != folder.filename() || worlds.filename() != "worlds") return "";
+  std::error_code ec;
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(worlds, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_directory(ec) && fs::exists(entry.path() / (name + ".world"), ec)) names.push_back(name);
+  }
+  if (names.empty()) return "";
+  std::sort(names.begin(), names.end());
+  std::string hint = "no bundled world '" + p.stem().string() + "'; bundled:";
+  for (const auto& n : names) hint += " " + n;
+  return hint;
 }
 
 }  // namespace
@@ -33,6 +56,11 @@ void checkStartPose(const GridMap& grid, const Pose2D& pose, double radius, cons
 LoadedWorld loadWorld(const std::string& path, const WorldLoadOptions& options) {
   LoadedWorld out;
   SourceLocation pose_where{path, 0};
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    const std::string hint = bundledNamesHint(path);
+    throw WorldError(path, hint.empty() ? "no such world file" : hint);
+  }
   if (endsWith(path, ".yaml") || endsWith(path, ".yml")) {
     out.description = loadMapServerWorld(path);
     if (!options.start_pose)

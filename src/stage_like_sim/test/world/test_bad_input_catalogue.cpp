@@ -151,3 +151,15 @@ TEST(BadInputCatalogue, MapServerImages) {
   const Loaded deep = load(dir, "deep.yaml", withStart());
   EXPECT_TRUE(deep.ok) << deep.error;
 }
+
+TEST(BadInputCatalogue, UnknownWorldNames) {
+  // explore.launch world:=NAME looks for worlds/NAME/NAME.world: a wrong name lists the bundled ones.
+  const std::string root = test_helpers::tempDir();
+  std::system(("mkdir -p " + root + "/worlds/alpha " + root + "/worlds/beta " + root + "/worlds/notes").c_str());
+  test_helpers::writeFile(root + "/worlds/alpha", "alpha.world", "");
+  test_helpers::writeFile(root + "/worlds/beta", "beta.world", "");
+  const Loaded unknown = load(root + "/worlds/gamma", "gamma.world");
+  EXPECT_EQ(unknown.error, "gamma.world: no bundled world 'gamma'; bundled: alpha beta") << unknown.error;
+  const Loaded elsewhere = load(root, "missing.world");
+  EXPECT_EQ(elsewhere.error, "missing.world: no such world file");
+}
