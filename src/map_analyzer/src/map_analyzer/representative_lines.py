@@ -16,9 +16,9 @@ happens to lie in a doorway has zero coverage, and DBSCAN (single linkage throug
 edge) merges the two rooms; the thesis's pure coverage weight has that weakness.
 
 Hough only returns segments with `hough_vote_length` of edge support, so the short wall pieces
-that frame doorways are missed: the 0.3 m stub between two doors side by side, the jambs of
+that frame doorways are missed: the 0.3 m piece of wall between two doors side by side, the jambs of
 open-fronted cubicles, the end of a partition wall meeting the line. Their gaps then look wider
-than a door (two doors and the stub between them: 2.3 m) or end nowhere, and the rooms merge
+than a door (two doors and the wall piece between them: 2.3 m) or end nowhere, and the rooms merge
 (most unmatched rooms of the laser-traced plans). So the observed wall of a line (§4.3.1's
 coverage) is also read off the occupancy grid: runs of wall cells within `band` of the line
 (the line is the wall's centre) are added to the segments' projections, then doorways are
