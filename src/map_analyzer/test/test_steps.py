@@ -117,8 +117,8 @@ def test_line_goes_through_the_wall_holding_most_length():
 
 
 def test_wall_stub_between_two_doors_read_off_the_grid():
-    # Wall y = 5.0 (0.2 m thick) from x 0..3, a 0.3 m stub at 4..4.3, wall from 5.3: two 1 m
-    # doors. Hough gives no segment on the stub, so the gap 3..5.3 looks wider than a door.
+    # Wall y = 5.0 (0.2 m thick) from x 0..3, a 0.3 m wall piece at 4..4.3, wall from 5.3: two 1 m
+    # doors. Hough gives no segment on that piece, so the gap 3..5.3 looks wider than a door.
     occ = np.zeros((100, 120), bool)
     occ[49:51, 0:30] = True
     occ[49:51, 40:43] = True

@@ -7,7 +7,7 @@ from world_generator.houseexpo_importer import HouseExpoError, import_houseexpo
 from world_generator.import_cli import import_houseexpo_main
 
 # A 10 m x 6 m house in the HouseExpo format: the contour of the free space (with a 0.1 m
-# wall stub poking in from the left), a bedroom, a kitchen and a hallway.
+# short wall poking in from the left), a bedroom, a kitchen and a hallway.
 HOUSE = {
     "id": "0a1b2c", "room_num": 3, "bbox": {"min": [0, 0], "max": [10, 6]},
     "verts": [[0, 0], [10, 0], [10, 6], [0, 6], [0, 3.1], [3.0, 3.1], [3.0, 3.0], [0, 3.0]],
