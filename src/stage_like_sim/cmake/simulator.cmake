@@ -44,6 +44,7 @@ if(CATKIN_ENABLE_TESTING)
     test/world/test_map_server_loader.cpp
     test/world/test_ray_casting.cpp
     test/world/test_reachable_area.cpp
+    test/world/test_sensor_schedule.cpp
     test/world/test_simulation.cpp
     test/world/test_stage_features.cpp
     test/world/test_stage_simple_world.cpp

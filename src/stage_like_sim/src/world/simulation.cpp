@@ -8,15 +8,14 @@ namespace stage_like_sim {
 
 Simulation::Simulation(GridMap grid, Pose2D start, const SimulationConfig& config)
     : grid_(std::move(grid)), config_(config), start_(start), rng_(config.seed),
-      checker_(grid_, config.robot_radius), laser_(config.laser) {
+      checker_(grid_, config.robot_radius), laser_(config.laser),
+      scan_schedule_(config.laser_rate > 0 ? config.laser_rate : 1.0),
+      odom_schedule_(config.odom_rate > 0 ? config.odom_rate : 1.0) {
   if (!(config_.physics_dt > 0)) throw std::invalid_argument("physics_dt must be positive");
   if (!(config_.laser_rate > 0) || !(config_.odom_rate > 0)) throw std::invalid_argument("rates must be positive");
   const double substep = 0.5 * std::min(grid_.resolution(), config_.robot_radius);
   robot_ = std::make_unique<DiffDriveRobot>(checker_, start, config_.limits, substep);
   odom_ = std::make_unique<OdometryModel>(config_.odom_noise, rng_);
-  // Sensors fire at multiples of their period: 10 Hz gives scans at 0.1, 0.2, ... s.
-  next_scan_ = 1.0 / config_.laser_rate;
-  next_odom_ = 1.0 / config_.odom_rate;
 }
 
 void Simulation::setCommand(double linear, double angular) {
@@ -32,21 +31,18 @@ Simulation::Events Simulation::step() {
   stall_accum_ |= robot_->step(timed_out ? 0.0 : cmd_v_, timed_out ? 0.0 : cmd_w_, config_.physics_dt);
   odom_->update(before, robot_->pose());
   ++steps_;
-  const double t = time(), eps = 1e-9;
-  if (t + eps >= next_scan_) {
+  // Sensors fire at multiples of their period: 10 Hz gives scans at 0.1, 0.2, ... s.
+  const double t = time();
+  if (scan_schedule_.due(t)) {
     // The collision checker's clearance field doubles as the laser's skip distance (same ranges).
     laser_.scan(grid_, robot_->pose(), rng_, ranges_, checker_.clearance().data());
     scan_time_ = t;
     ev.scan = true;
-    next_scan_ += 1.0 / config_.laser_rate;
-    if (next_scan_ < t) next_scan_ = t + 1.0 / config_.laser_rate;
   }
-  if (t + eps >= next_odom_) {
+  if (odom_schedule_.due(t)) {
     ev.odom = true;
     stall_reported_ = stall_accum_;
     stall_accum_ = false;
-    next_odom_ += 1.0 / config_.odom_rate;
-    if (next_odom_ < t) next_odom_ = t + 1.0 / config_.odom_rate;
   }
   return ev;
 }

@@ -14,6 +14,7 @@
 #include "stage_like_sim/world/grid_map.h"
 #include "stage_like_sim/world/laser_model.h"
 #include "stage_like_sim/world/odometry_model.h"
+#include "stage_like_sim/world/sensor_schedule.h"
 #include "stage_like_sim/world/reachable_area.h"
 
 namespace stage_like_sim {
@@ -69,7 +70,7 @@ class Simulation {
   double scan_time_ = 0.0;
   uint64_t steps_ = 0;
   double cmd_v_ = 0.0, cmd_w_ = 0.0, cmd_time_ = 0.0;
-  double next_scan_ = 0.0, next_odom_ = 0.0;
+  SensorSchedule scan_schedule_, odom_schedule_;
   bool stall_accum_ = false, stall_reported_ = false;
   std::unique_ptr<ReachableArea> reachable_;
 };
