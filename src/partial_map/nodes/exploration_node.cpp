@@ -32,6 +32,12 @@ class ExplorationNode {
     pnh.param("min_frontier_size", goal_params_.rules.min_size_m, 0.3);
     pnh.param("drop_unreachable_frontiers", goal_params_.rules.drop_unreachable, true);
     pnh.param("min_visible_unknown", goal_params_.rules.min_visible_unknown_m2, 0.5);
+    // The floor of Eq. 4.3's gain normalisation (utility.h; doc/exploration_node.md); 0 is the thesis's.
+    pnh.param("gain_normalization_floor", goal_params_.gain_normalization_floor, 10.0);
+    if (goal_params_.gain_normalization_floor < 0.0) {
+      ROS_WARN("exploration: ~gain_normalization_floor %.2f is negative, using 0", goal_params_.gain_normalization_floor);
+      goal_params_.gain_normalization_floor = 0.0;
+    }
     pnh.param("es_open_frontier_length", strategy_params_.es_open_frontier_length, 0.0);
     pnh.param("robot_radius", goal_params_.costmap.robot_radius, 0.2);
     pnh.param("inflation_radius", goal_params_.costmap.inflation_radius, 0.4);

@@ -68,7 +68,8 @@ NextGoalResult selectNextGoal(const GridMap& grid, const Cell& robot, Exploratio
     const FootprintReach reach(grid, start, params.costmap.robot_radius);
     out.properties = describeFrontiers(grid, start, out.frontiers, distances, reach, true, params.describe_range);
   }
-  const StrategyContext ctx{grid, start, out.frontiers, distances, params.distance_metric};
+  const StrategyContext ctx{grid, start, out.frontiers, distances, params.distance_metric,
+                            params.gain_normalization_floor};
   out.strategy = strategy.evaluate(ctx);
   if (out.strategy.early_stop) {
     out.status = GoalStatus::kEarlyStop;

@@ -36,3 +36,20 @@ TEST(Utility, WeightedSumAndAlphaExtremes) {
   const auto only_gain = weightedUtility(d, i, 0.0);
   EXPECT_LT(only_gain[0], only_gain[1]);
 }
+
+TEST(Utility, GainFloorKeepsSmallGainsSmall) {
+  // Only pockets left (0.5 and 2 m^2): Eq. 4.3 alone makes the far pocket worth a room and it wins;
+  // with a 10 m^2 floor the gains stay small and the near one wins.
+  const std::vector<double> d{5.0, 12.0}, i{0.5, 2.0};
+  const auto plain = weightedUtility(d, i, 0.5);
+  EXPECT_GT(plain[1], plain[0]);
+  const auto floored = weightedUtility(d, i, 0.5, 10.0);
+  EXPECT_GT(floored[0], floored[1]);
+  EXPECT_DOUBLE_EQ(normalizedGains(i, 10.0)[1], 0.2);
+}
+
+TEST(Utility, GainFloorBelowTheLargestGainChangesNothing) {
+  const std::vector<double> d{5.0, 12.0, 20.0}, i{15.0, 40.0, 80.0};
+  EXPECT_EQ(weightedUtility(d, i, 0.5, 10.0), weightedUtility(d, i, 0.5));
+  EXPECT_EQ(normalizedGains({0.0, 0.0}, 10.0), (std::vector<double>{0.0, 0.0}));
+}

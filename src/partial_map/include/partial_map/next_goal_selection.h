@@ -22,6 +22,7 @@ struct NextGoalParams {
   CostmapParams costmap;
   int robot_search_radius_cells = 5;  // the robot's cell may read occupied through SLAM noise
   DistanceMetric distance_metric = DistanceMetric::kPath;  // d of Eq. 4.1 (thesis: Euclidean)
+  double gain_normalization_floor = 0.0;  // m^2 (utility.h normalizedGains; thesis 0)
   GoalClearanceParams goal_clearance;  // candidates moved off walls before they are scored
   FrontierRules rules;                  // frontiers not worth a goal, dropped with a reason
   // Properties of every frontier for the decision log (frontier_properties.h); the visible unknown

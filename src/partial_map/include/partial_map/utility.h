@@ -7,9 +7,13 @@ namespace partial_map {
 // d~ = (d_max - d) / d_max (Eq. 4.2) with d_max the maximum over the given candidates;
 // 1 for every candidate when d_max is 0.
 std::vector<double> normalizedDistances(const std::vector<double>& d);
-// i~ = i / i_max (Eq. 4.3); 0 for every candidate when i_max is 0.
-std::vector<double> normalizedGains(const std::vector<double>& i);
+// i~ = i / max(i_max, floor) (Eq. 4.3 with floor 0); 0 for every candidate when that is 0. With a
+// floor, gains that are all small stay small: Eq. 4.3 alone scales the best of a few 1 m^2 pockets to 1,
+// as if it were a room, and the weighted sum then crosses the building for it (doc/exploration_node.md
+// `~gain_normalization_floor`).
+std::vector<double> normalizedGains(const std::vector<double>& i, double floor = 0.0);
 // u = alpha * d~ + (1 - alpha) * i~ (weighted sum: the printed product makes alpha meaningless).
-std::vector<double> weightedUtility(const std::vector<double>& d, const std::vector<double>& i, double alpha);
+std::vector<double> weightedUtility(const std::vector<double>& d, const std::vector<double>& i, double alpha,
+                                    double gain_floor = 0.0);
 
 }  // namespace partial_map

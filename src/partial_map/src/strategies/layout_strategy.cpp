@@ -43,7 +43,7 @@ StrategyResult LayoutStrategy::evaluate(const StrategyContext& ctx) {
       i.push_back(tied[k].gain);
       which.push_back(k);
     }
-  const std::vector<double> u = weightedUtility(d, i, alpha_);
+  const std::vector<double> u = weightedUtility(d, i, alpha_, ctx.gain_floor);
   for (std::size_t k = 0; k < which.size(); ++k) tied[which[k]].utility = u[k];
   r.evaluations = std::move(tied);
   return r;

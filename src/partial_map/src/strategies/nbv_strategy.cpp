@@ -30,7 +30,7 @@ void NbvStrategy::scoreWithVisibleArea(const StrategyContext& ctx, std::vector<F
     d.push_back((*evals)[k].distance);
     i.push_back((*evals)[k].gain);
   }
-  const std::vector<double> u = weightedUtility(d, i, alpha_);
+  const std::vector<double> u = weightedUtility(d, i, alpha_, ctx.gain_floor);
   for (std::size_t k = 0; k < which.size(); ++k) (*evals)[which[k]].utility = u[k];
 }
 

@@ -2,3 +2,4 @@
 min_frontier_size: 0.0
 drop_unreachable_frontiers: false
 min_visible_unknown: 0.0
+gain_normalization_floor: 0.0   # Eq. 4.3 as printed: i / i_max

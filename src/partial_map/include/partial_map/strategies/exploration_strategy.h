@@ -30,6 +30,7 @@ struct StrategyContext {
   const std::vector<Frontier>& frontiers;
   const PathDistanceField& distances;
   DistanceMetric metric = DistanceMetric::kPath;
+  double gain_floor = 0.0;  // m^2, the floor of Eq. 4.3's normalisation (utility.h normalizedGains)
 };
 
 struct StrategyResult {
