@@ -58,6 +58,9 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(${t} test/${t}.cpp)
     target_link_libraries(${t} ${PROJECT_NAME}_exploration gtest_main)
   endforeach()
+  # The nodes' message conversions (no master needed).
+  catkin_add_gtest(test_ros_conversions nodes/test_ros_conversions.cpp nodes/ros_conversions.cpp)
+  target_link_libraries(test_ros_conversions ${PROJECT_NAME}_exploration ${catkin_LIBRARIES} gtest_main)
 endif()
 
 if(CATKIN_ENABLE_TESTING)

@@ -95,7 +95,6 @@ class ExplorationNode {
     }
     if (req.frontiers_only) return onFrontiersOnly(req, grid, t0, res);
     const std::string name = req.strategy.empty() ? default_strategy_ : req.strategy;
-    layout_->setMap(&req.map);
     std::unique_ptr<ExplorationStrategy> strategy = makeStrategy(name, strategy_params_, layout_);
     if (!strategy) {
       ROS_ERROR("exploration: unknown strategy '%s' in request", name.c_str());
@@ -106,7 +105,6 @@ class ExplorationNode {
     const GoalBlacklist blacklist = blacklistOf(req);
 
     const NextGoalResult result = selectNextGoal(grid, robot, *strategy, blacklist, goal_params_);
-    layout_->setMap(nullptr);
 
     res.status = static_cast<uint8_t>(result.status);
     res.chosen_frontier_id = result.chosen_frontier_id;

@@ -25,14 +25,10 @@ struct PendingCall {
 
 LayoutPrediction LayoutServiceClient::predict(const GridMap& grid, const std::vector<Frontier>& frontiers) {
   LayoutPrediction out;
-  if (!map_) {
-    out.error = "no map given to the layout client";
-    return out;
-  }
   // No ros::service::exists() probe first: it costs a master look-up and a connection of its own,
   // and a down service makes the call itself fail at once (reported below).
   auto call = std::make_shared<PendingCall>();
-  call->srv.request.map = *map_;
+  call->srv.request.map = toOccupancyGrid(grid, map_frame_, ros::Time::now());
   for (const Frontier& f : frontiers) call->srv.request.frontiers.push_back(toFrontierMsg(grid, f));
   const auto t0 = std::chrono::steady_clock::now();
   std::thread([call, service = service_]() {

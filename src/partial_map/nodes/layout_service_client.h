@@ -3,23 +3,22 @@
 #pragma once
 #include <string>
 
-#include <nav_msgs/OccupancyGrid.h>
-
 #include "partial_map/strategies/layout_oracle.h"
 
 namespace partial_map {
 
 class LayoutServiceClient : public LayoutOracle {
  public:
-  LayoutServiceClient(std::string service, double timeout_s) : service_(std::move(service)), timeout_s_(timeout_s) {}
-  // The map message of the current request (forwarded unchanged to the analyzer).
-  void setMap(const nav_msgs::OccupancyGrid* map) { map_ = map; }
+  // map_frame: the frame of the maps sent (map_analyzer stamps its markers with it).
+  LayoutServiceClient(std::string service, double timeout_s, std::string map_frame = "map")
+      : service_(std::move(service)), timeout_s_(timeout_s), map_frame_(std::move(map_frame)) {}
+  // Sends `grid` itself (same cells, resolution and origin as the request's map it was made from).
   LayoutPrediction predict(const GridMap& grid, const std::vector<Frontier>& frontiers) override;
 
  private:
   std::string service_;
   double timeout_s_;
-  const nav_msgs::OccupancyGrid* map_ = nullptr;
+  std::string map_frame_;
 };
 
 }  // namespace partial_map

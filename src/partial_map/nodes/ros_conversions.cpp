@@ -29,6 +29,20 @@ bool toGridMap(const nav_msgs::OccupancyGrid& msg, GridMap* grid, std::string* e
   return true;
 }
 
+nav_msgs::OccupancyGrid toOccupancyGrid(const GridMap& grid, const std::string& frame_id, const ros::Time& stamp) {
+  nav_msgs::OccupancyGrid msg;
+  msg.header.frame_id = frame_id;
+  msg.header.stamp = stamp;
+  msg.info.width = static_cast<std::uint32_t>(grid.width());
+  msg.info.height = static_cast<std::uint32_t>(grid.height());
+  msg.info.resolution = static_cast<float>(grid.resolution());
+  msg.info.origin.position.x = grid.originX();
+  msg.info.origin.position.y = grid.originY();
+  msg.info.origin.orientation.w = 1.0;
+  msg.data.assign(grid.data().begin(), grid.data().end());
+  return msg;
+}
+
 geometry_msgs::Point toPoint(const GridMap& grid, const Cell& c) {
   geometry_msgs::Point p;
   const Point2 w = grid.cellCenter(c);

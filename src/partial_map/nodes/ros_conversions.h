@@ -9,6 +9,7 @@
 #include <geometry_msgs/Pose.h>
 #include <geometry_msgs/Quaternion.h>
 #include <nav_msgs/OccupancyGrid.h>
+#include <ros/time.h>
 
 #include "partial_map/frontier_detection.h"
 #include "partial_map/frontier_properties.h"
@@ -19,6 +20,8 @@ namespace partial_map {
 
 // False (with the reason) for an empty or inconsistent grid, or a rotated origin.
 bool toGridMap(const nav_msgs::OccupancyGrid& msg, GridMap* grid, std::string* error);
+// The inverse of toGridMap (an unrotated origin).
+nav_msgs::OccupancyGrid toOccupancyGrid(const GridMap& grid, const std::string& frame_id, const ros::Time& stamp);
 geometry_msgs::Point toPoint(const GridMap& grid, const Cell& c);
 explore_msgs::Frontier toFrontierMsg(const GridMap& grid, const Frontier& f);
 explore_msgs::FrontierProperties toPropertiesMsg(const FrontierProperties& p, const std::string& dropped_reason = "");
