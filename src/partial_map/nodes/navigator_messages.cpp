@@ -39,6 +39,7 @@ GoalAnswer toGoalAnswer(const explore_msgs::GetNextGoal& srv, bool ok, unsigned 
   for (const auto& f : res.dropped_frontiers) a.dropped_frontiers.push_back(toAnswerFrontier(f));
   for (const auto& p : res.dropped_properties) a.dropped_properties.push_back(toAnswerProperties(p));
   a.fallback = res.fallback;
+  a.fallback_reason = res.fallback_reason;
   a.layout_latency_s = res.layout_latency_s;
   a.layout_early_stop = res.layout_early_stop;
   GridMap grid;

@@ -94,6 +94,13 @@ std::string jsonNumber(double v) {
   return o.str();
 }
 std::string jsonOptional(const std::optional<double>& v) { return v ? jsonNumber(*v) : "null"; }
+// {reason: count} objects (frontiers_dropped, fallbacks_by_reason); {} when nothing was counted.
+std::string jsonCounts(const std::map<std::string, unsigned>& counts) {
+  std::string out;
+  for (const auto& [reason, count] : counts)
+    out += (out.empty() ? "" : ", ") + jsonString(reason) + ": " + std::to_string(count);
+  return "{" + out + "}";
+}
 // RFC 4180: planner texts contain commas ("goal (x, y) is ...").
 std::string csvQuoted(const std::string& text) {
   if (text.empty()) return text;
@@ -163,13 +170,9 @@ std::string summaryJson(const RunSummary& s, const ExplorationRecord& record) {
   } else {
     o << "null";
   }
-  o << ",\n  \"frontiers_dropped\": {";
-  bool first = true;
-  for (const auto& [reason, count] : s.frontiers_dropped) {
-    o << (first ? "" : ", ") << jsonString(reason) << ": " << count;
-    first = false;
-  }
-  o << "},\n  \"return_to_start\": ";
+  o << ",\n  \"frontiers_dropped\": " << jsonCounts(s.frontiers_dropped);
+  o << ",\n  \"fallbacks_by_reason\": " << jsonCounts(s.fallbacks_by_reason);
+  o << ",\n  \"return_to_start\": ";
   if (s.return_to_start) {
     const ReturnToStart& r = *s.return_to_start;
     o << "{\"reached\": " << (r.reached ? "true" : "false") << ", \"distance_m\": "

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace partial_map {
 
@@ -17,6 +18,23 @@ const char* statusName(AnswerStatus s) {
   return "NO_FRONTIERS";
 }
 }  // namespace
+
+std::string fallbackReasonKey(const std::string& reason) {
+  auto starts = [](const std::string& text, std::size_t at, const char* prefix) {
+    return text.compare(at, std::char_traits<char>::length(prefix), prefix) == 0;
+  };
+  // Wordings of layout_early_stop.cpp, layout_strategy.cpp and the node's layout_service_client.cpp.
+  if (reason == "no layout service configured") return "no_layout_service";
+  if (reason.find("no reachable frontier tied to a partial room") != std::string::npos) return "no_partial_room";
+  const std::string failed = "layout service failed: ";
+  if (!starts(reason, 0, failed.c_str())) return "other";
+  const std::size_t at = failed.size();
+  if (starts(reason, at, "no answer from ")) return "layout_timeout";
+  if (starts(reason, at, "the call to ")) return "layout_call_failed";
+  if (starts(reason, at, "map_analyzer refused the request")) return "layout_refused";
+  if (starts(reason, at, "no map given")) return "layout_no_map";
+  return "layout_failed";
+}
 
 double distanceToFrontierCells(const std::vector<AnswerFrontier>& frontiers, const Point2& p) {
   double best = std::numeric_limits<double>::infinity();

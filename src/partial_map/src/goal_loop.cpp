@@ -243,7 +243,10 @@ void GoalLoop::handleAnswer(const GoalAnswer& a) {
     ++summary_.layout_calls;
     record_.addLayoutLatency(a.layout_latency_s);
   }
-  if (a.fallback) ++summary_.fallbacks;
+  if (a.fallback) {
+    ++summary_.fallbacks;
+    ++summary_.fallbacks_by_reason[fallbackReasonKey(a.fallback_reason)];  // summary.json fallbacks_by_reason
+  }
   // Measured as layout_es's early stop is at termination, so a *with L* run shows when and where
   // ES (§4.4) would have ended it (summary.json layout_early_stop_first).
   if (a.layout_early_stop && !record_.layoutEarlyStopFirst()) {

@@ -172,6 +172,20 @@ TEST(ExplorationRecord, FrontiersDroppedByReason) {
       << summaryJson(s, r);
 }
 
+// fallbacks_by_reason: the fallbacks by reason key, beside the unchanged total (an empty object without any).
+TEST(ExplorationRecord, FallbacksByReasonBesideTheTotal) {
+  ExplorationRecord r;
+  RunSummary s;
+  EXPECT_NE(summaryJson(s, r).find("\"fallbacks_by_reason\": {},\n"), std::string::npos) << summaryJson(s, r);
+  s.fallbacks = 5;
+  s.fallbacks_by_reason["layout_timeout"] = 3;
+  s.fallbacks_by_reason["no_partial_room"] = 2;
+  const std::string json = summaryJson(s, r);
+  EXPECT_NE(json.find("\"fallbacks\": 5,\n"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"fallbacks_by_reason\": {\"layout_timeout\": 3, \"no_partial_room\": 2},\n"), std::string::npos)
+      << json;
+}
+
 TEST(ExplorationRecord, GoalsCsvQuotesTheFailureReason) {
   ExplorationRecord r;
   r.addGoal({1.5, 2, 3, "succeeded"});

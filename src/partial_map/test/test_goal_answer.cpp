@@ -39,6 +39,24 @@ TEST(GoalAnswer, ChosenFrontierDistanceIsToItsNearestCell) {
   EXPECT_TRUE(std::isinf(distanceToFrontierCells({}, {0.0, 0.0})));
 }
 
+// The wordings of layout_early_stop.cpp, layout_strategy.cpp and layout_service_client.cpp, each to its key.
+TEST(GoalAnswer, FallbackReasonsHaveShortStableKeys) {
+  EXPECT_EQ(fallbackReasonKey("no layout service configured"), "no_layout_service");
+  EXPECT_EQ(fallbackReasonKey("no reachable frontier tied to a partial room"), "no_partial_room");
+  EXPECT_EQ(fallbackReasonKey("layout service failed: no answer from /map_analyzer/predict_layout within 5.000000 s"),
+            "layout_timeout");
+  EXPECT_EQ(fallbackReasonKey("layout service failed: the call to /map_analyzer/predict_layout failed (node down or "
+                              "crashed)"),
+            "layout_call_failed");
+  EXPECT_EQ(fallbackReasonKey("layout service failed: map_analyzer refused the request: map too small, no answer from "
+                              "it within reach"),
+            "layout_refused");
+  EXPECT_EQ(fallbackReasonKey("layout service failed: no map given to the layout client"), "layout_no_map");
+  EXPECT_EQ(fallbackReasonKey("layout service failed: timed out after 5 s"), "layout_failed");
+  EXPECT_EQ(fallbackReasonKey(""), "other");
+  EXPECT_EQ(fallbackReasonKey("something new"), "other");
+}
+
 TEST(GoalAnswer, ChoiceTakesTheChosenFrontiersColumns) {
   const GoalChoice c = goalChoice(answer(), RunMoment{12.0, 3.0, 55.0});
   EXPECT_DOUBLE_EQ(c.sim_time_s, 12.0);

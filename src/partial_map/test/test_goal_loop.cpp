@@ -2,11 +2,13 @@
 // failure and blacklist, the pending goal, preemption when the goal's frontier is gone (after its
 // confirmations), the goal and progress timeouts, early stop and no frontiers, sync pauses, the
 // explore/resume pause, return to start, lockstep (goal finished by the planner's count, requests
-// answered within the step) and the time limit.
+// answered within the step), the time limit and the fallbacks counted by reason.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <limits>
+#include <map>
+#include <string>
 
 #include "partial_map/goal_loop.h"
 
@@ -315,6 +317,39 @@ TEST(GoalLoop, ProgressTimeoutFailsAGoalTheRobotStoppedGettingCloserTo) {
   ASSERT_EQ(h.loop->record().goals().size(), 1u);
   EXPECT_EQ(h.loop->record().goals()[0].reason, "navigator: no progress towards the goal within the progress timeout");
   EXPECT_GE(h.loop->record().goals()[0].sim_time_s, 18.0);
+}
+
+// summary.json fallbacks_by_reason: every fallback answer counted under its reason's key, adding up to
+// `fallbacks`; answers that did not fall back count under none.
+TEST(GoalLoop, FallbacksAreCountedByReason) {
+  Harness h(freeRunning());
+  auto called = [](GoalAnswer a) {
+    a.layout_latency_s = 0.1;
+    return a;
+  };
+  auto fellBack = [&](GoalAnswer a, const std::string& reason) {
+    a.fallback = true;
+    a.fallback_reason = reason;
+    return called(a);
+  };
+  const std::string timeout = "layout service failed: no answer from /map_analyzer/predict_layout within 5.000000 s";
+  h.driveTo(0.0, 1.0, 0.0);
+  const std::vector<GoalAnswer> answers = {
+      fellBack(goalAt(2.0, 0.0), timeout), fellBack(goalAt(3.0, 0.0), "no reachable frontier tied to a partial room"),
+      called(goalAt(4.0, 0.0)), fellBack(goalAt(5.0, 0.0), timeout)};
+  double t = 1.0;
+  for (const GoalAnswer& a : answers) {
+    h.plannerEnds(true);
+    ASSERT_NE(find(h.tick(t), LoopAction::kRequestGoal), nullptr);
+    ASSERT_NE(find(h.tick(t + 0.1, a), LoopAction::kSendGoal), nullptr);
+    h.planner = PlannerStatus();
+    t += 1.0;
+  }
+  const RunSummary& s = h.loop->summary();
+  EXPECT_EQ(s.fallbacks, 3u);
+  EXPECT_EQ(s.layout_calls, 4u);
+  const std::map<std::string, unsigned> expected = {{"layout_timeout", 2u}, {"no_partial_room", 1u}};
+  EXPECT_EQ(s.fallbacks_by_reason, expected);
 }
 
 TEST(GoalLoop, EarlyStopEndsTheRunAndWritesTheResults) {

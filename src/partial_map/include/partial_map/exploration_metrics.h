@@ -131,13 +131,16 @@ struct RunSummary {
   // Frontiers the exploration node's frontier rules dropped, by reason, summed over the goal
   // requests (extension key "frontiers_dropped"; a frontier dropped at five requests counts five).
   std::map<std::string, unsigned> frontiers_dropped;
+  // `fallbacks` by fallbackReasonKey (goal_answer.h; extension key "fallbacks_by_reason"): the counts
+  // add up to `fallbacks`, so a run whose layout often failed shows why.
+  std::map<std::string, unsigned> fallbacks_by_reason;
   // Extension key "return_to_start": null unless ~return_to_start drove back.
   std::optional<ReturnToStart> return_to_start;
 };
 
 // summary.json with the doc/interfaces.md keys plus "goals_repeated", "goals_preempted", "goals_succeeded",
-// "layout_early_stop_first", "lockstep", "localization", "map_alignment", "frontiers_dropped" and
-// "return_to_start"; goals.csv beside it lists every goal, its
+// "layout_early_stop_first", "lockstep", "localization", "map_alignment", "frontiers_dropped",
+// "fallbacks_by_reason" and "return_to_start"; goals.csv beside it lists every goal, its
 // outcome and, for failures, the reason.
 std::string summaryJson(const RunSummary& s, const ExplorationRecord& record);
 bool writeSummaryJson(const std::string& path, const RunSummary& s, const ExplorationRecord& record);

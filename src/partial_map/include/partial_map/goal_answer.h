@@ -53,6 +53,7 @@ struct GoalAnswer {
   std::vector<AnswerFrontier> dropped_frontiers;
   std::vector<AnswerProperties> dropped_properties;
   bool fallback = false;
+  std::string fallback_reason;     // the strategy's wording (exploration_strategy.h), when fallback
   double layout_latency_s = -1.0;  // negative: the layout service was not called
   bool layout_early_stop = false;  // §4.4's rule held on this request's layout
 };
@@ -66,6 +67,13 @@ double chosenFrontierDistance(const GoalAnswer& a);
 
 // goals.csv's GoalChoice columns: `now`, and the chosen frontier's properties when measured.
 GoalChoice goalChoice(const GoalAnswer& a, const RunMoment& now);
+
+// summary.json fallbacks_by_reason's key for a fallback's reason (the free text the strategies and the
+// layout client word it in): no_layout_service, no_partial_room, layout_timeout, layout_call_failed,
+// layout_refused, layout_no_map, layout_failed (another layout error) or other. Short and stable, so
+// scripts and the harness's report count them across runs whatever the wording's details (the
+// service name, the timeout, map_analyzer's error text).
+std::string fallbackReasonKey(const std::string& reason);
 
 // decisions.jsonl's line for a goal request: its frontiers (kept and dropped), what became of the
 // answer (`action`) and, for a goal, a map crop around it.

@@ -26,7 +26,8 @@ SPEC_KEYS = {"world", "strategy", "alpha", "seed", "termination", "sim_time_s", 
              "layout_latency_ms", "fallbacks", "wall_time_s"}
 # Documented extensions (package README); the SPEC keys keep their names and meaning.
 EXTENSION_KEYS = {"goals_repeated", "goals_preempted", "goals_succeeded", "layout_early_stop_first", "lockstep",
-                  "localization", "map_alignment", "frontiers_dropped", "return_to_start"}
+                  "localization", "map_alignment", "frontiers_dropped", "fallbacks_by_reason",
+                  "return_to_start"}
 
 
 class NavigatorTest(unittest.TestCase):
@@ -45,6 +46,8 @@ class NavigatorTest(unittest.TestCase):
         res.goal.pose.orientation.w = 1.0
         res.layout_latency_s = 0.05
         res.fallback = n == 2
+        if res.fallback:
+            res.fallback_reason = "layout service failed: no answer from /map_analyzer/predict_layout within 5 s"
         res.layout_early_stop = n >= 2  # the first time it holds is recorded, not the later ones
         if n == 1:
             res.status = GetNextGoalResponse.GOAL
@@ -108,6 +111,8 @@ class NavigatorTest(unittest.TestCase):
         self.assertIsNone(summary["lockstep"])  # sync pauses without lockstep (fake simulator)
         self.assertEqual(summary["goals_repeated"], 0)
         self.assertEqual(summary["termination"], "no_frontiers")
+        self.assertEqual(summary["fallbacks"], 1)
+        self.assertEqual(summary["fallbacks_by_reason"], {"layout_timeout": 1})
         self.assertEqual(summary["world"], "fake")
         self.assertEqual(summary["seed"], 7)
         self.assertAlmostEqual(summary["goal_failure_ratio"], 0.5)
