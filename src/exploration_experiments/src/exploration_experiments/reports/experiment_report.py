@@ -11,6 +11,7 @@ import os
 from exploration_experiments.reports import coverage_levels
 from exploration_experiments.reports import early_stop_score
 from exploration_experiments.reports import goal_failures
+from exploration_experiments.reports import layout_fallbacks
 from exploration_experiments.reports import layout_snapshots
 from exploration_experiments.reports import manual_stop
 from exploration_experiments.reports import paired_comparison
@@ -83,6 +84,7 @@ def write_report(out_dir, rows, oracles=None, header_lines=None, levels=coverage
     stops = early_stop_score.scores(rows, series, areas)
     out = ["# Exploration experiment report", ""]
     out += list(header_lines or [])
+    out += _flagged_fallbacks(rows)
     out += _how_to_read(levels)
     out += _outcomes(rows, cells, worlds, strategies, alphas)
     for alpha in alphas:
@@ -105,6 +107,7 @@ def write_report(out_dir, rows, oracles=None, header_lines=None, levels=coverage
         out += _alpha_sweep(fig_dir, cells, worlds, strategies, alphas)
     out += _snapshots(out_dir, rows)
     out += _goal_failure_reasons(out_dir, rows, strategies)
+    out += _layout_fallbacks(rows)
     out += _localization(rows, worlds, strategies)
     out += _failures(rows)
     path = os.path.join(out_dir, "report.md")
@@ -333,6 +336,55 @@ def _goal_failure_reasons(out_dir, rows, strategies):
     for category in categories:
         out.append("| %s | %s |" % (category.replace("|", "/"), " | ".join(
             str(counts[s][category]) for s in strategies if s in counts)))
+    return out + [""]
+
+
+FLAGGED_LISTED = 10  # the list at the top stays short; the section lists every run
+
+
+def _share_text(row):
+    value = layout_fallbacks.share(row)
+    if value is None:
+        return "—"
+    text = "%.1f %%" % (100 * value)
+    return "**%s %s**" % (layout_fallbacks.MARKER, text) if layout_fallbacks.flagged(row) else text
+
+
+def _flagged_fallbacks(rows):
+    """The runs where more than 5 % of the layout calls fell back, at the top of the report."""
+    with_calls = [r for r in rows if layout_fallbacks.share(r) is not None]
+    flagged = [r for r in with_calls if layout_fallbacks.flagged(r)]
+    if not flagged:
+        return []
+    out = ["**%s Layout fallbacks above %g %%** in %d of %d runs with layout calls: the layout was often not "
+           "used in them, so they show less of its effect than their strategy's name says (section *Layout "
+           "fallbacks*)." % (layout_fallbacks.MARKER, 100 * layout_fallbacks.FLAG_SHARE, len(flagged),
+                             len(with_calls)), ""]
+    for row in flagged[:FLAGGED_LISTED]:
+        out.append("- %s `%s`: %s of %s layout calls (%.1f %%): %s" % (
+            layout_fallbacks.MARKER, row["episode_dir"], row["fallbacks"], row["layout_calls"],
+            100 * layout_fallbacks.share(row), layout_fallbacks.reasons_text(row.get("fallbacks_by_reason"))))
+    if len(flagged) > FLAGGED_LISTED:
+        out.append("- … and %d more" % (len(flagged) - FLAGGED_LISTED))
+    return out + [""]
+
+
+def _layout_fallbacks(rows):
+    runs = [r for r in rows if layout_fallbacks.uses_layout(r)]
+    if not runs:
+        return []
+    out = ["## Layout fallbacks", "",
+           "Per run of a layout strategy: the share of its layout calls that fell back, the layout not used "
+           "(the *without L* gain instead; for `nbv_es`, no early-stop decision), as summary.json `fallbacks` / "
+           "`layout_calls`, and why (`fallbacks_by_reason`; *unknown* for summaries written before the "
+           "reasons were recorded). %s marks a share above %g %%; runs without layout calls "
+           "have no share." % (layout_fallbacks.MARKER, 100 * layout_fallbacks.FLAG_SHARE), "",
+           "| run | strategy | layout calls | fallbacks | share | reasons |", "|---|---|---|---|---|---|"]
+    for row in runs:
+        out.append("| %s | %s | %s | %s | %s | %s |" % (
+            row["episode_dir"], comparison.label(row["strategy"]), _num(row.get("layout_calls"), "%d"),
+            _num(row.get("fallbacks"), "%d"), _share_text(row),
+            layout_fallbacks.reasons_text(row.get("fallbacks_by_reason"))))
     return out + [""]
 
 

@@ -9,6 +9,7 @@ import os
 from exploration_experiments.reports import coverage_levels
 from exploration_experiments.episodes import episode_results as results
 from exploration_experiments.reports import goal_outcomes
+from exploration_experiments.reports import layout_fallbacks
 
 BASE_COLUMNS = ("world", "strategy", "alpha", "seed", "termination", "sim_time_s", "distance_m", "explored_pct",
            "goals_selected", "goals_failed", "goal_failure_ratio", "time_to_90_s", "time_to_95_s",
@@ -50,6 +51,7 @@ def flatten(summary, episode_dir, out_dir, levels=coverage_levels.DEFAULT_LEVELS
     row["censored"] = int(coverage_levels.censored(summary.get("termination")))
     row.update(goal_outcomes.counts(summary, episode_dir))
     row["layout_early_stop_first"] = summary.get("layout_early_stop_first")
+    row["fallbacks_by_reason"] = layout_fallbacks.reasons(summary)  # for the report, not a summary.csv column
     return row
 
 
