@@ -12,6 +12,7 @@ from exploration_experiments.reports import coverage_levels
 from exploration_experiments.reports import early_stop_score
 from exploration_experiments.reports import goal_failures
 from exploration_experiments.reports import layout_fallbacks
+from exploration_experiments.reports import lockstep_integrity
 from exploration_experiments.reports import layout_snapshots
 from exploration_experiments.reports import manual_stop
 from exploration_experiments.reports import paired_comparison
@@ -84,6 +85,7 @@ def write_report(out_dir, rows, oracles=None, header_lines=None, levels=coverage
     stops = early_stop_score.scores(rows, series, areas)
     out = ["# Exploration experiment report", ""]
     out += list(header_lines or [])
+    out += lockstep_integrity.flagged_lines(rows)
     out += _flagged_fallbacks(rows)
     out += _how_to_read(levels)
     out += _outcomes(rows, cells, worlds, strategies, alphas)

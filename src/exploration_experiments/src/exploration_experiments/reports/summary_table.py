@@ -10,6 +10,7 @@ from exploration_experiments.reports import coverage_levels
 from exploration_experiments.episodes import episode_results as results
 from exploration_experiments.reports import goal_outcomes
 from exploration_experiments.reports import layout_fallbacks
+from exploration_experiments.reports import lockstep_integrity
 
 BASE_COLUMNS = ("world", "strategy", "alpha", "seed", "termination", "sim_time_s", "distance_m", "explored_pct",
            "goals_selected", "goals_failed", "goal_failure_ratio", "time_to_90_s", "time_to_95_s",
@@ -52,6 +53,8 @@ def flatten(summary, episode_dir, out_dir, levels=coverage_levels.DEFAULT_LEVELS
     row.update(goal_outcomes.counts(summary, episode_dir))
     row["layout_early_stop_first"] = summary.get("layout_early_stop_first")
     row["fallbacks_by_reason"] = layout_fallbacks.reasons(summary)  # for the report, not a summary.csv column
+    lockstep = lockstep_integrity.counts(summary)  # for the report, not summary.csv columns
+    row["lockstep_scans_dropped"], row["lockstep_watchdog_timeouts"] = lockstep if lockstep else (None, None)
     return row
 
 
