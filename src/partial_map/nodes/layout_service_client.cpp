@@ -58,6 +58,16 @@ LayoutPrediction LayoutServiceClient::predict(const GridMap& grid, const std::ve
   out.ok = true;
   out.early_stop = res.early_stop;
   for (const auto& g : res.gains) out.gains[static_cast<int>(g.frontier_id)] = g.gain;
+  for (const auto& m : res.rooms) {
+    LayoutRoom room;
+    room.id = static_cast<int>(m.id);
+    for (const auto& p : m.polygon.points) room.polygon.push_back({p.x, p.y});
+    room.partial = m.partial;
+    room.frontier_id = m.frontier_id;
+    room.real_area = m.real_area;
+    room.external_area = m.external_area;
+    out.rooms.push_back(std::move(room));
+  }
   return out;
 }
 
