@@ -26,6 +26,7 @@ add_library(${PROJECT_NAME}_exploration
   src/run_results.cpp
   src/strategies/exploration_strategy.cpp
   src/strategies/layout_early_stop.cpp
+  src/strategies/layout_gain_strategy.cpp
   src/strategies/layout_strategy.cpp
   src/strategies/nbv_es_strategy.cpp
   src/strategies/nbv_exp_strategy.cpp
@@ -54,7 +55,8 @@ if(CATKIN_ENABLE_TESTING)
   foreach(t test_frontier_detection test_candidate_location test_utility test_visible_area_gain
             test_goal_blacklist test_goal_clearance test_path_distance test_strategies test_exploration_metrics
             test_localization_error test_map_alignment test_repeated_goal_detector test_lockstep_view
-            test_frontier_properties test_frontier_rules test_goal_loop test_goal_answer test_run_arguments)
+            test_frontier_properties test_frontier_rules test_goal_loop test_goal_answer test_run_arguments
+            test_layout_gain_strategies)
     catkin_add_gtest(${t} test/${t}.cpp)
     target_link_libraries(${t} ${PROJECT_NAME}_exploration gtest_main)
   endforeach()

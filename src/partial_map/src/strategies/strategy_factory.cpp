@@ -1,5 +1,6 @@
 #include "partial_map/strategies/strategy_factory.h"
 
+#include "partial_map/strategies/layout_gain_strategy.h"
 #include "partial_map/strategies/layout_strategy.h"
 #include "partial_map/strategies/nbv_es_strategy.h"
 #include "partial_map/strategies/nbv_exp_strategy.h"
@@ -9,11 +10,15 @@
 namespace partial_map {
 
 const std::vector<std::string>& strategyNames() {
-  static const std::vector<std::string> names{"nearest", "nbv", "nbv_exp", "layout", "layout_es", "nbv_es"};
+  static const std::vector<std::string> names{"nearest", "nbv", "nbv_exp", "layout", "layout_es", "nbv_es",
+                                                "layout_gain", "layout_room_first"};
   return names;
 }
 
-bool strategyUsesLayout(const std::string& name) { return name == "layout" || name == "layout_es" || name == "nbv_es"; }
+bool strategyUsesLayout(const std::string& name) {
+  return name == "layout" || name == "layout_es" || name == "nbv_es" || name == "layout_gain" ||
+         name == "layout_room_first";
+}
 
 std::unique_ptr<ExplorationStrategy> makeStrategy(const std::string& name, const StrategyParams& p,
                                                   std::shared_ptr<LayoutOracle> oracle) {
@@ -29,6 +34,11 @@ std::unique_ptr<ExplorationStrategy> makeStrategy(const std::string& name, const
   }
   if (name == "nbv_es") {
     auto s = std::make_unique<NbvEsStrategy>(p.alpha, std::move(oracle), p.view);
+    s->setOpenFrontierGuard(p.es_open_frontier_length);
+    return s;
+  }
+  if (name == "layout_gain" || name == "layout_room_first") {
+    auto s = std::make_unique<LayoutGainStrategy>(p.alpha, name == "layout_room_first", std::move(oracle), p.view);
     s->setOpenFrontierGuard(p.es_open_frontier_length);
     return s;
   }

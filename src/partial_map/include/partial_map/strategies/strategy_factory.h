@@ -21,8 +21,8 @@ struct StrategyParams {
 };
 
 const std::vector<std::string>& strategyNames();
-// The strategies that call the layout service on every goal request (layout, layout_es, nbv_es): the
-// navigator waits for map_analyzer before starting them.
+// The strategies that call the layout service on every goal request (layout, layout_es, nbv_es,
+// layout_gain, layout_room_first): the navigator waits for map_analyzer before starting them.
 bool strategyUsesLayout(const std::string& name);
 // nullptr for an unknown name.
 std::unique_ptr<ExplorationStrategy> makeStrategy(const std::string& name, const StrategyParams& params,
