@@ -5,7 +5,7 @@
          roslaunch launch/explore.launch world:=small strategy:=layout_es rviz:=true -->
   <arg name="world" default="default"
        doc="bundled world name (worlds/NAME/NAME.world), or a Stage .world / map_server .yaml path"/>
-  <arg name="strategy" default="layout_es" doc="nearest | nbv | nbv_exp | layout | layout_es | nbv_es (nbv goals, layout early stop)"/>
+  <arg name="strategy" default="layout_es" doc="nearest | nbv | nbv_exp | layout | layout_es | nbv_es (nbv goals, layout early stop) | layout_gain (nbv gain + room area) | layout_room_first (the robot's partial room first)"/>
   <arg name="alpha" default="0.5" doc="criteria weight of Eq. 4.1"/>
   <arg name="distance_metric" default="path" doc="d of Eq. 4.1: path | euclidean (thesis §4.2.4)"/>
   <arg name="goal_clearance" default="0.3" doc="m: candidates closer to a wall move to the nearest cell this far from one; 0 = Algorithm 3's middle cell"/>

@@ -1,6 +1,6 @@
 <launch>
   <!-- The exploration node (thesis §4.2): /exploration/next_goal and /exploration/markers. -->
-  <arg name="strategy" default="layout" doc="nearest | nbv | nbv_exp | layout | layout_es | nbv_es (nbv goals, layout early stop)"/>
+  <arg name="strategy" default="layout" doc="nearest | nbv | nbv_exp | layout | layout_es | nbv_es (nbv goals, layout early stop) | layout_gain (nbv gain + room area) | layout_room_first (the robot's partial room first)"/>
   <arg name="alpha" default="0.5" doc="criteria weight of Eq. 4.1"/>
   <arg name="layout_timeout" default="10.0" doc="seconds to wait for map_analyzer before the nbv fallback"/>
   <arg name="distance_metric" default="path" doc="d of Eq. 4.1: path | euclidean (thesis §4.2.4)"/>

@@ -8,7 +8,7 @@
 using partial_map::checkRunArguments;
 
 TEST(RunArguments, EveryKnownStrategyWithinRangeIsAccepted) {
-  for (const char* s : {"nearest", "nbv", "nbv_exp", "layout", "layout_es", "nbv_es"}) {
+  for (const char* s : {"nearest", "nbv", "nbv_exp", "layout", "layout_es", "nbv_es", "layout_gain", "layout_room_first"}) {
     EXPECT_EQ(checkRunArguments(s, 0.5, 0.0), "") << s;
     EXPECT_EQ(checkRunArguments(s, 0.0, 7200.0), "") << s;
     EXPECT_EQ(checkRunArguments(s, 1.0, 1.0), "") << s;
@@ -17,9 +17,9 @@ TEST(RunArguments, EveryKnownStrategyWithinRangeIsAccepted) {
 
 TEST(RunArguments, UnknownStrategyListsTheKnownOnes) {
   EXPECT_EQ(checkRunArguments("layut", 0.5, 0.0),
-            "unknown strategy 'layut' (known: nearest nbv nbv_exp layout layout_es nbv_es)");
+            "unknown strategy 'layut' (known: nearest nbv nbv_exp layout layout_es nbv_es layout_gain layout_room_first)");
   EXPECT_EQ(checkRunArguments("", 0.5, 0.0),
-            "unknown strategy '' (known: nearest nbv nbv_exp layout layout_es nbv_es)");
+            "unknown strategy '' (known: nearest nbv nbv_exp layout layout_es nbv_es layout_gain layout_room_first)");
 }
 
 TEST(RunArguments, AlphaOutsideTheUnitInterval) {

@@ -31,7 +31,7 @@ from exploration_experiments.episodes.world_resolution import repository_root, r
 DEFAULT_STRATEGIES = "nbv,layout,layout_es"
 # The exploration node's strategies (strategy_factory.cpp strategyNames(); a pytest keeps the two equal), so a
 # misspelt name is refused before any episode starts instead of crashing every episode.
-KNOWN_STRATEGIES = ("nearest", "nbv", "nbv_exp", "layout", "layout_es", "nbv_es")
+KNOWN_STRATEGIES = ("nearest", "nbv", "nbv_exp", "layout", "layout_es", "nbv_es", "layout_gain", "layout_room_first")
 
 
 def _floats(text, what):
@@ -112,6 +112,7 @@ def parser():
     p.add_argument("--worlds", required=True, help="bundled names (worlds/<name>/<name>.world) or .world/.yaml paths")
     p.add_argument("--strategies", default=DEFAULT_STRATEGIES,
                    help="exploration strategies (nbv = without L, layout = with L, layout_es = with L + ES, nbv_es = without L + ES, "
+                   "layout_gain = nbv gain + room area, layout_room_first = the robot's room first, "
                    "nearest ...); default %(default)s")
     p.add_argument("--alpha", type=_alphas, default=[0.5], help="criteria weight(s) α of Eq. 4.1; default 0.5")
     p.add_argument("--runs", type=_positive_int, default=10, help="runs per cell (seeds S0..S0+N-1); default 10")

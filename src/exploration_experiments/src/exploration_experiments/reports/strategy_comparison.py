@@ -21,7 +21,8 @@ COMPARED = ("layout", "layout_es")     # *with L*, *with L + ES*
 COMPLETED = ("no_frontiers", "early_stop")
 AT_LIMIT = ("time_limit",)            # in the means at the limit: a lower bound
 LABELS = {"nbv": "without L", "layout": "with L", "layout_es": "with L + ES", "nbv_es": "without L + ES",
-          "nearest": "nearest frontier", "nbv_exp": "nbv exp"}
+          "nearest": "nearest frontier", "nbv_exp": "nbv exp", "layout_gain": "nbv + room gain",
+          "layout_room_first": "room first"}
 METRICS = ("sim_time_s", "distance_m", "goal_failure_ratio")
 
 
