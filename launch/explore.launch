@@ -28,7 +28,7 @@
   <arg name="world_path" value="$(eval arg('world') if ('/' in arg('world') or arg('world').endswith(('.world', '.yaml'))) else dirname() + '/../worlds/' + arg('world') + '/' + arg('world') + '.world')"/>
   <arg name="world_name" value="$(eval arg('world').split('/')[-1].rsplit('.', 1)[0])"/>
   <arg name="bag_path" value="$(eval (arg('results_dir') or '.') + '/explore.bag')"/>
-  <arg name="uses_layout" value="$(eval arg('strategy') in ('layout', 'layout_es', 'nbv_es'))"/>
+  <arg name="uses_layout" value="$(eval arg('strategy') in ('layout', 'layout_es', 'nbv_es', 'layout_gain', 'layout_room_first'))"/>
   <arg name="lockstep" value="$(eval str(arg('sync')).lower() in ('true', '1'))"/>
   <arg name="layout_timeout_s" value="$(eval arg('layout_timeout') or ('60' if arg('lockstep') == 'True' else '10'))"/>
 
