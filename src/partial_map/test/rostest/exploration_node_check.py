@@ -7,9 +7,9 @@ import unittest
 import numpy as np
 import rospy
 import rostest
-from explore_msgs.msg import FrontierGain
+from explore_msgs.msg import FrontierGain, Room
 from explore_msgs.srv import GetNextGoal, GetNextGoalRequest, GetNextGoalResponse, PredictLayout, PredictLayoutResponse
-from geometry_msgs.msg import Point, PoseStamped
+from geometry_msgs.msg import Point, Point32, Polygon, PoseStamped
 from nav_msgs.msg import OccupancyGrid
 from visualization_msgs.msg import MarkerArray
 
@@ -69,11 +69,24 @@ class ExplorationNodeTest(unittest.TestCase):
         for f in req.frontiers:
             if f.candidate.x < 1.0:
                 res.gains.append(FrontierGain(frontier_id=f.id, gain=6.0, distance=-1.0, utility=0.0, evaluated=True))
+        if cls.mode == "rooms":
+            # Two partial rooms: A around the floor opening, B the corridor the robot stands in, open at
+            # its right end (tied to the right frontier).
+            for f in req.frontiers:
+                if f.candidate.x > 3.0:
+                    res.gains.append(FrontierGain(frontier_id=f.id, gain=0.1, distance=-1.0, utility=0.0, evaluated=True))
+            for k, (x0, x1) in enumerate([(0.0, 1.0), (1.0, 5.0)]):
+                tied = [g.frontier_id for g in res.gains
+                        if (next(f.candidate.x for f in req.frontiers if f.id == g.frontier_id) < 1.0) == (k == 0)]
+                ring = [Point32(x=x0, y=-0.5), Point32(x=x1, y=-0.5), Point32(x=x1, y=1.5), Point32(x=x0, y=1.5)]
+                res.rooms.append(Room(id=k, polygon=Polygon(points=ring), observed_polygon=Polygon(points=ring),
+                                      partial=True, predicted=False, frontier_id=tied[0] if tied else -1,
+                                      real_area=1.0, external_area=1.0))
         res.early_stop = cls.mode == "early_stop"
         return res
 
-    def request(self, strategy="", blacklist=()):
-        req = GetNextGoalRequest(map=corridor_map(), robot_pose=robot_at(2.0, 0.5), strategy=strategy,
+    def request(self, strategy="", blacklist=(), robot=(2.0, 0.5)):
+        req = GetNextGoalRequest(map=corridor_map(), robot_pose=robot_at(*robot), strategy=strategy,
                                  blacklist=list(blacklist))
         return self.next_goal(req)
 
@@ -100,6 +113,25 @@ class ExplorationNodeTest(unittest.TestCase):
         untied = [g for g in res.gains if g.frontier_id != res.chosen_frontier_id]
         self.assertTrue(untied and not any(g.evaluated for g in untied))
         self.assertEqual(len(self.layout_requests[-1].frontiers), 2)
+
+    def test_room_first_finishes_the_room_of_the_robot(self):
+        """The room polygons reach the strategy: the robot stands in room B, so layout_room_first takes
+        B's frontier, though A's is nearer and has the larger predicted area (without the polygons the
+        robot would be in no room and take the nearest partial room, A)."""
+        ExplorationNodeTest.mode = "rooms"
+        res = self.request("layout_room_first", robot=(1.2, 0.5))
+        self.assertEqual(res.status, GetNextGoalResponse.GOAL)
+        self.assertFalse(res.fallback, res.fallback_reason)
+        self.assertGreater(self.frontier_x(res, res.chosen_frontier_id), 3.5)
+        left = [g for g in res.gains if self.frontier_x(res, g.frontier_id) < 1.0]
+        self.assertTrue(left and not any(g.evaluated for g in left))
+        both = self.request("layout_gain", robot=(1.2, 0.5))
+        self.assertFalse(both.fallback, both.fallback_reason)
+        self.assertTrue(all(g.evaluated for g in both.gains))
+        ExplorationNodeTest.mode = "error"
+        failed = self.request("layout_room_first", robot=(1.2, 0.5))
+        self.assertTrue(failed.fallback)
+        self.assertIn("map too small", failed.fallback_reason)
 
     def test_analyzer_error_falls_back_to_nbv(self):
         ExplorationNodeTest.mode = "error"
