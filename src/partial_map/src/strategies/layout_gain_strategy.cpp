@@ -10,7 +10,7 @@ namespace partial_map {
 namespace {
 
 // Eq. 4.1 over the evaluated entries, with the maxima of Eq. 4.2-4.3 over exactly those.
-void scoreWeighted(double alpha, std::vector<FrontierEvaluation>* evals) {
+void scoreWeighted(double alpha, double gain_floor, std::vector<FrontierEvaluation>* evals) {
   std::vector<double> d, i;
   std::vector<std::size_t> which;
   for (std::size_t k = 0; k < evals->size(); ++k)
@@ -19,7 +19,7 @@ void scoreWeighted(double alpha, std::vector<FrontierEvaluation>* evals) {
       i.push_back((*evals)[k].gain);
       which.push_back(k);
     }
-  const std::vector<double> u = weightedUtility(d, i, alpha);
+  const std::vector<double> u = weightedUtility(d, i, alpha, gain_floor);
   for (std::size_t k = 0; k < which.size(); ++k) (*evals)[which[k]].utility = u[k];
 }
 
@@ -103,7 +103,7 @@ bool LayoutGainStrategy::restrictToCurrentRoom(const StrategyContext& ctx, const
     // visible area and the distance decide among them.
     evals[k].gain = visible[k];
   }
-  scoreWeighted(alpha_, &evals);
+  scoreWeighted(alpha_, ctx.gain_floor, &evals);
   return true;
 }
 
@@ -134,7 +134,7 @@ StrategyResult LayoutGainStrategy::evaluate(const StrategyContext& ctx) {
     return r;
   }
   if (room_first_ && restrictToCurrentRoom(ctx, pred, visible, &r)) return r;
-  scoreWeighted(alpha_, &r.evaluations);
+  scoreWeighted(alpha_, ctx.gain_floor, &r.evaluations);
   return r;
 }
 
