@@ -41,3 +41,24 @@ def standard_sweep(out_dir, alphas=(0.5,)):
                 write_episode(out_dir, world, "layout", alpha, seed, base * 0.9, base / 10 * 0.95, 10, 1)
                 write_episode(out_dir, world, "layout_es", alpha, seed, base * 0.8, base / 10 * 0.9, 10, 1,
                               termination="early_stop", final_pct=97.0)
+
+
+def episode_with(out_dir, strategy, seed, update, drop=()):
+    """A synthetic run of world `w` whose summary.json gets `update` and loses the keys in `drop`
+    (e.g. to write a summary as older code did); returns its folder relative to `out_dir`."""
+    import json
+    folder = write_episode(out_dir, "w", strategy, 0.5, seed, 1000, 100)
+    path = results.summary_path(folder)
+    with open(path) as handle:
+        summary = json.load(handle)
+    for key in drop:
+        summary.pop(key, None)
+    summary.update(update)
+    with open(path, "w") as handle:
+        json.dump(summary, handle)
+    return os.path.relpath(folder, out_dir)
+
+
+def report_top(text):
+    """A report before its first section: where the flagged runs are listed."""
+    return text[:text.index("## How to read this report")]

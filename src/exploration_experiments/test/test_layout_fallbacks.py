@@ -1,33 +1,23 @@
 """The fallback share per run (summary.json fallbacks / layout_calls, fallbacks_by_reason) and the
 report's flag for runs where more than 5 % of the layout calls fell back."""
-import json
-import os
 
 import pytest
 
-from exploration_experiments.episodes import episode_results as results
 from exploration_experiments.reports import layout_fallbacks
 from exploration_experiments.reports import summary_table
 from exploration_experiments.reports.experiment_report import write_report
-from synthetic_results import write_episode
+from synthetic_results import episode_with, report_top
 
 
 def episode(out, strategy, seed, layout_calls, fallbacks, by_reason=None):
     """A run with these counts; without `by_reason` its summary is as written before the key existed."""
-    folder = write_episode(out, "w", strategy, 0.5, seed, 1000, 100)
-    path = results.summary_path(folder)
-    summary = json.load(open(path))
-    summary["layout_calls"] = layout_calls
-    summary["fallbacks"] = fallbacks
+    update = {"layout_calls": layout_calls, "fallbacks": fallbacks}
     if by_reason is not None:
-        summary["fallbacks_by_reason"] = by_reason
-    json.dump(summary, open(path, "w"))
-    return os.path.relpath(folder, out)
+        update["fallbacks_by_reason"] = by_reason
+    return episode_with(out, strategy, seed, update)
 
 
-def top_of(text):
-    """The report before its first section: where the flagged runs are listed."""
-    return text[:text.index("## How to read this report")]
+top_of = report_top
 
 
 @pytest.mark.parametrize("calls, fallbacks, flagged", [

@@ -1,29 +1,21 @@
 """The report's flag for runs whose lockstep handshake broke (summary.json lockstep.scans_dropped,
 lockstep.watchdog_timeouts): listed at the top, kept in the comparisons, old summaries not judged."""
-import json
-import os
 
-from exploration_experiments.episodes import episode_results as results
 from exploration_experiments.reports import lockstep_integrity
 from exploration_experiments.reports import summary_table
 from exploration_experiments.reports.experiment_report import write_report
-from synthetic_results import write_episode
+from synthetic_results import episode_with, report_top
 
 
 def episode(out, seed, lockstep):
-    folder = write_episode(out, "w", "nearest", 0.5, seed, 1000, 100)
-    path = results.summary_path(folder)
-    summary = json.load(open(path))
-    summary.pop("lockstep", None)
-    summary["layout_calls"], summary["fallbacks"] = 0, 0  # no layout-fallback flag in the way
+    # no layout calls: the layout-fallback flag stays out of the way
+    update = {"layout_calls": 0, "fallbacks": 0}
     if lockstep is not None:
-        summary["lockstep"] = lockstep
-    json.dump(summary, open(path, "w"))
-    return os.path.relpath(folder, out)
+        update["lockstep"] = lockstep
+    return episode_with(out, "nearest", seed, update, drop=("lockstep",))
 
 
-def top_of(text):
-    return text[:text.index("## How to read this report")]
+top_of = report_top
 
 
 def test_counts_and_verdicts():
