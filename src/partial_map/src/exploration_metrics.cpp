@@ -65,13 +65,18 @@ unsigned ExplorationRecord::goalsWithOutcome(const std::string& outcome) const {
       std::count_if(goals_.begin(), goals_.end(), [&](const GoalRecord& g) { return g.outcome == outcome; }));
 }
 
+const char* const kTimeseriesCsvHeader = "sim_time_s,distance_m,explored_pct,goals_selected,goals_failed";
+
+void writeTimeseriesRow(std::ostream& f, const TimeseriesSample& s) {
+  f << std::fixed << std::setprecision(3) << s.sim_time_s << ',' << s.distance_m << ',' << std::setprecision(4)
+    << s.explored_pct << ',' << s.goals_selected << ',' << s.goals_failed << '\n';
+}
+
 bool ExplorationRecord::writeTimeseriesCsv(const std::string& path) const {
   std::ofstream f(path);
   if (!f) return false;
-  f << "sim_time_s,distance_m,explored_pct,goals_selected,goals_failed\n" << std::fixed;
-  for (const TimeseriesSample& s : samples_)
-    f << std::setprecision(3) << s.sim_time_s << ',' << s.distance_m << ',' << std::setprecision(4) << s.explored_pct
-      << ',' << s.goals_selected << ',' << s.goals_failed << '\n';
+  f << kTimeseriesCsvHeader << '\n';
+  for (const TimeseriesSample& s : samples_) writeTimeseriesRow(f, s);
   return static_cast<bool>(f);
 }
 
@@ -138,6 +143,7 @@ std::string summaryJson(const RunSummary& s, const ExplorationRecord& record) {
     << "  \"fallbacks\": " << s.fallbacks << ",\n"
     << "  \"wall_time_s\": " << jsonNumber(s.wall_time_s) << ",\n"
     << "  \"goals_repeated\": " << s.goals_repeated << ",\n"
+    << "  \"next_goal_failures\": " << s.next_goal_failures << ",\n"
     << "  \"goals_preempted\": " << record.goalsWithOutcome("preempted") << ",\n"
     << "  \"goals_succeeded\": " << record.goalsWithOutcome("succeeded") << ",\n"
     << "  \"layout_early_stop_first\": ";
@@ -207,19 +213,22 @@ std::string csvNumber(double v, int precision) {
 }
 }  // namespace
 
+void writeGoalRow(std::ostream& f, const GoalRecord& g) {
+  f << std::fixed << std::setprecision(3);
+  f << g.sim_time_s << ',' << g.x << ',' << g.y << ',' << g.outcome << ',' << csvQuoted(g.reason);
+  const GoalChoice c = g.choice.value_or(GoalChoice{});
+  f << ',' << csvNumber(c.sim_time_s, 3) << ',' << csvNumber(c.explored_pct, 4) << ',' << csvNumber(c.frontier_cells, 0)
+    << ',' << csvNumber(c.frontier_size_m, 2) << ',' << csvNumber(c.straight_distance_m, 3) << ','
+    << csvNumber(c.path_distance_m, 3) << ',' << csvNumber(c.gain, 3) << ',' << csvNumber(c.unknown_cells, 0) << ','
+    << csvNumber(c.unknown_pocket_cells, 0) << ',' << csvNumber(c.clearance_m, 3) << ','
+    << csvNumber(c.footprint_reachable, 0) << ',' << csvNumber(c.visible_unknown_m2, 2) << '\n';
+}
+
 bool writeGoalsCsv(const std::string& path, const ExplorationRecord& record) {
   std::ofstream f(path);
   if (!f) return false;
-  f << kGoalsCsvHeader << '\n' << std::fixed << std::setprecision(3);
-  for (const GoalRecord& g : record.goals()) {
-    f << g.sim_time_s << ',' << g.x << ',' << g.y << ',' << g.outcome << ',' << csvQuoted(g.reason);
-    const GoalChoice c = g.choice.value_or(GoalChoice{});
-    f << ',' << csvNumber(c.sim_time_s, 3) << ',' << csvNumber(c.explored_pct, 4) << ',' << csvNumber(c.frontier_cells, 0)
-      << ',' << csvNumber(c.frontier_size_m, 2) << ',' << csvNumber(c.straight_distance_m, 3) << ','
-      << csvNumber(c.path_distance_m, 3) << ',' << csvNumber(c.gain, 3) << ',' << csvNumber(c.unknown_cells, 0) << ','
-      << csvNumber(c.unknown_pocket_cells, 0) << ',' << csvNumber(c.clearance_m, 3) << ','
-      << csvNumber(c.footprint_reachable, 0) << ',' << csvNumber(c.visible_unknown_m2, 2) << '\n';
-  }
+  f << kGoalsCsvHeader << '\n';
+  for (const GoalRecord& g : record.goals()) writeGoalRow(f, g);
   return static_cast<bool>(f);
 }
 

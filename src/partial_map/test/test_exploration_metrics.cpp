@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include "partial_map/exploration_metrics.h"
+#include "partial_map/run_results.h"
+
+#include <cstdlib>
 
 using namespace partial_map;
 
@@ -227,4 +230,41 @@ TEST(ExplorationRecord, GoalsCsvAppendsHowTheGoalWasChosen) {
             "straight_distance_m,path_distance_m,gain,unknown_cells,unknown_pocket_cells,frontier_clearance_m,"
             "footprint_reachable,visible_unknown_m2");
   EXPECT_EQ(row, "120.000,1.000,2.000,preempted,,100.500,99.2500,4,0.40,12.000,15.500,0.000,,,,0,");
+}
+
+namespace {
+std::string readFile(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+}  // namespace
+
+// Rows reach the disk as they are recorded (a killed navigator leaves them, doc/navigator.md), the
+// same as the whole files written at the end, and none twice after those.
+TEST(RunResultsAppender, AppendsRowsAsRecordedAndMatchesTheWholeFiles) {
+  char tmpl[] = "/tmp/run_results_appender_XXXXXX";
+  ASSERT_NE(mkdtemp(tmpl), nullptr);
+  const std::string dir = std::string(tmpl) + "/episode";
+  ExplorationRecord record;
+  RunResultsAppender appender(dir);
+  record.addSample({0.1, 0.0, 1.5, 0, 0});
+  ASSERT_TRUE(appender.append(record));
+  record.addSample({1.1, 0.4, 2.25, 1, 0});
+  record.addGoal({1.1, 2.0, 3.0, "failed", "ABORTED: no path, really", std::nullopt});
+  ASSERT_TRUE(appender.append(record));
+  ASSERT_TRUE(appender.append(record));  // nothing new: nothing written
+  const std::string ts = readFile(dir + "/timeseries.csv"), goals = readFile(dir + "/goals.csv");
+  EXPECT_EQ(ts, "sim_time_s,distance_m,explored_pct,goals_selected,goals_failed\n0.100,0.000,1.5000,0,0\n"
+                "1.100,0.400,2.2500,1,0\n");
+  ASSERT_TRUE(record.writeTimeseriesCsv(dir + "/whole.csv"));
+  EXPECT_EQ(readFile(dir + "/whole.csv"), ts);
+  ASSERT_TRUE(writeGoalsCsv(dir + "/whole_goals.csv", record));
+  EXPECT_EQ(readFile(dir + "/whole_goals.csv"), goals);
+  appender.written(record);
+  record.addSample({2.1, 0.8, 3.0, 1, 1});
+  ASSERT_TRUE(appender.append(record));
+  EXPECT_EQ(readFile(dir + "/timeseries.csv"), ts + "2.100,0.800,3.0000,1,1\n");
+  std::system(("rm -rf " + std::string(tmpl)).c_str());
 }

@@ -1,5 +1,6 @@
 // Measurements of thesis §6.1.2 / doc/interfaces.md, Measurements and the result files of doc/interfaces.md.
 #pragma once
+#include <iosfwd>
 #include <map>
 #include <optional>
 #include <string>
@@ -63,6 +64,10 @@ struct GoalRecord {
 
 // goals.csv header: the SPEC columns users parse, then the GoalChoice columns.
 extern const char* const kGoalsCsvHeader;
+extern const char* const kTimeseriesCsvHeader;
+// One line of timeseries.csv / goals.csv (the whole files and RunResultsAppender write the same).
+void writeTimeseriesRow(std::ostream& f, const TimeseriesSample& s);
+void writeGoalRow(std::ostream& f, const GoalRecord& g);
 
 // Where a run stood at one moment (simulated s, ground-truth path length, explored %).
 struct RunMoment {
@@ -118,6 +123,9 @@ struct RunSummary {
   double sim_time_s = 0, distance_m = 0, explored_pct = 0, wall_time_s = 0;
   unsigned goals_selected = 0, goals_failed = 0, layout_calls = 0, fallbacks = 0;
   unsigned goals_repeated = 0;  // reached goals blacklisted as reached again (extension key)
+  // next_goal calls that failed (the exploration node died or erred), answered after it came back
+  // or not (extension key; doc/navigator.md "Failure behaviour").
+  unsigned next_goal_failures = 0;
   // SLAM pose error against ground truth (an extension key of summary.json; null without ground truth).
   std::optional<LocalizationErrorSummary> localization;
   // The final map's walls against the true walls (extension key "map_alignment").
