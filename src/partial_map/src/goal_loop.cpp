@@ -41,6 +41,15 @@ void GoalLoop::start(const GoalPose& start) {
 void GoalLoop::onLockstepStep(const LockstepView& view, unsigned timeouts) {
   view_ = view;
   lockstep_timeouts_ = timeouts;
+  // A planner that is lost has no answer in the step (no count); one that answers with a smaller
+  // count than before was restarted: its count starts again from the goals sent from now on.
+  if (!view.has("goals_received")) return;
+  const std::uint64_t received = view.max("goals_received");
+  if (received < planner_received_) {
+    planner_base_ = goals_sent_ >= received ? goals_sent_ - received : 0;
+    planner_restarted_ = true;
+  }
+  planner_received_ = received;
 }
 
 LoopActions GoalLoop::take() {
@@ -123,6 +132,7 @@ LoopActions GoalLoop::tick(const TickInput& in) {
   } else {
     planner_lost_wall_ = -1;
   }
+  if (planner_restarted_) failGoalLostByPlanner();
   if (current_ && progress_.enabled() && elapsed() - last_progress_check_ >= p_.sample_period && in.progress)
     checkProgress(*in.progress);
   checkCurrentGoal(in.planner);
@@ -223,6 +233,7 @@ void GoalLoop::logGoalRequest(const GoalAnswer& a, const GoalChoice& choice, con
 
 void GoalLoop::handleAnswer(const GoalAnswer& a) {
   looked_map_count_ = a.map_count;
+  if (a.interrupted || !a.ok) ++summary_.next_goal_failures;
   if (a.ok && a.frontiers_only) {
     handleFrontierCheck(a);
     return;
@@ -382,7 +393,23 @@ void GoalLoop::checkProgress(const ProgressSample& s) {
 // the arrival time of the result.
 bool GoalLoop::currentGoalDone(const PlannerStatus& planner) const {
   if (!p_.lockstep) return planner.done;
-  return view_.goalFinished(goals_sent_);
+  return view_.goalFinished(plannerGoalNumber());
+}
+
+// The planner restarted (lockstep count) while a goal was out: the new planner never had it, so it
+// fails with that reason, as an ABORTED goal would (free-running, actionlib reports it LOST). It is
+// not blacklisted: nothing was learnt about the goal itself.
+void GoalLoop::failGoalLostByPlanner() {
+  planner_restarted_ = false;
+  emit(LoopAction::kLogWarn, "move_base restarted");
+  if (!current_) return;
+  ++summary_.goals_failed;
+  record_.addGoal({elapsed(), current_->position.x, current_->position.y, "failed",
+                   "navigator: move_base restarted and lost the goal", current_choice_});
+  emit(LoopAction::kLogWarn, format("goal (%.2f, %.2f) lost: move_base restarted", current_->position.x,
+                                    current_->position.y));
+  current_.reset();
+  pending_.reset();
 }
 
 void GoalLoop::checkCurrentGoal(const PlannerStatus& planner) {

@@ -639,3 +639,49 @@ TEST(GoalLoop, LockstepStepsAreAllNeededBeforeTheStart) {
   loop.start(pose(0, 0));
   EXPECT_FALSE(loop.nextStepNeeded().every);
 }
+
+// A planner restarted mid-goal (explore.launch respawns it; its goal count starts again): the goal it
+// had fails with that reason, is not blacklisted, and the next goal is finished by the new planner's
+// count (doc/navigator.md).
+TEST(GoalLoop, LockstepPlannerRestartFailsTheLostGoalAndCountsAfresh) {
+  Harness h(lockstep());
+  h.plannerEnds(true);  // each finished goal's result: SUCCEEDED (the count decides when)
+  h.tick(0.0);
+  h.answer(goalAt(2.0, 1.0));
+  h.loop->onLockstepStep(plannerCount(1, 1), 0);
+  h.tick(1.0);
+  h.answer(goalAt(4.0, 1.0));  // goal 2, out at the planner that is then killed
+  h.loop->onLockstepStep(plannerCount(2, 1), 0);
+  h.tick(2.0);
+  ASSERT_TRUE(h.loop->currentGoal().has_value());
+  h.loop->onLockstepStep(LockstepView(), 0);  // lost: no answer from the planner in this step
+  h.tick(3.0);
+  ASSERT_TRUE(h.loop->currentGoal().has_value());
+  h.loop->onLockstepStep(plannerCount(0, 0), 0);  // the respawned planner answers
+  h.tick(4.0);
+  ASSERT_GE(h.loop->record().goals().size(), 2u);
+  const GoalRecord& lost = h.loop->record().goals()[1];
+  EXPECT_EQ(lost.outcome, "failed");
+  EXPECT_EQ(lost.reason, "navigator: move_base restarted and lost the goal");
+  EXPECT_EQ(h.loop->summary().goals_failed, 1u);
+  EXPECT_TRUE(h.loop->blacklist().empty());
+  // The loop asked for the next goal at once; the new planner counts it as its first.
+  ASSERT_TRUE(h.loop->awaitsAnswer());
+  h.answer(goalAt(6.0, 1.0));
+  EXPECT_EQ(h.loop->plannerGoalNumber(), 1u);
+  h.loop->onLockstepStep(plannerCount(1, 1), 0);
+  h.tick(5.0);
+  EXPECT_FALSE(h.loop->currentGoal().has_value());
+  EXPECT_EQ(h.loop->record().goals().back().outcome, "succeeded");
+}
+
+TEST(GoalLoop, InterruptedOrFailedNextGoalCallsAreCounted) {
+  Harness h;
+  h.tick(0.0);
+  GoalAnswer retried = goalAt(2.0, 1.0);
+  retried.interrupted = true;  // the exploration node died; asked again once it was back
+  h.tick(0.1, retried);
+  EXPECT_TRUE(h.loop->currentGoal().has_value());
+  EXPECT_EQ(h.loop->summary().next_goal_failures, 1u);
+  EXPECT_EQ(h.loop->summary().termination, "");
+}

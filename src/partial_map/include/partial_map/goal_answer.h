@@ -38,6 +38,7 @@ enum class AnswerStatus { kGoal, kNoFrontiers, kEarlyStop };
 struct GoalAnswer {
   // The request.
   bool ok = false;               // the call went through (false: the service failed or is gone)
+  bool interrupted = false;      // a first call failed (exploration node gone); `ok` is the retry's
   bool frontiers_only = false;   // a check of the current goal's frontier, no goal asked for
   unsigned long map_count = 0;   // the navigator's /map count when it asked
   Point2 robot;                  // where the robot was when it asked

@@ -91,6 +91,9 @@ class GoalLoop {
   // A goal is out at the planner whose end the node should wait for (lockstep: once counted).
   bool awaitsGoalResult() const { return current_ || returning_; }
   std::uint64_t goalsSent() const { return goals_sent_; }
+  // Lockstep: the current goal's number in the running planner's own count (goals sent to an
+  // earlier, restarted planner do not count there).
+  std::uint64_t plannerGoalNumber() const { return goals_sent_ - planner_base_; }
   // Simulated s since the start; frozen when the run ends.
   double elapsed() const { return end_elapsed_ >= 0.0 ? end_elapsed_ : clock_.t; }
 
@@ -111,6 +114,7 @@ class GoalLoop {
   void sendGoal(const GoalPose& goal, const std::optional<GoalChoice>& choice, double frontier_distance);
   void checkProgress(const ProgressSample& s);
   void checkCurrentGoal(const PlannerStatus& planner);
+  void failGoalLostByPlanner();
   bool currentGoalDone(const PlannerStatus& planner) const;
   void preemptCurrentGoal();
   bool currentGoalFrontierGone(const std::vector<AnswerFrontier>& frontiers);
@@ -150,6 +154,10 @@ class GoalLoop {
   std::optional<GoalChoice> current_choice_, pending_choice_;
   double pending_frontier_distance_ = -1.0;
   std::uint64_t goals_sent_ = 0;
+  // Lockstep: goals sent before the running planner started, and its last announced goal count;
+  // a count that goes down is a restarted planner (explore.launch respawns it).
+  std::uint64_t planner_base_ = 0, planner_received_ = 0;
+  bool planner_restarted_ = false;
   int request_failures_ = 0;
   unsigned long looks_ = 0, looked_map_count_ = 0, last_look_map_count_ = 0;
   bool no_progress_ = false, progress_on_plan_ = false;
