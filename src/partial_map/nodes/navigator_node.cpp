@@ -35,10 +35,11 @@ class NavigatorNode {
         s_(loadNavigatorSettings(pnh)),
         poses_(s_.map_frame, s_.robot_frame, s_.loop.lockstep, s_.lockstep_input_timeout),
         planner_(s_.loop.lockstep, s_.lockstep_input_timeout),
-        requests_(nh_, s_.next_goal_service),
+        requests_(nh_, s_.next_goal_service, s_.next_goal_wait),
         sim_clock_(nh_),
         loop_(s_.loop, s_.identity, [this] { return measurements_.measure(); }),
-        prerequisites_(s_, &measurements_, [this] { return planner_.connected(); }) {
+        prerequisites_(s_, &measurements_, [this] { return planner_.connected(); }),
+        appender_(s_.results_dir) {
     // explore_lite's controls: pause / resume, and the frontiers for rviz.
     resume_sub_ = nh_.subscribe("explore/resume", 10, &NavigatorNode::onResume, this);
     frontiers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("explore/frontiers", 1, true);
@@ -95,8 +96,8 @@ class NavigatorNode {
     loop_.onExploreResume(!pause_requested_);
     TickInput in;
     in.clock = clock();
-    const bool counted = lockstep_ && loop_.awaitsGoalResult() && view_.goalFinished(loop_.goalsSent());
-    in.planner = planner_.status(counted ? loop_.goalsSent() : 0);
+    const bool counted = lockstep_ && loop_.awaitsGoalResult() && view_.goalFinished(loop_.plannerGoalNumber());
+    in.planner = planner_.status(counted ? loop_.plannerGoalNumber() : 0);
     if (loop_.progressSampleDue(in.clock.t)) in.progress = progressSample();
     if (loop_.returning()) in.robot = poses_.position(step_time_);
     if (!lockstep_ && loop_.requestInFlight() && requests_.ready()) in.answer = takeAnswer();
@@ -148,6 +149,8 @@ class NavigatorNode {
         case LoopAction::kLogError: ROS_ERROR("navigator: %s", a.text.c_str()); break;
       }
     }
+    if (loop_.started() && !appender_.append(loop_.record()))
+      ROS_ERROR_ONCE("navigator: could not append to the result files in %s", s_.results_dir.c_str());
   }
 
   bool startRequest(const LoopAction& a) {
@@ -180,6 +183,7 @@ class NavigatorNode {
       ROS_INFO("navigator: %zu occupied map cells, %.1f %% within one cell of a true wall",
                summary.map_alignment->occupied_cells, 100.0 * summary.map_alignment->within_1_cell);
     if (s_.results_dir.empty()) return;
+    appender_.written(loop_.record());
     if (writeRunResults(s_.results_dir, summary, loop_.record(), s_.loop.decision_log ? &loop_.decisions() : nullptr))
       ROS_INFO("navigator: results written to %s", s_.results_dir.c_str());
     else
@@ -217,6 +221,7 @@ class NavigatorNode {
   RunMeasurements measurements_;
   GoalLoop loop_;
   NavigatorPrerequisites prerequisites_;
+  RunResultsAppender appender_;
   std::unique_ptr<LockstepConsumer> lockstep_;
   LockstepView view_;
   ros::Subscriber map_sub_, gt_sub_, plan_sub_, resume_sub_;

@@ -51,6 +51,7 @@ NavigatorSettings loadNavigatorSettings(ros::NodeHandle& pnh) {
   pnh.param<std::string>("layout_service", s.layout_service, "/map_analyzer/predict_layout");
   pnh.param("layout_service_wait", s.layout_service_wait, 60.0);
   pnh.param("lockstep_input_timeout", s.lockstep_input_timeout, 10.0);
+  pnh.param("next_goal_wait", s.next_goal_wait, 30.0);
   s.lockstep_name = pnh.param<std::string>("lockstep_name", ros::this_node::getName().substr(1));
   return s;
 }

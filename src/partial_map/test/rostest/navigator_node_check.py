@@ -25,8 +25,8 @@ SPEC_KEYS = {"world", "strategy", "alpha", "seed", "termination", "sim_time_s", 
              "goals_selected", "goals_failed", "goal_failure_ratio", "time_to_pct", "layout_calls",
              "layout_latency_ms", "fallbacks", "wall_time_s"}
 # Documented extensions (package README); the SPEC keys keep their names and meaning.
-EXTENSION_KEYS = {"goals_repeated", "goals_preempted", "goals_succeeded", "layout_early_stop_first", "lockstep",
-                  "localization", "map_alignment", "frontiers_dropped", "fallbacks_by_reason",
+EXTENSION_KEYS = {"goals_repeated", "goals_preempted", "goals_succeeded", "next_goal_failures", "layout_early_stop_first",
+                  "lockstep", "localization", "map_alignment", "frontiers_dropped", "fallbacks_by_reason",
                   "return_to_start"}
 
 
