@@ -42,6 +42,9 @@
     <arg name="loop_closure" value="$(arg loop_closure)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="lockstep_consumers" value="{grid_slam: 0, move_base: 1, navigator: 2}"/>
+    <!-- Failure behaviour (README of each package): a dead planner is restarted, a dead simulator or
+         grid_slam ends the run as crashed. -->
+    <arg name="respawn_planner" value="true"/>
   </include>
 
   <include if="$(arg uses_layout)" file="$(find map_analyzer)/launch/layout_service.launch"/>
@@ -54,6 +57,7 @@
     <arg name="goal_clearance" value="$(arg goal_clearance)"/>
     <arg name="es_open_frontier_length" value="$(arg es_open_frontier_length)"/>
     <arg name="profile" value="$(arg profile)"/>
+    <arg name="respawn" value="true"/>
   </include>
 
   <include file="$(find partial_map)/launch/navigator.launch">

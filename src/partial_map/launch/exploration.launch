@@ -7,7 +7,8 @@
   <arg name="goal_clearance" default="0.3" doc="m: candidates closer to a wall move to the nearest cell this far from one; 0 = Algorithm 3's middle cell"/>
   <arg name="es_open_frontier_length" default="0" doc="m: layout_es / nbv_es do not stop while a frontier this long is tied to no partial room; 0 = doc/thesis_choices.md item 5 as written"/>
   <arg name="profile" default="default" doc="default (frontier rules on) | thesis (every frontier is a goal): config/profiles/PROFILE/exploration.yaml"/>
-  <node pkg="partial_map" type="exploration" name="exploration" output="screen">
+  <arg name="respawn" default="false" doc="restart the node when it dies (explore.launch: the navigator waits for it, doc/navigator.md)"/>
+  <node pkg="partial_map" type="exploration" name="exploration" output="screen" respawn="$(arg respawn)">
     <rosparam command="load" file="$(find partial_map)/config/exploration.yaml"/>
     <rosparam command="load" file="$(find partial_map)/config/profiles/$(arg profile)/exploration.yaml"/>
     <param name="strategy" value="$(arg strategy)"/>

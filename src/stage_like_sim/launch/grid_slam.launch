@@ -9,8 +9,9 @@
   <arg name="loop_closure" default="true" doc="close loops (pose graph + re-render); false = the scan-matching front end only"/>
   <arg name="lockstep" default="false" doc="a lockstep consumer of the simulator (README 'Lockstep')"/>
   <arg name="output" default="screen"/>
+  <arg name="required" default="false" doc="end the whole launch when grid_slam dies (navigation.launch: a map that stopped growing cannot be explored)"/>
 
-  <node pkg="stage_like_sim" type="grid_slam" name="grid_slam" output="$(arg output)">
+  <node pkg="stage_like_sim" type="grid_slam" name="grid_slam" output="$(arg output)" required="$(arg required)">
     <param name="resolution" value="$(arg resolution)"/>
     <param name="map_update_interval" value="$(arg map_update_interval)"/>
     <param name="linear_update" value="$(arg linear_update)"/>

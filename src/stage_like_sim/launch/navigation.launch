@@ -17,6 +17,7 @@
   <arg name="lockstep" default="false" doc="the clock waits at every step for grid_slam and the planner (README 'Lockstep'); real_time_factor:=0 then runs as fast as they allow"/>
   <arg name="lockstep_consumers" default="{grid_slam: 0, move_base: 1}" doc="lockstep consumers: {node name: stage}; explore.launch adds the navigator"/>
   <arg name="output" default="screen"/>
+  <arg name="respawn_planner" default="false" doc="restart the planner when it dies (explore.launch: the navigator fails the goal it had and goes on)"/>
 
   <include file="$(find stage_like_sim)/launch/simulator.launch">
     <arg name="world" value="$(arg world)"/>
@@ -35,9 +36,11 @@
     <arg name="loop_closure" value="$(arg loop_closure)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="output" value="$(arg output)"/>
+    <!-- Without it the rest would go on without a map: the simulator is required too (simulator.launch). -->
+    <arg name="required" value="true"/>
   </include>
 
-  <node pkg="stage_like_sim" type="planner" name="move_base" output="$(arg output)">
+  <node pkg="stage_like_sim" type="planner" name="move_base" output="$(arg output)" respawn="$(arg respawn_planner)">
     <param name="robot_radius" value="$(arg robot_radius)"/>
     <param name="inflation_radius" value="$(arg inflation_radius)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
