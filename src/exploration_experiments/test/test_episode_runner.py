@@ -168,3 +168,15 @@ def test_no_marked_process_outlives_the_tests():
     survivors = leaked()
     assert survivors == [], survivors
     assert processes_with_marker("not-a-token") == []
+
+
+def test_a_respawned_node_is_no_death_of_the_episode():
+    from exploration_experiments.episodes.episode_runner import unrecovered_deaths
+    output = ("\x1b[31m[exploration-5] process has died [pid 3675, exit code -9, cmd exploration].\x1b[0m\n"
+              "[exploration-5] restarting process\n"
+              "process[exploration-5]: started with pid [3807]\n")
+    assert unrecovered_deaths(output) == []
+    output += ("\x1b[31m=====REQUIRED process [grid_slam-3] has died!\n"
+               "process has died [pid 5823, exit code -9, cmd grid_slam]\n")
+    assert unrecovered_deaths(output) == ["REQUIRED process [grid_slam-3] has died!",
+                                          "process has died [pid 5823, exit code -9, cmd grid_slam]"]

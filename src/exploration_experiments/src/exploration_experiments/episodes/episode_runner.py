@@ -15,7 +15,8 @@ from dataclasses import dataclass, field
 
 from exploration_experiments.episodes import episode_results as results
 from exploration_experiments.episodes.loopback_port import free_loopback_port
-from exploration_experiments.episodes.process_cleanup import EPISODE_MARKER_VARIABLE, stop_episode, sweep
+from exploration_experiments.episodes.process_cleanup import (EPISODE_DIR_VARIABLE, EPISODE_MARKER_VARIABLE, end_leftovers,
+                                                              stop_episode, sweep)
 
 # Tests replace the launch with a small script (never set it for real experiments):
 # the value is split like a shell command and receives the same name:=value arguments.
@@ -80,6 +81,7 @@ def episode_command(episode, episode_dir, config, port):
 
 def episode_environment(port, episode_dir, token, extra=None):
     env = dict(os.environ)
+    env[EPISODE_DIR_VARIABLE] = os.path.abspath(episode_dir)
     env.update({
         "ROS_MASTER_URI": "http://127.0.0.1:%d" % port,
         "ROS_IP": "127.0.0.1",
@@ -95,7 +97,9 @@ def episode_environment(port, episode_dir, token, extra=None):
 
 
 def prepare_directory(episode_dir):
-    """Clear what an interrupted attempt left (no valid summary), so its rows do not mix with the new run."""
+    """Clear what an interrupted attempt left (no valid summary), so its rows do not mix with the new run;
+    first end that attempt's processes if its runner was killed before it could."""
+    end_leftovers(episode_dir)
     if os.path.isdir(episode_dir):
         shutil.rmtree(episode_dir)
     os.makedirs(os.path.join(episode_dir, "logs"))
@@ -229,7 +233,7 @@ class EpisodeRun:
             signature = _progress_signature(self.directory, log_path)
             if signature != last_signature:
                 last_signature, last_change = signature, now
-            if died_at is None and DIED_LINE.search(_read_tail(log_path)):
+            if died_at is None and unrecovered_deaths(_read_tail(log_path)):
                 died_at = now
             if died_at is not None and now - died_at > self.config.died_grace_s:
                 stop_episode(popen, token)
@@ -247,6 +251,11 @@ class EpisodeRun:
 
     def _record_finished(self, summary):
         final = results.finalize_summary(self.episode, summary, self.elapsed(), self._log_dir())
+        if final.get("termination") == "crashed" and not final.get("crash_reason"):
+            # The navigator wrote it when the launch was ended (a required node died, doc/interfaces.md):
+            # say which, from the launch output.
+            reason = _died_suffix(_read_tail(os.path.join(self.directory, "logs", LAUNCH_LOG)))
+            final["crash_reason"] = "the navigator was stopped before the run ended" + reason
         results.write_json_atomic(results.summary_path(self.directory), final)
         return final
 
@@ -285,6 +294,25 @@ def _read_tail(path, size=65536):
         return ""
 
 
+RESTARTING_LINE = re.compile(r"^\[([^\]\s]+)\] restarting process", re.MULTILINE)
+NODE_LABEL = re.compile(r"\[([^\]\s]+)\]")
+
+
+def unrecovered_deaths(output):
+    """The launch output's "process has died" lines, less those roslaunch followed with "restarting
+    process" for the same node (respawn="true" in explore.launch: the stack goes on, README "Failure
+    behaviour")."""
+    output = ANSI_ESCAPE.sub("", output)
+    deaths = []
+    for match in DIED_LINE.finditer(output):
+        label = NODE_LABEL.search(match.group(0))
+        restarted = label and any(r.group(1) == label.group(1) and r.start() > match.start()
+                                  for r in RESTARTING_LINE.finditer(output))
+        if not restarted:
+            deaths.append(match.group(0).strip().lstrip("="))
+    return deaths
+
+
 ANSI_ESCAPE = re.compile(r"\x1b\[[0-9;]*[A-Za-z]|\x1b\][^\x07]*\x07")
 ERROR_LINE = re.compile(r"^.*(Exception|ERROR|Error:|error:).*$", re.MULTILINE)
 
@@ -292,7 +320,7 @@ ERROR_LINE = re.compile(r"^.*(Exception|ERROR|Error:|error:).*$", re.MULTILINE)
 def _died_suffix(output):
     """The launch output's own account of the failure: died nodes, else its last error line."""
     output = ANSI_ESCAPE.sub("", output)
-    died = [match.group(0).strip() for match in DIED_LINE.finditer(output)]
+    died = unrecovered_deaths(output)
     if died:
         return "; " + " | ".join(died[-3:])
     errors = [match.group(0).strip() for match in ERROR_LINE.finditer(output)]

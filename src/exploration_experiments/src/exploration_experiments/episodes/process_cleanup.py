@@ -10,6 +10,10 @@ import signal
 import time
 
 EPISODE_MARKER_VARIABLE = "PARTIAL_MAP_EPISODE_TOKEN"
+# The episode's results folder, also inherited by every process of the episode: a runner killed with
+# SIGKILL cannot stop its episodes (they run in sessions of their own), so the next attempt at the
+# same episode finds what is left of the earlier one by its folder (end_leftovers).
+EPISODE_DIR_VARIABLE = "PARTIAL_MAP_EPISODE_DIR"
 
 
 def processes_with_environment(name, value):
@@ -100,6 +104,16 @@ def sweep(token):
             time.sleep(0.1)
         _signal_pids(_alive(leftovers), signal.SIGKILL)
         _wait_gone(leftovers, 5.0)
+    return leftovers
+
+
+def end_leftovers(episode_dir):
+    """End the processes of an earlier attempt at this episode (its runner died before stopping them);
+    they would otherwise write into the folder the new attempt starts afresh. Returns their PIDs."""
+    leftovers = _alive(processes_with_environment(EPISODE_DIR_VARIABLE, os.path.abspath(episode_dir)))
+    for sig, grace in ((signal.SIGTERM, 5.0), (signal.SIGKILL, 5.0)):
+        _signal_pids(_alive(leftovers), sig)
+        _wait_gone(leftovers, grace)
     return leftovers
 
 
