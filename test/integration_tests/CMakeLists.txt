@@ -36,4 +36,9 @@ if(CATKIN_ENABLE_TESTING)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
   add_rostest(rostest/toolchain.test DEPENDENCIES toolchain_goal_server)
+
+  # The fault suite: nodes of real episodes SIGKILLed (fault_suite/; alone: scripts/run_fault_suite.sh).
+  catkin_run_tests_target("pytest" fault_suite "pytest-fault_suite.xml"
+    COMMAND "${PYTHON_EXECUTABLE} -m pytest -q ${PROJECT_SOURCE_DIR}/fault_suite --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-fault_suite.xml"
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()

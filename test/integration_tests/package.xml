@@ -4,7 +4,8 @@
   <version>0.1.0</version>
   <description>
     Cross-package integration tests of the workspace (rostest), the toolchain check (C++ and Python nodes
-    exchanging an explore_msgs service under simulated time) and the workspace lint.
+    exchanging an explore_msgs service under simulated time), the fault suite (nodes of real episodes
+    killed) and the workspace lint.
   </description>
   <maintainer email="dev@example.com">Exploration team</maintainer>
   <license>BSD</license>
@@ -23,5 +24,7 @@
   <test_depend>python3-opencv</test_depend>
   <test_depend>partial_map</test_depend>
   <test_depend>exploration_experiments</test_depend>
+  <test_depend>stage_like_sim</test_depend>
+  <test_depend>map_analyzer</test_depend>
   <test_depend>world_generator</test_depend>
 </package>
