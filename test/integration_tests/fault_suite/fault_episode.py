@@ -34,12 +34,13 @@ def kill_time(case, low, high):
 class FaultEpisode:
     """Run the episode in a thread; kill() acts inside its graph; finish() waits for the runner."""
 
-    def __init__(self, out_dir, strategy="nbv", time_limit=120.0, seed=0, launch_args=()):
+    def __init__(self, out_dir, strategy="nbv", time_limit=120.0, seed=0, launch_args=(), died_grace_s=20.0):
         world, path = resolve_world("small", repository_root())
         self.episode = Episode(world, path, strategy, 0.5, seed)
         self.config = RunnerConfig(out_dir=str(out_dir), launch_file=os.path.join(repository_root(), "launch",
                                                                                   "explore.launch"),
-                                   time_limit_s=time_limit, launch_args=tuple(launch_args))
+                                   time_limit_s=time_limit, launch_args=tuple(launch_args),
+                                   died_grace_s=died_grace_s)
         self.directory = self.episode.directory(str(out_dir))
         self.summary = None
         self.error = None

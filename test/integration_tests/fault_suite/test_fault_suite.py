@@ -9,6 +9,9 @@ import pytest
 from fault_episode import FaultEpisode, kill_time
 
 CRASH_WITHIN_S = 30.0   # wall seconds from the kill to a crashed summary.json
+# The runner's grace after a node died (20 s by default), short here so that an episode the runner
+# wrongly ends as crashed after a death the stack survives shows within these short episodes.
+SHORT_GRACE_S = 3.0
 
 
 def goal_times(goals, column):
@@ -39,9 +42,10 @@ def test_map_analyzer_killed_falls_back_and_continues(tmp_path):
     """map_analyzer SIGKILLed: the layout strategy falls back to nbv for every later goal, and the run
     goes on to its end (not crashed)."""
     at = kill_time("map_analyzer", 10.0, 25.0)
-    episode = FaultEpisode(tmp_path, strategy="layout", time_limit=at + 30.0).start()
+    episode = FaultEpisode(tmp_path, strategy="layout", time_limit=at + 150.0, died_grace_s=SHORT_GRACE_S).start()
     killed = episode.kill("map_analyzer", at)
     summary = episode.finish()
+    print("fault suite: the run went on %.1f wall s after the kill" % (episode.finished_wall - killed["wall_time"]))
     assert summary["termination"] != "crashed", (
         "map_analyzer killed: expected fallback and continue, got crashed (%s)" % summary.get("crash_reason"))
     assert summary["fallbacks"] >= 1, "map_analyzer killed: every later layout call must fall back (fallbacks > 0)"
@@ -56,7 +60,7 @@ def test_exploration_killed_navigator_waits_counts_and_goes_on(tmp_path):
     the service to come back, counts the failed call (summary.json next_goal_failures) and the run
     goes on with new goals (not crashed)."""
     at = kill_time("exploration", 10.0, 25.0)
-    episode = FaultEpisode(tmp_path, time_limit=at + 30.0).start()
+    episode = FaultEpisode(tmp_path, time_limit=at + 30.0, died_grace_s=SHORT_GRACE_S).start()
     killed = episode.kill("exploration", at)
     summary = episode.finish()
     assert summary["termination"] != "crashed", (
@@ -74,7 +78,7 @@ def test_planner_killed_fails_current_goal_and_goes_on(tmp_path):
     """The planner (move_base stand-in) SIGKILLed while a goal is out: explore.launch respawns it,
     that goal ends failed with a reason in goals.csv, and later goals are driven to (not crashed)."""
     at = kill_time("planner", 10.0, 25.0)
-    episode = FaultEpisode(tmp_path, time_limit=at + 60.0).start()
+    episode = FaultEpisode(tmp_path, time_limit=at + 60.0, died_grace_s=SHORT_GRACE_S).start()
     killed = episode.kill("move_base", at, state="exploring")
     summary = episode.finish()
     assert summary["termination"] != "crashed", (

@@ -37,7 +37,7 @@ class RunnerConfig:
     sync: bool = True                 # doc/thesis_choices.md item 7: experiments default to sync mode
     wall_timeout_s: float = None      # None: derived from the simulated time limit
     stall_timeout_s: float = 300.0    # no new timeseries row / launch output for this long = hung
-    died_grace_s: float = 20.0        # after a node dies, wait this long for the navigator's summary
+    died_grace_s: float = 20.0        # after a node dies, wait this long for the navigator's summary or a new row
     poll_s: float = 0.25
     snapshots: bool = False           # also run map_snapshots in the episode's graph (Figs 6.38/6.39 maps)
     port_retries: int = 3
@@ -199,7 +199,7 @@ class EpisodeRun:
     def _watch(self, popen, token, log_path, stop_event):
         wall_timeout = self.config.effective_wall_timeout()
         died_at = None
-        last_change = time.monotonic()
+        last_change = results_change = time.monotonic()
         last_signature = None
         while True:
             if stop_event.is_set():
@@ -232,10 +232,14 @@ class EpisodeRun:
             now = time.monotonic()
             signature = _progress_signature(self.directory, log_path)
             if signature != last_signature:
+                if last_signature is None or signature[:-1] != last_signature[:-1]:
+                    results_change = now
                 last_signature, last_change = signature, now
             if died_at is None and unrecovered_deaths(_read_tail(log_path)):
                 died_at = now
-            if died_at is not None and now - died_at > self.config.died_grace_s:
+            # A node that died without the run stopping (map_analyzer: the layout strategies fall back,
+            # README "Failure behaviour") is no crash while the navigator's rows keep coming.
+            if died_at is not None and now - max(died_at, results_change) > self.config.died_grace_s:
                 stop_episode(popen, token)
                 return self._record_crash("a node died and no summary followed within %.0f s%s"
                                           % (self.config.died_grace_s, _died_suffix(_read_tail(log_path))))
