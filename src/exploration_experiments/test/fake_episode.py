@@ -8,6 +8,8 @@ then behaves according to the strategy name:
   hang    -> a timeseries row, a child in its own session (like a roslaunch node), then sleeps
   stopped -> sleeps, and on SIGINT writes a `crashed` summary.json, as the navigator does when stopped
   linger  -> writes its results, then waits for SIGINT like roslaunch with a non-required node
+  survive -> a node's "process has died" line (as map_analyzer's), then a row every 0.2 s for 2 s, then
+             its results (the stack goes on without that node)
   other   -> writes timeseries.csv and summary.json (values depend on strategy and seed), exits 0
 FAKE_EPISODE_SECONDS=S in the environment makes every episode take S seconds between its timeseries
 and its summary (an episode that is still running when a test acts), without changing what it writes.
@@ -59,6 +61,12 @@ def main():
             sys.exit(0)
         signal.signal(signal.SIGINT, write_crashed)
         time.sleep(1000)
+    if strategy == "survive":
+        print("[map_analyzer-5] process has died [pid 43, exit code -9, cmd layout_service]", flush=True)
+        for step in range(10):
+            time.sleep(0.2)
+            with open(os.path.join(out, "timeseries.csv"), "a") as handle:
+                handle.write("%g,0,30,3,0\n" % (30.0 + step))
     if strategy == "hang":
         child = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(1000)"], start_new_session=True)
         with open(os.path.join(out, "child.pid"), "w") as handle:

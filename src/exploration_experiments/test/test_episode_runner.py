@@ -84,6 +84,11 @@ def test_stall_watchdog_ends_an_episode_without_progress(tmp_path, fake_launch):
     assert summary["termination"] == "crashed" and "no progress" in summary["crash_reason"]
 
 
+def test_a_dead_node_is_no_crash_while_rows_keep_coming(tmp_path, fake_launch):
+    summary = run_episode(_episode("survive"), _config(tmp_path, died_grace_s=0.5))
+    assert summary["termination"] == "no_frontiers", summary.get("crash_reason")
+
+
 def test_lingering_launch_is_stopped_once_the_summary_exists(tmp_path, fake_launch):
     start = time.monotonic()
     summary = run_episode(_episode("linger"), _config(tmp_path))
