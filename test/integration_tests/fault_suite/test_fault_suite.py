@@ -90,9 +90,15 @@ def test_planner_killed_fails_current_goal_and_goes_on(tmp_path):
         killed["sim_time_s"], [(g["sim_time_s"], g["outcome"]) for g in goals])
     assert failed_after[0]["reason"], "the failed goal must say why (goals.csv reason)"
     lost_at = float(failed_after[0]["sim_time_s"])
-    assert any(g["outcome"] == "succeeded" and float(g["sim_time_s"]) > lost_at for g in goals), (
-        "planner respawned: a later goal must be reached (goals.csv: %s)"
-        % [(g["sim_time_s"], g["outcome"], g["reason"]) for g in goals])
+    later = [g for g in goals if float(g["sim_time_s"]) > lost_at]
+    assert later and all(g["outcome"] in ("succeeded", "preempted") for g in later), (
+        "planner respawned: the later goals must be driven to by the new planner, none failed (goals.csv after "
+        "%.1f s: %s)" % (lost_at, [(g["sim_time_s"], g["outcome"], g["reason"]) for g in later]))
+    rows = episode.timeseries()
+    at_kill = max((r for r in rows if r["sim_time_s"] <= killed["sim_time_s"]), key=lambda r: r["sim_time_s"])
+    assert rows[-1]["distance_m"] - at_kill["distance_m"] >= 2.0, (
+        "planner respawned: the robot must drive on (%.1f m after the kill)" % (rows[-1]["distance_m"]
+                                                                              - at_kill["distance_m"]))
 
 
 def _crash_case(tmp_path, node, case):
