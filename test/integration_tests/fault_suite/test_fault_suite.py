@@ -90,6 +90,11 @@ def test_planner_killed_fails_current_goal_and_goes_on(tmp_path):
         killed["sim_time_s"], [(g["sim_time_s"], g["outcome"]) for g in goals])
     assert failed_after[0]["reason"], "the failed goal must say why (goals.csv reason)"
     lost_at = float(failed_after[0]["sim_time_s"])
+    # Once the planner is back the goal is known to be lost: it fails then, not after the robot stood
+    # still for the 30 s progress timeout.
+    assert lost_at - killed["sim_time_s"] < 10.0, (
+        "planner killed at %.1f s: the goal it had must fail as soon as it is back, failed at %.1f s (%s)"
+        % (killed["sim_time_s"], lost_at, failed_after[0]["reason"]))
     later = [g for g in goals if float(g["sim_time_s"]) > lost_at]
     assert later and all(g["outcome"] in ("succeeded", "preempted") for g in later), (
         "planner respawned: the later goals must be driven to by the new planner, none failed (goals.csv after "
