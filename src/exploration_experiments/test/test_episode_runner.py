@@ -185,3 +185,17 @@ def test_a_respawned_node_is_no_death_of_the_episode():
                "process has died [pid 5823, exit code -9, cmd grid_slam]\n")
     assert unrecovered_deaths(output) == ["REQUIRED process [grid_slam-3] has died!",
                                           "process has died [pid 5823, exit code -9, cmd grid_slam]"]
+
+
+def test_a_summary_no_runner_recorded_counts_as_unfinished(tmp_path, fake_launch):
+    # An episode left running by a runner killed with SIGKILL may finish on its own: its summary.json
+    # is there but the attempt marker too, so the next sweep runs it again.
+    from exploration_experiments.episodes.episode_runner import ATTEMPT_FILE
+    episode = _episode("nbv", 4)
+    run_episode(episode, _config(tmp_path))
+    folder = episode.directory(str(tmp_path))
+    assert not os.path.exists(os.path.join(folder, ATTEMPT_FILE))
+    assert split_finished([episode], str(tmp_path)) == ([episode], [])
+    with open(os.path.join(folder, ATTEMPT_FILE), "w") as handle:
+        handle.write("{}")
+    assert split_finished([episode], str(tmp_path)) == ([], [episode])

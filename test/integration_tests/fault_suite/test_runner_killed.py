@@ -1,7 +1,8 @@
 """Fault suite: the experiment runner itself SIGKILLed mid-sweep (real episodes of the small world).
 Expected (exploration_experiments README, "Failure behaviour"): the next invocation with the same
 command resumes, runs again only the episodes that had no summary.json (the ones that were running),
-ends what the killed sweep left running, and no finished episode is lost or duplicated."""
+ends what the killed sweep left running (an episode it left that finished on its own is run again: no
+runner recorded it), and no finished episode is lost or duplicated."""
 import csv
 import json
 import os
@@ -11,6 +12,7 @@ import subprocess
 import sys
 import time
 
+from exploration_experiments.episodes.episode_runner import ATTEMPT_FILE
 from exploration_experiments.episodes.process_cleanup import EPISODE_DIR_VARIABLE, is_alive, processes_with_environment
 from exploration_experiments.episodes.world_resolution import repository_root
 
@@ -30,6 +32,9 @@ def episode_dirs(out):
 
 
 def has_summary(folder):
+    """Finished as the runner counts it: a summary.json it recorded (no attempt marker left)."""
+    if os.path.exists(os.path.join(folder, ATTEMPT_FILE)):
+        return False
     try:
         return json.load(open(os.path.join(folder, "summary.json"))).get("termination") is not None
     except (OSError, ValueError):
@@ -74,11 +79,12 @@ def test_runner_killed_mid_sweep_resumes_only_the_running_episodes(tmp_path):
         assert open(os.path.join(folder, "summary.json")).read() == text, (
             "runner killed: the finished episode %s must be kept as it was" % folder)
     for folder, pids in orphans.items():
-        assert not [pid for pid in pids if is_alive(pid)], (
-            "runner killed: the resumed sweep must end what the killed one left running in %s" % folder)
+        left = [pid for pid in processes_with_environment(EPISODE_DIR_VARIABLE, folder) if is_alive(pid)]
+        assert not left, "runner killed: the resumed sweep must end what the killed one left running in %s: %s" % (
+            folder, left)
     invocations = [json.loads(line) for line in open(os.path.join(out, "invocations.jsonl"))]
     resumed = [record for record in invocations if record.get("actual_wall_s") is not None][-1]
-    assert resumed["to_run"] <= int(RUNS) - len(finished), (
+    assert resumed["to_run"] == int(RUNS) - len(finished), (
         "runner killed: the next invocation must rerun only the unfinished episodes (%d finished, to_run %d)"
         % (len(finished), resumed["to_run"]))
     with open(os.path.join(out, "summary.csv")) as handle:

@@ -26,6 +26,10 @@ DIED_LINE = re.compile(r"^.*(process has died|has died!).*$", re.MULTILINE)
 PORT_IN_USE = re.compile(r"Address already in use|Unable to start XML-RPC server|port .* in use", re.I)
 LAUNCH_LOG = "launch.log"
 PROGRESS_FILE = "progress.json"   # latest /exploration/status, kept by map_snapshots
+# Present while a runner works on the episode, removed once it has recorded the result: a summary.json
+# beside it was written without the runner (an episode left running by a runner killed with SIGKILL
+# finished on its own), so the episode counts as unfinished and runs again (is_finished).
+ATTEMPT_FILE = "attempt.json"
 
 
 @dataclass
@@ -136,6 +140,7 @@ class EpisodeRun:
     def run(self, stop_event=None):
         stop_event = stop_event or threading.Event()
         prepare_directory(self.directory)
+        results.write_json_atomic(os.path.join(self.directory, ATTEMPT_FILE), {"runner_pid": os.getpid()})
         self.started_at = time.monotonic()
         for attempt in range(self.config.port_retries):
             port = free_loopback_port()
@@ -261,13 +266,21 @@ class EpisodeRun:
             reason = _died_suffix(_read_tail(os.path.join(self.directory, "logs", LAUNCH_LOG)))
             final["crash_reason"] = "the navigator was stopped before the run ended" + reason
         results.write_json_atomic(results.summary_path(self.directory), final)
+        self._recorded()
         return final
 
     def _record_crash(self, reason):
         rows = results.read_timeseries(self.directory)
         final = results.crashed_summary(self.episode, rows, reason, self.elapsed(), self._log_dir())
         results.write_json_atomic(results.summary_path(self.directory), final)
+        self._recorded()
         return final
+
+    def _recorded(self):
+        try:
+            os.remove(os.path.join(self.directory, ATTEMPT_FILE))
+        except FileNotFoundError:
+            pass
 
     def _log_dir(self):
         return os.path.relpath(os.path.join(self.directory, "logs"), self.config.out_dir)
@@ -337,5 +350,7 @@ def run_episode(episode, config, stop_event=None):
 
 
 def is_finished(episode, out_dir):
-    """Resume rule: an episode with a readable summary.json is done (crashed ones included)."""
-    return results.read_summary(episode.directory(out_dir)) is not None
+    """Resume rule: an episode with a readable summary.json is done (crashed ones included), unless no
+    runner recorded it (ATTEMPT_FILE still there)."""
+    directory = episode.directory(out_dir)
+    return results.read_summary(directory) is not None and not os.path.exists(os.path.join(directory, ATTEMPT_FILE))

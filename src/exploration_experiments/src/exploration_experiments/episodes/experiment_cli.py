@@ -24,6 +24,7 @@ from exploration_experiments.episodes.episode_runner import COMMAND_OVERRIDE_VAR
 from exploration_experiments.episodes.episode_scheduler import run_all, split_finished
 from exploration_experiments.oracle.ground_truth_grid import load_ground_truth
 from exploration_experiments.reports.report_outputs import build_outputs, episode_revisions, git_revision, sweep_history
+from exploration_experiments.episodes.process_cleanup import end_leftovers_under
 from exploration_experiments.episodes.results_lock import FolderBusy, ResultsLock
 from exploration_experiments.episodes.wall_time_estimate import estimate, format_duration
 from exploration_experiments.episodes.world_resolution import repository_root, resolve_worlds
@@ -200,6 +201,11 @@ def _sweep(args, command_line, worlds, strategies, episodes, launch_file, out_di
     start = ",".join("%g" % v for v in args.start) if args.start else None
     config = RunnerConfig(out_dir=out_dir, launch_file=launch_file, time_limit_s=args.time_limit, start=start,
                           snapshots=True, launch_args=tuple(args.launch_arg))
+    # This sweep holds the folder's lock: any process of one of its episodes was left by an earlier
+    # sweep killed with SIGKILL (the episodes run in sessions of their own). End them first.
+    leftovers = end_leftovers_under(os.path.join(out_dir, "episodes"))
+    if leftovers:
+        print("ended %d processes left running by an earlier sweep of %s" % (len(leftovers), out_dir))
     done, pending = split_finished(episodes, out_dir)
     backend = _backend(args, pending)
     try:

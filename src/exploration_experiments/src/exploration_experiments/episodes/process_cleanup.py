@@ -117,6 +117,28 @@ def end_leftovers(episode_dir):
     return leftovers
 
 
+def end_leftovers_under(out_dir):
+    """end_leftovers for every episode folder under out_dir in one pass over /proc: a sweep that holds
+    the folder's lock (results_lock.py) ends what a killed earlier sweep left running before it starts."""
+    prefix = ("%s=%s%s" % (EPISODE_DIR_VARIABLE, os.path.abspath(out_dir), os.sep)).encode()
+    leftovers = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open("/proc/%s/environ" % entry, "rb") as handle:
+                entries = handle.read().split(b"\0")
+        except OSError:
+            continue
+        if any(e.startswith(prefix) for e in entries):
+            leftovers.append(int(entry))
+    leftovers = _alive(leftovers)
+    for sig, grace in ((signal.SIGTERM, 5.0), (signal.SIGKILL, 5.0)):
+        _signal_pids(_alive(leftovers), sig)
+        _wait_gone(leftovers, grace)
+    return leftovers
+
+
 def _wait_gone(pids, timeout_s):
     """SIGKILL is asynchronous: wait until the processes are really gone (or zombies), under load too."""
     deadline = time.monotonic() + timeout_s
