@@ -140,6 +140,7 @@ class NavigatorNode {
         case LoopAction::kSample:
           measurements_.sampleLocalization(poses_.buffer(), s_.map_frame, s_.robot_frame,
                                            lockstep_ ? s_.lockstep_input_timeout : 0.0);
+          appendRows();  // on disk before the status that reports them goes out
           status_pub_.publish(toStatusMsg(a.status, simNow()));
           break;
         case LoopAction::kStatus: status_pub_.publish(toStatusMsg(a.status, simNow())); break;
@@ -149,6 +150,10 @@ class NavigatorNode {
         case LoopAction::kLogError: ROS_ERROR("navigator: %s", a.text.c_str()); break;
       }
     }
+    appendRows();
+  }
+
+  void appendRows() {
     if (loop_.started() && !appender_.append(loop_.record()))
       ROS_ERROR_ONCE("navigator: could not append to the result files in %s", s_.results_dir.c_str());
   }
