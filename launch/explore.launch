@@ -30,7 +30,7 @@
   <arg name="bag_path" value="$(eval (arg('results_dir') or '.') + '/explore.bag')"/>
   <arg name="uses_layout" value="$(eval arg('strategy') in ('layout', 'layout_es', 'nbv_es', 'layout_gain', 'layout_room_first'))"/>
   <arg name="lockstep" value="$(eval str(arg('sync')).lower() in ('true', '1'))"/>
-  <arg name="layout_timeout_s" value="$(eval arg('layout_timeout') or ('60' if arg('lockstep') == 'True' else '10'))"/>
+  <arg name="layout_timeout_s" value="$(eval arg('layout_timeout') or ('60' if str(arg('lockstep')).lower() == 'true' else '10'))"/>
 
   <param name="/use_sim_time" value="true"/>
 
