@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "ascii_grid.h"
+#include "fake_layout_oracle.h"
 #include "partial_map/next_goal_selection.h"
 #include "partial_map/strategies/layout_gain_strategy.h"
 #include "partial_map/strategies/layout_oracle.h"
@@ -25,16 +26,6 @@ const std::vector<std::string> kRooms = {
     "#.........#...........................??",
     "#.........#...........................??",
     "##???###########???#####################",
-};
-
-class FakeOracle : public LayoutOracle {
- public:
-  LayoutPrediction answer;
-  int calls = 0;
-  LayoutPrediction predict(const GridMap&, const std::vector<Frontier>&) override {
-    ++calls;
-    return answer;
-  }
 };
 
 LayoutRoom box(int id, double x0, double x1, bool partial, int frontier_id) {

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "ascii_grid.h"
+#include "fake_layout_oracle.h"
 #include "partial_map/next_goal_selection.h"
 #include "partial_map/strategies/layout_oracle.h"
 #include "partial_map/strategies/strategy_factory.h"
@@ -17,16 +18,6 @@ const std::vector<std::string> kWorld = {
     "#......................???????",
     "#......................???????",
     "##??##########################",
-};
-
-class FakeOracle : public LayoutOracle {
- public:
-  LayoutPrediction answer;
-  int calls = 0;
-  LayoutPrediction predict(const GridMap&, const std::vector<Frontier>&) override {
-    ++calls;
-    return answer;
-  }
 };
 
 struct StrategiesTest : ::testing::Test {
