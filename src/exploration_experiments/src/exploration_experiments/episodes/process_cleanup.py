@@ -16,21 +16,22 @@ EPISODE_MARKER_VARIABLE = "PARTIAL_MAP_EPISODE_TOKEN"
 EPISODE_DIR_VARIABLE = "PARTIAL_MAP_EPISODE_DIR"
 
 
-def processes_with_environment(name, value):
-    """PIDs of our processes whose environment holds name=value (found through /proc)."""
-    needle = ("%s=%s" % (name, value)).encode()
-    found = []
+def _environments():
+    """(pid, environment entries as bytes) of every process of ours that /proc lets us read."""
     for entry in os.listdir("/proc"):
         if not entry.isdigit():
             continue
         try:
             with open("/proc/%s/environ" % entry, "rb") as handle:
-                entries = handle.read().split(b"\0")
+                yield int(entry), handle.read().split(b"\0")
         except OSError:   # gone, or not ours
             continue
-        if needle in entries:
-            found.append(int(entry))
-    return found
+
+
+def processes_with_environment(name, value):
+    """PIDs of our processes whose environment holds name=value (found through /proc)."""
+    needle = ("%s=%s" % (name, value)).encode()
+    return [pid for pid, entries in _environments() if needle in entries]
 
 
 def processes_with_marker(token):
@@ -121,17 +122,7 @@ def end_leftovers_under(out_dir):
     """end_leftovers for every episode folder under out_dir in one pass over /proc: a sweep that holds
     the folder's lock (results_lock.py) ends what a killed earlier sweep left running before it starts."""
     prefix = ("%s=%s%s" % (EPISODE_DIR_VARIABLE, os.path.abspath(out_dir), os.sep)).encode()
-    leftovers = []
-    for entry in os.listdir("/proc"):
-        if not entry.isdigit():
-            continue
-        try:
-            with open("/proc/%s/environ" % entry, "rb") as handle:
-                entries = handle.read().split(b"\0")
-        except OSError:
-            continue
-        if any(e.startswith(prefix) for e in entries):
-            leftovers.append(int(entry))
+    leftovers = [pid for pid, entries in _environments() if any(e.startswith(prefix) for e in entries)]
     leftovers = _alive(leftovers)
     for sig, grace in ((signal.SIGTERM, 5.0), (signal.SIGKILL, 5.0)):
         _signal_pids(_alive(leftovers), sig)
