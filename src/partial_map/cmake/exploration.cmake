@@ -20,6 +20,7 @@ add_library(${PROJECT_NAME}_exploration
   src/lockstep_view.cpp
   src/map_alignment.cpp
   src/next_goal_selection.cpp
+  src/on_the_way_pickup.cpp
   src/path_distance.cpp
   src/repeated_goal_detector.cpp
   src/run_arguments.cpp
@@ -56,7 +57,7 @@ if(CATKIN_ENABLE_TESTING)
             test_goal_blacklist test_goal_clearance test_path_distance test_strategies test_exploration_metrics
             test_localization_error test_map_alignment test_repeated_goal_detector test_lockstep_view
             test_frontier_properties test_frontier_rules test_goal_loop test_goal_answer test_run_arguments
-            test_layout_gain_strategies)
+            test_layout_gain_strategies test_on_the_way_pickup)
     catkin_add_gtest(${t} test/${t}.cpp)
     target_link_libraries(${t} ${PROJECT_NAME}_exploration gtest_main)
   endforeach()

@@ -38,6 +38,13 @@ class ExplorationNode {
       ROS_WARN("exploration: ~gain_normalization_floor %.2f is negative, using 0", goal_params_.gain_normalization_floor);
       goal_params_.gain_normalization_floor = 0.0;
     }
+    // On-the-way pickup (on_the_way_pickup.h, doc/exploration_node.md); a negative detour is the thesis's.
+    pnh.param("pickup_detour", goal_params_.on_the_way.detour_m, 1.0);
+    pnh.param("pickup_detour_fraction", goal_params_.on_the_way.detour_fraction, 0.2);
+    if (goal_params_.on_the_way.detour_fraction < 0.0) {
+      ROS_WARN("exploration: ~pickup_detour_fraction %.2f is negative, using 0", goal_params_.on_the_way.detour_fraction);
+      goal_params_.on_the_way.detour_fraction = 0.0;
+    }
     pnh.param("es_open_frontier_length", strategy_params_.es_open_frontier_length, 0.0);
     pnh.param("robot_radius", goal_params_.costmap.robot_radius, 0.2);
     pnh.param("inflation_radius", goal_params_.costmap.inflation_radius, 0.4);

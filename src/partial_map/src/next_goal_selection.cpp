@@ -76,11 +76,13 @@ NextGoalResult selectNextGoal(const GridMap& grid, const Cell& robot, Exploratio
     out.message = "early stop: every partial room's external area is below the threshold";
     return out;
   }
-  const int best = selectBestLocation(out.strategy.evaluations);
-  if (best < 0) {
+  const int choice = selectBestLocation(out.strategy.evaluations);
+  if (choice < 0) {
     out.message = "no frontier could be evaluated";
     return out;
   }
+  const int best = pickUpOnTheWay(grid, out.frontiers, distances, choice, params.costmap, params.on_the_way);
+  out.strategy_choice_id = out.frontiers[choice].id;
   out.status = GoalStatus::kGoal;
   out.chosen_frontier_id = out.frontiers[best].id;
   out.goal = out.frontiers[best].candidate;

@@ -10,6 +10,7 @@
 #include "partial_map/frontier_rules.h"
 #include "partial_map/goal_blacklist.h"
 #include "partial_map/goal_clearance.h"
+#include "partial_map/on_the_way_pickup.h"
 #include "partial_map/path_distance.h"
 #include "partial_map/strategies/exploration_strategy.h"
 
@@ -25,6 +26,7 @@ struct NextGoalParams {
   double gain_normalization_floor = 0.0;  // m^2 (utility.h normalizedGains; thesis 0)
   GoalClearanceParams goal_clearance;  // candidates moved off walls before they are scored
   FrontierRules rules;                  // frontiers not worth a goal, dropped with a reason
+  OnTheWayParams on_the_way;            // a frontier on the way to the strategy's choice goes first
   // Properties of every frontier for the decision log (frontier_properties.h); the visible unknown
   // area is one ray-cast view per candidate at this range.
   bool describe_frontiers = true;
@@ -38,6 +40,7 @@ struct NextGoalResult {
   std::vector<DroppedFrontier> dropped;        // frontiers a rule dropped (not in `frontiers`)
   StrategyResult strategy;
   int chosen_frontier_id = -1;
+  int strategy_choice_id = -1;  // the strategy's argmax; differs from chosen_frontier_id after a pickup
   Cell goal;
   int candidates_moved = 0;  // candidates moved to a cell with clearance (goal_clearance.h)
   std::string message;  // why there is no goal, for the log

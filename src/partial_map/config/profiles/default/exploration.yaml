@@ -4,3 +4,5 @@ min_frontier_size: 0.3           # m (explore_lite's min_frontier_size): the old
 drop_unreachable_frontiers: true # the robot's disc cannot get there through known free space
 min_visible_unknown: 0.5         # m^2 visible from the goal: below it, goals added 0.1 % explored in 2300 s
 gain_normalization_floor: 10.0   # m^2 (Eq. 4.3 divides by max(i_max, this)): after 95 % explored every gain was below 10 m^2, before it the best was above 20 m^2
+pickup_detour: 1.0               # m: a frontier whose detour on the way to the strategy's choice is at most this
+pickup_detour_fraction: 0.2      #   + this share of the way goes first (leaving it costs a return trip later)

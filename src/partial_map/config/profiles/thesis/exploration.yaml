@@ -3,3 +3,5 @@ min_frontier_size: 0.0
 drop_unreachable_frontiers: false
 min_visible_unknown: 0.0
 gain_normalization_floor: 0.0   # Eq. 4.3 as printed: i / i_max
+pickup_detour: -1.0             # off: the strategy's choice is the goal
+pickup_detour_fraction: 0.0
