@@ -81,7 +81,15 @@ NextGoalResult selectNextGoal(const GridMap& grid, const Cell& robot, Exploratio
     out.message = "no frontier could be evaluated";
     return out;
   }
-  const int best = pickUpOnTheWay(grid, out.frontiers, distances, choice, params.costmap, params.on_the_way);
+  std::vector<double> visible;
+  if (params.on_the_way.enabled() && params.on_the_way.max_visible_unknown_m2 > 0.0) {
+    if (out.properties.empty()) {
+      const FootprintReach reach(grid, start, params.costmap.robot_radius);
+      out.properties = describeFrontiers(grid, start, out.frontiers, distances, reach, true, params.describe_range);
+    }
+    for (const FrontierProperties& p : out.properties) visible.push_back(p.visible_unknown_m2);
+  }
+  const int best = pickUpOnTheWay(grid, out.frontiers, distances, choice, params.costmap, params.on_the_way, visible);
   out.strategy_choice_id = out.frontiers[choice].id;
   out.status = GoalStatus::kGoal;
   out.chosen_frontier_id = out.frontiers[best].id;

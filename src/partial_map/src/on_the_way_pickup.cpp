@@ -6,7 +6,8 @@
 namespace partial_map {
 
 int pickUpOnTheWay(const GridMap& grid, const std::vector<Frontier>& frontiers, const PathDistanceField& from_robot,
-                   int chosen, const CostmapParams& costmap, const OnTheWayParams& params) {
+                   int chosen, const CostmapParams& costmap, const OnTheWayParams& params,
+                   const std::vector<double>& visible_unknown_m2) {
   if (!params.enabled() || chosen < 0 || chosen >= static_cast<int>(frontiers.size())) return chosen;
   const Cell& goal = frontiers[chosen].candidate;
   const double direct = from_robot.lengthTo(goal);
@@ -18,6 +19,10 @@ int pickUpOnTheWay(const GridMap& grid, const std::vector<Frontier>& frontiers, 
   double best_length = direct;
   for (std::size_t k = 0; k < frontiers.size(); ++k) {
     if (static_cast<int>(k) == chosen || frontiers[k].candidate == goal) continue;
+    if (params.max_visible_unknown_m2 > 0.0 &&
+        (k >= visible_unknown_m2.size() || visible_unknown_m2[k] < 0.0 ||
+         visible_unknown_m2[k] >= params.max_visible_unknown_m2))
+      continue;
     const double to_frontier = from_robot.lengthTo(frontiers[k].candidate);
     if (!std::isfinite(to_frontier) || to_frontier >= best_length) continue;
     // Cheap bound first: the straight line is no longer than the path.

@@ -95,6 +95,26 @@ TEST(OnTheWayPickup, OutOfRangeChoiceAndUnreachableGoalAreLeftAlone) {
   EXPECT_EQ(pickUpOnTheWay(g, fs, field, 2, costmap, budget(0.5)), 2);
 }
 
+// Only frontiers that see little are picked up: a large one on the way stays the strategy's to order.
+TEST(OnTheWayPickup, TheVisibleAreaLimitLeavesLargeFrontiersToTheStrategy) {
+  const auto rows = hall();
+  const GridMap g = asciiGrid(rows);
+  const CostmapParams costmap;
+  const PathDistanceField field(g, at(rows, 2, 6), costmap);
+  const std::vector<Frontier> fs = {frontierAt(0, at(rows, 37, 6)), frontierAt(1, at(rows, 12, 6)),
+                                    frontierAt(2, at(rows, 24, 6))};
+  OnTheWayParams p = budget(0.5);
+  p.max_visible_unknown_m2 = 10.0;
+  // 1 sees 25 m^2: not a pocket; 2 sees 3 m^2: picked up although 1 is nearer.
+  EXPECT_EQ(pickUpOnTheWay(g, fs, field, 0, costmap, p, {40.0, 25.0, 3.0}), 2);
+  EXPECT_EQ(pickUpOnTheWay(g, fs, field, 0, costmap, p, {40.0, 25.0, 10.0}), 0);  // the limit is exclusive
+  // Without values (or a negative one: not computed) nothing is picked up.
+  EXPECT_EQ(pickUpOnTheWay(g, fs, field, 0, costmap, p), 0);
+  EXPECT_EQ(pickUpOnTheWay(g, fs, field, 0, costmap, p, {40.0, -1.0, -1.0}), 0);
+  p.max_visible_unknown_m2 = 0.0;  // no limit
+  EXPECT_EQ(pickUpOnTheWay(g, fs, field, 0, costmap, p), 1);
+}
+
 namespace {
 // Scores the farthest reachable frontier highest, as a weighted sum does when a far room wins.
 class FarthestFirst : public ExplorationStrategy {
@@ -138,4 +158,13 @@ TEST(OnTheWayPickup, SelectNextGoalReportsTheStrategysChoice) {
   EXPECT_EQ(on.strategy_choice_id, off.strategy_choice_id);
   EXPECT_NE(on.chosen_frontier_id, on.strategy_choice_id);
   EXPECT_LT(g.cellCenter(on.goal).x, 1.6);
+  // With the visible-area limit and no frontier description asked for, the properties are still
+  // computed for the limit: the notch sees a few cells of unknown, well under 10 m^2.
+  p.describe_frontiers = false;
+  p.on_the_way.max_visible_unknown_m2 = 10.0;
+  const NextGoalResult limited = selectNextGoal(g, at(rows, 1, 4), farthest, GoalBlacklist{}, p);
+  EXPECT_EQ(limited.chosen_frontier_id, on.chosen_frontier_id);
+  p.on_the_way.max_visible_unknown_m2 = 0.01;  // nothing sees that little: no pickup
+  const NextGoalResult none = selectNextGoal(g, at(rows, 1, 4), farthest, GoalBlacklist{}, p);
+  EXPECT_EQ(none.chosen_frontier_id, none.strategy_choice_id);
 }

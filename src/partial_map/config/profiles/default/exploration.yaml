@@ -6,3 +6,4 @@ min_visible_unknown: 0.5         # m^2 visible from the goal: below it, goals ad
 gain_normalization_floor: 10.0   # m^2 (Eq. 4.3 divides by max(i_max, this)): after 95 % explored every gain was below 10 m^2, before it the best was above 20 m^2
 pickup_detour: 1.0               # m: a frontier whose detour on the way to the strategy's choice is at most this
 pickup_detour_fraction: 0.2      #   + this share of the way goes first (leaving it costs a return trip later)
+pickup_max_visible_unknown: 10.0 # m^2: only frontiers seeing less than this are picked up (the ones left as pockets); the same 10 m^2 as the gain floor

@@ -5,3 +5,4 @@ min_visible_unknown: 0.0
 gain_normalization_floor: 0.0   # Eq. 4.3 as printed: i / i_max
 pickup_detour: -1.0             # off: the strategy's choice is the goal
 pickup_detour_fraction: 0.0
+pickup_max_visible_unknown: 0.0
