@@ -38,8 +38,9 @@ class ExplorationNode {
       ROS_WARN("exploration: ~gain_normalization_floor %.2f is negative, using 0", goal_params_.gain_normalization_floor);
       goal_params_.gain_normalization_floor = 0.0;
     }
-    // On-the-way pickup (on_the_way_pickup.h, doc/exploration_node.md); a negative detour is the thesis's.
-    pnh.param("pickup_detour", goal_params_.on_the_way.detour_m, 1.0);
+    // On-the-way pickup (on_the_way_pickup.h, doc/exploration_node.md): off (negative detour) by default,
+    // since in the measurements it cost nbv its lead to 95 % (doc/measurements/2026-12-18-exploration-tail.md).
+    pnh.param("pickup_detour", goal_params_.on_the_way.detour_m, -1.0);
     pnh.param("pickup_detour_fraction", goal_params_.on_the_way.detour_fraction, 0.2);
     pnh.param("pickup_max_visible_unknown", goal_params_.on_the_way.max_visible_unknown_m2, 10.0);
     if (goal_params_.on_the_way.detour_fraction < 0.0) {

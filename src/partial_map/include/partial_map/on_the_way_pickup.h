@@ -1,5 +1,5 @@
 // Frontiers on the way to the strategy's choice are visited first (beyond the thesis, for every
-// strategy; doc/exploration_node.md "On-the-way pickup", doc/measurements/2026-12-18-exploration-tail.md
+// strategy; doc/exploration_node.md `~pickup_detour`, doc/measurements/2026-12-18-exploration-tail.md
 // section 5). A weighted-sum strategy leaves small frontiers behind when a larger one wins farther
 // away; they shrink to pockets, and the last percent of the run is a tour back to them. Taking a
 // frontier whose detour is small while the robot passes costs that detour; leaving it costs a
