@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 
 from exploration_experiments.episodes import episode_results as results
 from exploration_experiments.episodes.loopback_port import free_loopback_port
+from exploration_experiments.reports.decision_table import write_decision_table
 from exploration_experiments.episodes.process_cleanup import (EPISODE_DIR_VARIABLE, EPISODE_MARKER_VARIABLE, end_leftovers,
                                                               stop_episode, sweep)
 
@@ -266,6 +267,9 @@ class EpisodeRun:
             reason = _died_suffix(_read_tail(os.path.join(self.directory, "logs", LAUNCH_LOG)))
             final["crash_reason"] = "the navigator was stopped before the run ended" + reason
         results.write_json_atomic(results.summary_path(self.directory), final)
+        # Eq. 4.3's floor of the profile the episode ran (config/profiles of partial_map).
+        floor = 0.0 if "profile:=thesis" in self.config.launch_args else 10.0
+        write_decision_table(self.directory, self.episode.world_path, float(self.episode.alpha), floor)
         self._recorded()
         return final
 
