@@ -14,9 +14,9 @@ def frontier(fid, path, visible, gain, utility, evaluated=True, dropped="", reac
             "evaluated": evaluated, "dropped": dropped, "reachable": reachable}
 
 
-def request(t, pct, chosen, frontiers):
+def request(t, pct, chosen, frontiers, robot=(0.0, 0.0), goal=(1.0, 0.0)):
     return {"type": "goal_request", "sim_time_s": t, "explored_pct": pct, "status": "GOAL", "action": "sent",
-            "chosen_frontier_id": chosen, "frontiers": frontiers}
+            "chosen_frontier_id": chosen, "frontiers": frontiers, "robot": list(robot), "goal": list(goal)}
 
 
 # Three frontiers: 1 is near with little to see, 2 far with a room behind it, 3 dropped by a rule.
@@ -25,7 +25,7 @@ REQUESTS = [
     request(0.0, 10.0, 1, [frontier(1, 2.0, 4.0, 0.0, 0.0, evaluated=False),
                            frontier(2, 10.0, 40.0, 60.0, 0.5),
                            frontier(3, 1.0, 0.1, 0.0, 0.0, evaluated=False, dropped="little_unknown")]),
-    request(8.0, 12.5, 2, [frontier(2, 8.0, 40.0, 60.0, 0.5)]),
+    request(8.0, 12.5, 2, [frontier(2, 8.0, 40.0, 60.0, 0.5)], robot=(1.0, 0.0), goal=(9.0, 0.0)),
     request(30.0, 20.0, -1, []),
 ]
 
@@ -36,6 +36,7 @@ def test_rows_count_offered_scored_and_f_prime_and_mark_the_pickup():
     assert (first["offered"], first["dropped"], first["scored"], first["with_gain"]) == (2, 1, 1, 1)
     assert first["chosen_id"] == 1 and first["strategy_argmax_id"] == 2 and first["pickup"] == 1
     assert first["nearest_id"] == 1 and first["agrees_nearest"] == 1
+    assert first["nearest_path_m"] == 2.0 and first["nearest_scored"] == 0  # outside F'
     # nbv-like: frontier 1 has distance term 0.8 and gain term 0.1, frontier 2 has 0 and 1.0.
     assert first["nbv_like_id"] == 2 and first["agrees_nbv_like"] == 0
     assert first["revealed_pct"] == pytest.approx(2.5)
@@ -45,6 +46,18 @@ def test_rows_count_offered_scored_and_f_prime_and_mark_the_pickup():
     assert second["pickup"] == 0 and second["revealed_m2"] == pytest.approx(15.0)
     assert second["revealed_over_gain"] == pytest.approx(15.0 / 60.0)
     assert rows[2]["chosen_id"] == "" and rows[2]["revealed_pct"] == ""
+
+
+def test_a_goal_turning_the_robot_back_is_a_reversal():
+    out, back, side = (1.0, 0.0), (-5.0, 0.1), (1.0, 6.0)
+    reqs = [request(0, 1, 1, [frontier(1, 1, 1, 1, 1)], (0, 0), out),
+            request(1, 2, 1, [frontier(1, 1, 1, 1, 1)], (1, 0), back),      # 180 degrees: reversal
+            request(2, 3, -1, []),                                          # no goal: compared across
+            request(3, 4, 1, [frontier(1, 1, 1, 1, 1)], (-5, 0), side)]     # 135 degrees from back
+    rows = decision_table.decision_rows(reqs)
+    assert [r["reversal"] for r in rows] == ["", 1, "", 1]
+    reqs[3]["goal"] = [-11.0, 3.0]  # about 27 degrees from back: no reversal
+    assert decision_table.decision_rows(reqs)[3]["reversal"] == 0
 
 
 def test_alpha_one_is_the_nearest_frontier():
@@ -57,6 +70,7 @@ def test_totals_are_over_the_requests_that_sent_a_goal():
     t = decision_table.totals(decision_table.decision_rows(REQUESTS, 0.5, 10.0, 200.0))
     assert t["requests"] == 3 and t["goals"] == 2 and t["pickups"] == 1
     assert t["agrees_nearest"] == pytest.approx(1.0)
+    assert t["nearest_not_scored"] == pytest.approx(0.5) and t["median_extra_path_m"] == pytest.approx(0.0)
     assert t["median_revealed_over_gain"] == pytest.approx(0.25)
 
 

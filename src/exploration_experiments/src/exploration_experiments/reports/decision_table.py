@@ -23,8 +23,8 @@ import statistics
 
 COLUMNS = ["sim_time_s", "explored_pct", "status", "offered", "dropped", "scored", "with_gain",
            "chosen_id", "chosen_path_m", "chosen_gain", "chosen_visible_m2", "chosen_utility",
-           "strategy_argmax_id", "pickup", "nearest_id", "nbv_like_id", "agrees_nearest", "agrees_nbv_like",
-           "revealed_pct", "revealed_m2", "revealed_over_gain"]
+           "strategy_argmax_id", "pickup", "nearest_id", "nearest_path_m", "nearest_scored", "nbv_like_id", "agrees_nearest", "agrees_nbv_like",
+           "reversal", "revealed_pct", "revealed_m2", "revealed_over_gain"]
 
 
 def _argmax(items, key):
@@ -56,10 +56,31 @@ def nearest_choice(frontiers):
     return _argmax(reachable, lambda f: -f["path_m"]) if reachable else None
 
 
+def heading(request):
+    """Unit vector from the robot to the goal it was sent to, None without a goal."""
+    robot, goal = request.get("robot"), request.get("goal")
+    if request.get("chosen_frontier_id", -1) < 0 or not robot or not goal:
+        return None
+    dx, dy = goal[0] - robot[0], goal[1] - robot[1]
+    norm = math.hypot(dx, dy)
+    return (dx / norm, dy / norm) if norm > 0 else None
+
+
+# A goal sent at more than 120 degrees from the previous one's direction turns the robot back.
+REVERSAL_COSINE = -0.5
+
+
 def decision_rows(requests, alpha=0.5, gain_floor=10.0, free_area_m2=None):
     """One dict per goal request (COLUMNS); `requests` are decisions.jsonl's goal_request records in order."""
     rows = []
+    previous = None
     for k, r in enumerate(requests):
+        direction = heading(r)
+        reversal = ""
+        if direction is not None and previous is not None:
+            reversal = int(direction[0] * previous[0] + direction[1] * previous[1] < REVERSAL_COSINE)
+        if direction is not None:
+            previous = direction
         offered = [f for f in r.get("frontiers", []) if not f.get("dropped")]
         scored = [f for f in offered if f.get("evaluated")]
         chosen = next((f for f in offered if f["id"] == r.get("chosen_frontier_id")), None)
@@ -81,9 +102,13 @@ def decision_rows(requests, alpha=0.5, gain_floor=10.0, free_area_m2=None):
             "chosen_utility": chosen.get("utility", "") if chosen else "",
             "strategy_argmax_id": argmax["id"] if argmax else "",
             "pickup": int(bool(chosen and argmax and chosen["id"] != argmax["id"])),
-            "nearest_id": near["id"] if near else "", "nbv_like_id": like["id"] if like else "",
+            "nearest_id": near["id"] if near else "", "nearest_path_m": near["path_m"] if near else "",
+            # 0: the strategy did not score the nearest frontier (for `layout`, it is outside F')
+            "nearest_scored": int(bool(near and near.get("evaluated"))) if near else "",
+            "nbv_like_id": like["id"] if like else "",
             "agrees_nearest": int(bool(chosen and near and chosen["id"] == near["id"])),
             "agrees_nbv_like": int(bool(chosen and like and chosen["id"] == like["id"])),
+            "reversal": reversal,
             "revealed_pct": "" if revealed is None else round(revealed, 4),
             "revealed_m2": "" if revealed_m2 is None else round(revealed_m2, 3),
             "revealed_over_gain": "" if ratio is None else round(ratio, 3),
@@ -105,6 +130,10 @@ def totals(rows):
         "median_offered": statistics.median(r["offered"] for r in goals),
         "median_with_gain": statistics.median(r["with_gain"] for r in goals),
         "median_chosen_path_m": statistics.median(r["chosen_path_m"] for r in goals),
+        "reversals": sum(1 for r in goals if r["reversal"] == 1) / len(goals),
+        "nearest_not_scored": sum(1 for r in goals if r["nearest_scored"] == 0) / len(goals),
+        "median_extra_path_m": statistics.median(r["chosen_path_m"] - r["nearest_path_m"] for r in goals
+                                                 if r["nearest_path_m"] != ""),
         "median_revealed_over_gain": statistics.median(ratios) if ratios else None,
     }
 
