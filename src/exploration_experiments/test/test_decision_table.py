@@ -116,3 +116,4 @@ def test_an_unreadable_world_is_an_error_for_the_command_only(tmp_path):
     totals = decision_table.write_decision_table(episode, str(tmp_path / "missing.world"))
     assert totals["goals"] == 2
 
+

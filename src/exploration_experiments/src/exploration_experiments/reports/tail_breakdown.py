@@ -48,12 +48,33 @@ def crop_unknown_behind(crop):
     return out
 
 
+def first_seen(requests, t0, goal, radius=1.5):
+    """When a frontier like the one of a goal chosen at t0 was first offered: among the goal requests before
+    t0, the first with a kept frontier whose candidate lies within `radius` m of `goal`, and the shortest path
+    from the robot to such a candidate at any of them. (None, None) when it is new."""
+    first, nearest = None, None
+    for e in requests:
+        if e["sim_time_s"] >= t0 - 1e-6:
+            break
+        for f in e.get("frontiers", []):
+            if f.get("dropped") or math.dist(f["candidate"], goal) > radius:
+                continue
+            if first is None:
+                first = e["sim_time_s"]
+            if f.get("path_m", -1) >= 0 and (nearest is None or f["path_m"] < nearest):
+                nearest = f["path_m"]
+    return first, nearest
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("episode")
     ap.add_argument("--from", dest="level", type=float, default=99.0, help="explored %% when chosen (default 99)")
     ap.add_argument("--world", help=".world or .yaml: check the unknown cells behind each frontier against the ground truth")
     ap.add_argument("--quiet", action="store_true", help="totals only")
+    ap.add_argument("--first-seen", action="store_true",
+                    help="per goal, when a frontier within 1.5 m of it was first offered and the shortest robot path to "
+                         "one at any earlier request (pockets left behind)")
     ap.add_argument("--by-visible", action="store_true",
                     help="also total the goals by the unknown area visible from the goal (visible_unknown_m2)")
     args = ap.parse_args(argv)
@@ -81,9 +102,12 @@ def main(argv=None):
     totals = collections.defaultdict(lambda: collections.Counter())
     bins = [0.0, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0, float("inf")]
     by_visible = collections.defaultdict(lambda: collections.Counter())
+    all_requests = [e for e in requests]
+    if args.first_seen and os.path.exists(path):
+        all_requests = [e for e in map(json.loads, open(path)) if e["type"] == "goal_request"]
     if not args.quiet:
         print("chosen_s  pct     cells  m    unk pocket reach vis_m2 straight path  +pct    s    outcome   class"
-              + ("  free_behind" if truth else ""))
+              + ("  free_behind" if truth else "") + ("  first_seen_s nearest_path_m" if args.first_seen else ""))
     for g in tail:
         t0, t1 = float(g["chosen_sim_time_s"]), float(g["sim_time_s"])
         cls = classify(g)
@@ -117,11 +141,15 @@ def main(argv=None):
         k["seconds"] += t1 - t0
         k["metres"] += at(t1, dist) - at(t0, dist)
         k["pct_x1000"] += round(1000 * gained)
+        seen = ""
+        if args.first_seen:
+            first, nearest = first_seen(all_requests, t0, (float(g["x"]), float(g["y"])))
+            seen = "  %s %s" % ("-" if first is None else "%.1f" % first, "-" if nearest is None else "%.1f" % nearest)
         if not args.quiet:
-            print("%8.1f %6.3f %5s %5s %4s %6s %5s %6s %8s %5s %+6.3f %5.0f %-9s %s %s" % (
+            print("%8.1f %6.3f %5s %5s %4s %6s %5s %6s %8s %5s %+6.3f %5.0f %-9s %s %s%s" % (
                 t0, float(g["chosen_explored_pct"]), g["frontier_cells"], g["frontier_size_m"], g["unknown_cells"],
                 g["unknown_pocket_cells"], g["footprint_reachable"], g["visible_unknown_m2"], g["straight_distance_m"],
-                g["path_distance_m"], gained, t1 - t0, g["outcome"], cls, free_behind))
+                g["path_distance_m"], gained, t1 - t0, g["outcome"], cls, free_behind, seen))
     print("\n%s: %s, ended at %.0f s (%s), %.3f %% explored, 99 %% at %s s; %d of %d goals chosen at >= %g %%" % (
         args.episode, summary["world"], summary["sim_time_s"], summary["termination"], summary["explored_pct"],
         summary["time_to_pct"]["99"], len(tail), len(goals), args.level))
