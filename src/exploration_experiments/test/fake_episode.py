@@ -28,7 +28,7 @@ def main():
     out = args["results_dir"]
     port = int(os.environ["ROS_MASTER_URI"].rsplit(":", 1)[1].strip("/"))
     master = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
-    master.bind(("127.0.0.1", port))   # fails loudly if two episodes got the same port
+    master.bind((os.environ["ROS_IP"], port))   # fails loudly if two episodes got the same address and port
     master.listen(1)
     with open(os.path.join(out, "seen.json"), "w") as handle:
         json.dump({"args": args, "pid": os.getpid(), "pgid": os.getpgid(0),

@@ -35,8 +35,9 @@ def test_finished_episode_is_isolated_and_summarised(tmp_path, fake_launch):
     folder = os.path.join(str(tmp_path), "episodes", "w", "layout", "a0.5", "s3")
     seen = json.load(open(os.path.join(folder, "seen.json")))
     env = seen["env"]
-    assert env["ROS_MASTER_URI"].startswith("http://127.0.0.1:")
-    assert env["ROS_IP"] == env["ROS_HOSTNAME"] == "127.0.0.1"
+    # An address of the episode's own in 127.0.0.0/8 (doc/loopback_only.md), the master on it.
+    assert env["ROS_IP"] == env["ROS_HOSTNAME"] and env["ROS_IP"].startswith("127.")
+    assert env["ROS_MASTER_URI"].startswith("http://%s:" % env["ROS_IP"])
     assert env["ROS_LOG_DIR"] == os.path.join(folder, "logs")
     assert env["ROS_HOME"] == os.path.join(folder, "ros_home")
     assert seen["pgid"] == seen["pid"], "the launch must lead its own process group"

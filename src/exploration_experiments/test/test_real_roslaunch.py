@@ -19,9 +19,9 @@ def _config(out_dir, **kwargs):
 
 
 def _port_free(uri):
-    port = int(uri.rsplit(":", 1)[1].strip("/"))
+    host, port = uri.split("//", 1)[1].strip("/").rsplit(":", 1)
     with socket.socket() as probe:
-        return probe.connect_ex(("127.0.0.1", port)) != 0
+        return probe.connect_ex((host, int(port))) != 0
 
 
 def test_two_parallel_episodes_have_their_own_masters(tmp_path, monkeypatch):
@@ -33,13 +33,15 @@ def test_two_parallel_episodes_have_their_own_masters(tmp_path, monkeypatch):
         folder = episode.directory(str(tmp_path))
         assert summaries[episode.key]["termination"] == "no_frontiers"
         info = json.load(open(os.path.join(folder, "seen.json")))
-        assert info["master"].startswith("http://127.0.0.1:") and info["node_uri"].startswith("http://127.0.0.1:")
+        # Each episode on a loopback address of its own, its node advertised on it (doc/loopback_only.md).
+        address = info["master"].split("//", 1)[1].rsplit(":", 1)[0]
+        assert address.startswith("127.") and info["node_uri"].startswith("http://%s:" % address)
         publishers = {name for name, _ in info["nodes"]}
         assert "/rosout" in publishers
         logs = [name for _, _, names in os.walk(os.path.join(folder, "logs")) for name in names]
         assert any(name.startswith("roslaunch-") for name in logs), logs     # ROS_LOG_DIR was honoured
         assert any(name.startswith("master") for name in logs), logs
-        seen.append(info["master"])
+        seen.append(address)
         assert _port_free(info["master"]), "the episode's master outlived it"
     assert seen[0] != seen[1]
 

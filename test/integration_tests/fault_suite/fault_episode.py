@@ -1,5 +1,5 @@
 """One real episode of the whole stack (launch/explore.launch on the bundled `small` world, lockstep,
-real_time_factor 0) run by the experiment runner, with one node SIGKILLed by kill_node.py at a
+real_time_factor 0; or free-running with sync=False) run by the experiment runner, with one node SIGKILLed by kill_node.py at a
 seeded random simulated time. What the fault suite's tests drive; the expected outcomes are theirs.
 
 FAULT_SUITE_SEED (default 7) seeds the kill times; each test prints the time it drew."""
@@ -15,12 +15,12 @@ import time
 
 from exploration_experiments.episodes import episode_results as results
 from exploration_experiments.episodes.episode_matrix import Episode
-from exploration_experiments.episodes.episode_runner import LAUNCH_LOG, RunnerConfig, run_episode
+from exploration_experiments.episodes.episode_runner import LAUNCH_LOG, MASTER_LINE_PREFIX, RunnerConfig, run_episode
 from exploration_experiments.episodes.world_resolution import repository_root, resolve_world
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 KILL_NODE = os.path.join(HERE, "kill_node.py")
-PORT_LINE = re.compile(r"^\$ roslaunch -p (\d+) ", re.MULTILINE)
+MASTER_LINE = re.compile("^" + re.escape(MASTER_LINE_PREFIX) + r"(\S+)$", re.MULTILINE)
 
 
 def kill_time(case, low, high):
@@ -34,13 +34,14 @@ def kill_time(case, low, high):
 class FaultEpisode:
     """Run the episode in a thread; kill() acts inside its graph; finish() waits for the runner."""
 
-    def __init__(self, out_dir, strategy="nbv", time_limit=120.0, seed=0, launch_args=(), died_grace_s=20.0):
+    def __init__(self, out_dir, strategy="nbv", time_limit=120.0, seed=0, launch_args=(), died_grace_s=20.0,
+                 sync=True):
         world, path = resolve_world("small", repository_root())
         self.episode = Episode(world, path, strategy, 0.5, seed)
         self.config = RunnerConfig(out_dir=str(out_dir), launch_file=os.path.join(repository_root(), "launch",
                                                                                   "explore.launch"),
                                    time_limit_s=time_limit, launch_args=tuple(launch_args),
-                                   died_grace_s=died_grace_s)
+                                   died_grace_s=died_grace_s, sync=sync)
         self.directory = self.episode.directory(str(out_dir))
         self.summary = None
         self.error = None
@@ -64,17 +65,19 @@ class FaultEpisode:
         log = os.path.join(self.directory, "logs", LAUNCH_LOG)
         while time.monotonic() < deadline:
             try:
-                ports = PORT_LINE.findall(open(log).read())
+                uris = MASTER_LINE.findall(open(log).read())
             except OSError:
-                ports = []
-            if ports:
-                return "http://127.0.0.1:%s" % ports[-1]
+                uris = []
+            if uris:
+                return uris[-1]
             time.sleep(0.1)
         raise AssertionError("the episode's launch did not start within %.0f s" % timeout_s)
 
     def kill(self, node, at_sim_s, state=None, timeout_s=150.0):
         """SIGKILL `node` once /clock reaches at_sim_s (and /exploration/status is in `state`)."""
-        env = dict(os.environ, ROS_MASTER_URI=self.master_uri(), ROS_IP="127.0.0.1", ROS_HOSTNAME="127.0.0.1",
+        uri = self.master_uri()
+        address = uri.split("//", 1)[1].rsplit(":", 1)[0]   # the injector joins on the episode's address
+        env = dict(os.environ, ROS_MASTER_URI=uri, ROS_IP=address, ROS_HOSTNAME=address,
                    ROS_LOG_DIR=os.path.join(self.directory, "logs", "fault_injector"))
         command = [sys.executable, KILL_NODE, node, "%.3f" % at_sim_s, "--timeout", str(timeout_s)]
         if state:

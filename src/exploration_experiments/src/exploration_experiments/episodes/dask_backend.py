@@ -1,7 +1,7 @@
 """Run a sweep's episodes on Dask: `experiment --cluster local:N` or `--scheduler tcp://HOST:PORT` (doc/interfaces.md).
 
 Each episode is one task. The worker runs it exactly as the local pool does (EpisodeRun: own master on a
-free 127.0.0.1 port, own ROS_LOG_DIR and ROS_HOME, every process marked and ended with it), but in a scratch
+free port of a loopback address of its own, own ROS_LOG_DIR and ROS_HOME, every process marked and ended with it), but in a scratch
 folder on its own machine, and returns the episode folder's files as bytes. Only the client writes into
 --out, where a local run would, so no filesystem needs to be shared, and resume, summary.csv, the report
 and the progress bar work as with the local pool. A worker that dies mid-episode loses nothing: the

@@ -1,5 +1,5 @@
-"""Run one episode as an isolated ROS graph: own master on a free 127.0.0.1 port,
-own ROS_LOG_DIR and ROS_HOME, the whole stack started by launch/explore.launch, stopped by
+"""Run one episode as an isolated ROS graph: own loopback address in 127.0.0.0/8 that every node and
+the master bind to (doc/loopback_only.md), own master on a free port of it, own ROS_LOG_DIR and ROS_HOME, the whole stack started by launch/explore.launch, stopped by
 process group on completion, crash, hang or timeout. Results land in the episode folder.
 """
 import os
@@ -14,7 +14,8 @@ import uuid
 from dataclasses import dataclass, field
 
 from exploration_experiments.episodes import episode_results as results
-from exploration_experiments.episodes.loopback_port import free_loopback_port
+from exploration_experiments.episodes.loopback_bind import preload_environment
+from exploration_experiments.episodes.loopback_port import free_loopback_address, free_loopback_port
 from exploration_experiments.reports.decision_table import write_decision_table
 from exploration_experiments.episodes.process_cleanup import (EPISODE_DIR_VARIABLE, EPISODE_MARKER_VARIABLE, end_leftovers,
                                                               stop_episode, sweep)
@@ -26,6 +27,9 @@ WALL_TIMEOUT_VARIABLE = "PARTIAL_MAP_WALL_TIMEOUT_S"
 DIED_LINE = re.compile(r"^.*(process has died|has died!).*$", re.MULTILINE)
 PORT_IN_USE = re.compile(r"Address already in use|Unable to start XML-RPC server|port .* in use", re.I)
 LAUNCH_LOG = "launch.log"
+# The launch log's first line of an attempt names the episode's master (the fault suite's injector
+# joins the graph through it).
+MASTER_LINE_PREFIX = "# ROS_MASTER_URI="
 PROGRESS_FILE = "progress.json"   # latest /exploration/status, kept by map_snapshots
 # Present while a runner works on the episode, removed once it has recorded the result: a summary.json
 # beside it was written without the runner (an episode left running by a runner killed with SIGKILL
@@ -84,13 +88,16 @@ def episode_command(episode, episode_dir, config, port):
     return ["roslaunch", "-p", str(port), config.launch_file] + launch_arguments(episode, episode_dir, config)
 
 
-def episode_environment(port, episode_dir, token, extra=None):
+def episode_environment(port, episode_dir, token, extra=None, address="127.0.0.1"):
+    """The environment of an episode's processes: its graph on `address` (a loopback address; rospy and
+    the master bind to ROS_IP, roscpp's servers through the loopback_bind preload, doc/loopback_only.md)."""
     env = dict(os.environ)
     env[EPISODE_DIR_VARIABLE] = os.path.abspath(episode_dir)
+    env.update(preload_environment(env))
     env.update({
-        "ROS_MASTER_URI": "http://127.0.0.1:%d" % port,
-        "ROS_IP": "127.0.0.1",
-        "ROS_HOSTNAME": "127.0.0.1",
+        "ROS_MASTER_URI": "http://%s:%d" % (address, port),
+        "ROS_IP": address,
+        "ROS_HOSTNAME": address,
         "ROS_LOG_DIR": os.path.join(episode_dir, "logs"),
         "ROS_HOME": os.path.join(episode_dir, "ros_home"),
         "PYTHONUNBUFFERED": "1",
@@ -144,8 +151,9 @@ class EpisodeRun:
         results.write_json_atomic(os.path.join(self.directory, ATTEMPT_FILE), {"runner_pid": os.getpid()})
         self.started_at = time.monotonic()
         for attempt in range(self.config.port_retries):
-            port = free_loopback_port()
-            outcome = self._attempt(port, stop_event)
+            address = free_loopback_address()
+            port = free_loopback_port(address)
+            outcome = self._attempt(address, port, stop_event)
             if outcome != "port_in_use":
                 return outcome
         return self._record_crash("the ROS master could not bind a free port after %d tries"
@@ -154,12 +162,13 @@ class EpisodeRun:
     def elapsed(self):
         return time.monotonic() - self.started_at if self.started_at else 0.0
 
-    def _attempt(self, port, stop_event):
+    def _attempt(self, address, port, stop_event):
         token = uuid.uuid4().hex
         log_path = os.path.join(self.directory, "logs", LAUNCH_LOG)
         command = episode_command(self.episode, self.directory, self.config, port)
-        env = episode_environment(port, self.directory, token, self.config.extra_env)
+        env = episode_environment(port, self.directory, token, self.config.extra_env, address=address)
         with open(log_path, "ab") as log:
+            log.write((MASTER_LINE_PREFIX + env["ROS_MASTER_URI"] + "\n").encode())
             log.write(("$ " + " ".join(shlex.quote(part) for part in command) + "\n").encode())
             log.flush()
             try:
