@@ -118,12 +118,24 @@ def end_leftovers(episode_dir):
     return leftovers
 
 
+def episode_processes_under(out_dir):
+    """{pid: episode folder} of our processes that belong to an episode folder under out_dir, in one
+    pass over /proc."""
+    prefix = ("%s=%s%s" % (EPISODE_DIR_VARIABLE, os.path.abspath(out_dir), os.sep)).encode()
+    variable = ("%s=" % EPISODE_DIR_VARIABLE).encode()
+    out = {}
+    for pid, entries in _environments():
+        for entry in entries:
+            if entry.startswith(prefix):
+                out[pid] = entry[len(variable):].decode(errors="replace")
+                break
+    return out
+
+
 def end_leftovers_under(out_dir):
     """end_leftovers for every episode folder under out_dir in one pass over /proc: a sweep that holds
     the folder's lock (results_lock.py) ends what a killed earlier sweep left running before it starts."""
-    prefix = ("%s=%s%s" % (EPISODE_DIR_VARIABLE, os.path.abspath(out_dir), os.sep)).encode()
-    leftovers = [pid for pid, entries in _environments() if any(e.startswith(prefix) for e in entries)]
-    leftovers = _alive(leftovers)
+    leftovers = _alive(list(episode_processes_under(out_dir)))
     for sig, grace in ((signal.SIGTERM, 5.0), (signal.SIGKILL, 5.0)):
         _signal_pids(_alive(leftovers), sig)
         _wait_gone(leftovers, grace)
