@@ -15,6 +15,11 @@
   <exec_depend>rospy</exec_depend>
   <exec_depend>explore_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
+  <exec_depend>actionlib_msgs</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>move_base_msgs</exec_depend>
+  <exec_depend>rosgraph_msgs</exec_depend>
+  <exec_depend>loopback_bind</exec_depend>
   <exec_depend>roslaunch</exec_depend>
   <exec_depend>python3-rospkg</exec_depend>
   <exec_depend>partial_map</exec_depend>

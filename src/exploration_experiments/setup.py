@@ -4,5 +4,5 @@ from setuptools import setup
 
 setup(**generate_distutils_setup(
     packages=["exploration_experiments", "exploration_experiments.episodes", "exploration_experiments.reports",
-              "exploration_experiments.oracle"],
+              "exploration_experiments.oracle", "exploration_experiments.soak"],
     package_dir={"": "src"}))
