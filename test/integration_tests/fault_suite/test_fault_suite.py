@@ -106,6 +106,38 @@ def test_planner_killed_fails_current_goal_and_goes_on(tmp_path):
                                                                               - at_kill["distance_m"]))
 
 
+def test_planner_killed_without_lockstep_fails_current_goal_and_goes_on(tmp_path):
+    """sync:=false (free-running, the simulator at explore.launch's real_time_factor 10): the planner
+    SIGKILLed while a goal is out; explore.launch respawns it, and the goal it had ends failed with a
+    reason in goals.csv: actionlib's LOST once the new planner's status lacks it (FAULT_SUITE_SEED=7),
+    or the navigator's progress timeout for a goal the old planner had not acknowledged yet (seed 3);
+    then the run goes on with goals driven to by the new planner (not crashed)."""
+    at = kill_time("planner_free_running", 10.0, 25.0)
+    episode = FaultEpisode(tmp_path, time_limit=at + 150.0, died_grace_s=SHORT_GRACE_S, sync=False).start()
+    killed = episode.kill("move_base", at, state="exploring")
+    summary = episode.finish()
+    assert summary["termination"] != "crashed", (
+        "planner killed (sync:=false): expected the navigator to go on after the respawn, got crashed (%s)"
+        % summary.get("crash_reason"))
+    goals = episode.goals()
+    failed_after = [g for g in goals if g["outcome"] == "failed" and float(g["sim_time_s"]) >= killed["sim_time_s"] - 1.0]
+    assert failed_after, "planner killed at %.1f s with a goal out: that goal must end failed (goals.csv: %s)" % (
+        killed["sim_time_s"], [(g["sim_time_s"], g["outcome"], g["reason"]) for g in goals])
+    print("fault suite: free-running, the lost goal failed at %s s: %s" % (failed_after[0]["sim_time_s"],
+                                                                         failed_after[0]["reason"]))
+    assert failed_after[0]["reason"], "the failed goal must say why (goals.csv reason)"
+    lost_at = float(failed_after[0]["sim_time_s"])
+    later = [g for g in goals if float(g["sim_time_s"]) > lost_at]
+    assert later and any(g["outcome"] == "succeeded" for g in later), (
+        "planner respawned: later goals must be driven to by the new planner (goals.csv after %.1f s: %s)"
+        % (lost_at, [(g["sim_time_s"], g["outcome"], g["reason"]) for g in later]))
+    rows = episode.timeseries()
+    at_kill = max((r for r in rows if r["sim_time_s"] <= killed["sim_time_s"]), key=lambda r: r["sim_time_s"])
+    assert rows[-1]["distance_m"] - at_kill["distance_m"] >= 2.0, (
+        "planner respawned: the robot must drive on (%.1f m after the kill)" % (rows[-1]["distance_m"]
+                                                                              - at_kill["distance_m"]))
+
+
 def _crash_case(tmp_path, node, case):
     at = kill_time(case, 10.0, 25.0)
     episode = FaultEpisode(tmp_path, time_limit=at + 200.0).start()
