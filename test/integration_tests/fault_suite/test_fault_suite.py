@@ -1,4 +1,5 @@
-"""Fault suite: each node of a real episode (the small world, lockstep, as fast as it goes) is SIGKILLed
+"""Fault suite: each node of a real episode (the small world, lockstep, as fast as it goes; the planner
+also once free-running, sync:=false) is SIGKILLed
 at a seeded random simulated time, and the outcome the package READMEs state ("Failure behaviour")
 is checked on what the episode's results say. The runner killed mid-sweep: test_runner_killed.py.
 Run alone: scripts/run_fault_suite.sh."""

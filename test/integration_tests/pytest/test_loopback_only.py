@@ -1,5 +1,5 @@
 """Loopback only, one address per episode (doc/loopback_only.md): during a two-job run of the real
-`experiment` command (the small world, nbv, 2 seeds, a short simulated time limit) every listening TCP
+`experiment` command (the small world, nbv, 2 seeds, 120 simulated s) every listening TCP
 socket of every process of the episodes (master, roslaunch, rosout, each node; read from /proc) is on a
 loopback address, all of an episode's on one address, and the two episodes' addresses differ."""
 import collections
@@ -32,16 +32,20 @@ def label(pid):
 def test_two_job_run_listens_on_one_loopback_address_per_episode(tmp_path):
     out = tmp_path / "exp"
     command = [sys.executable, os.path.join(WS, "src", "exploration_experiments", "scripts", "experiment"),
-               "--worlds", "small", "--strategies", "nbv", "--runs", "2", "--jobs", "2", "--time-limit", "40",
+               "--worlds", "small", "--strategies", "nbv", "--runs", "2", "--jobs", "2", "--time-limit", "120",
                "--out", str(out)]
     env = dict(os.environ)
     env.pop("PARTIAL_MAP_EPISODE_COMMAND", None)
     log = open(str(tmp_path / "experiment.log"), "wb")
     run = subprocess.Popen(command, env=env, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
     seen = collections.defaultdict(set)        # episode folder -> {(address, port, label)}
-    deadline = time.monotonic() + 240.0
+    deadline = time.monotonic() + 300.0
+    passes = 0
     try:
+        # 120 simulated s (not less): the nodes launched last (exploration, navigator) live only while the
+        # episode runs, and on a loaded machine a pass over /proc has taken seconds.
         while run.poll() is None and time.monotonic() < deadline:
+            passes += 1
             for pid, folder in episode_processes_under(str(out)).items():
                 name = label(pid)
                 for address, port in listening_addresses(pid):
@@ -54,6 +58,7 @@ def test_two_job_run_listens_on_one_loopback_address_per_episode(tmp_path):
         log.close()
     output = open(str(tmp_path / "experiment.log"), errors="replace").read()[-3000:]
     assert run.returncode == 0, "the experiment failed:\n" + output
+    print("loopback only: %d passes over /proc" % passes)
     assert len(seen) == 2, "both episodes must have been seen listening (%s):\n%s" % (sorted(seen), output)
     addresses = {}
     for folder, sockets in seen.items():
