@@ -3,6 +3,7 @@
 socket of every process of the episodes (master, roslaunch, rosout, each node; read from /proc) is on a
 loopback address, all of an episode's on one address, and the two episodes' addresses differ."""
 import collections
+import json
 import os
 import subprocess
 import sys
@@ -29,6 +30,19 @@ def label(pid):
     return next((p for p in ("rosmaster", "roslaunch") if p in names), os.path.basename(args[0]) if args else None)
 
 
+def summaries(out):
+    """{episode folder: summary.json} of the episodes the runner has recorded (no attempt.json left)."""
+    found = {}
+    for folder, _, names in os.walk(str(out)):
+        if "summary.json" in names and "attempt.json" not in names:
+            try:
+                with open(os.path.join(folder, "summary.json")) as handle:
+                    found[folder] = json.load(handle)
+            except (OSError, ValueError):
+                continue
+    return found
+
+
 def test_two_job_run_listens_on_one_loopback_address_per_episode(tmp_path):
     out = tmp_path / "exp"
     command = [sys.executable, os.path.join(WS, "src", "exploration_experiments", "scripts", "experiment"),
@@ -46,18 +60,29 @@ def test_two_job_run_listens_on_one_loopback_address_per_episode(tmp_path):
         # episode runs, and on a loaded machine a pass over /proc has taken seconds.
         while run.poll() is None and time.monotonic() < deadline:
             passes += 1
-            for pid, folder in episode_processes_under(str(out)).items():
+            processes = episode_processes_under(str(out))
+            for pid, folder in processes.items():
                 name = label(pid)
                 for address, port in listening_addresses(pid):
                     seen[folder].add((address, port, name))
+            # Both episodes recorded and gone: the report that follows (oracle bound, figures) listens on
+            # nothing and has taken minutes on a loaded machine, so the run is ended there.
+            if not processes and len(summaries(out)) == 2:
+                break
             time.sleep(0.2)
     finally:
         if run.poll() is None:
             run.terminate()
+            try:
+                run.wait(timeout=15)
+            except subprocess.TimeoutExpired:   # busy in the report, which has nothing left to stop
+                run.kill()
         run.wait(timeout=60)
         log.close()
     output = open(str(tmp_path / "experiment.log"), errors="replace").read()[-3000:]
-    assert run.returncode == 0, "the experiment failed:\n" + output
+    done = summaries(out)
+    assert len(done) == 2 and all(s["termination"] != "crashed" for s in done.values()), (
+        "both episodes must finish (not crashed): %s\n%s" % (done, output))
     print("loopback only: %d passes over /proc" % passes)
     assert len(seen) == 2, "both episodes must have been seen listening (%s):\n%s" % (sorted(seen), output)
     addresses = {}
