@@ -14,7 +14,7 @@ find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
 
 # One ROS-free library per component, all on a shared geometry library; the nodes are thin adapters.
 set(STAGE_LIKE_SIM_LIBRARIES ${PROJECT_NAME}_geometry ${PROJECT_NAME}_world ${PROJECT_NAME}_slam ${PROJECT_NAME}_planning
-  ${PROJECT_NAME}_lockstep)
+  ${PROJECT_NAME}_lockstep ${PROJECT_NAME}_slam_evaluation)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${STAGE_LIKE_SIM_LIBRARIES}
@@ -32,7 +32,8 @@ endif()
 include(cmake/geometry.cmake)    # poses, angles, grid geometry, grid traversal shared by the three components
 include(cmake/lockstep.cmake)    # the lockstep handshake (sync:=true): barrier, watchdog, step schedule
 include(cmake/simulator.cmake)   # world loading, ray casting, robot, the simulator node
-include(cmake/grid_slam.cmake)   # occupancy mapping, scan matching, the grid_slam node
+include(cmake/grid_slam.cmake)   # occupancy mapping, scan matching, the grid_slam node, slam_replay
+include(cmake/slam_evaluation.cmake)  # SLAM against ground truth: pose errors, map alignment, fits, report files
 include(cmake/planner.cmake)     # costmap, A*, local controller, the move_base stand-in
 
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

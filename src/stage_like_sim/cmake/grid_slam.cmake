@@ -28,7 +28,7 @@ target_link_libraries(grid_slam ${PROJECT_NAME}_slam ${PROJECT_NAME}_lockstep ${
 # grid_slam offline over a recorded bag, measured against its ground truth (doc/grid_slam.md).
 add_executable(slam_replay nodes/grid_slam_params.cpp nodes/slam_replay_node.cpp)
 add_dependencies(slam_replay ${catkin_EXPORTED_TARGETS})
-target_link_libraries(slam_replay ${PROJECT_NAME}_slam ${PROJECT_NAME}_world ${catkin_LIBRARIES})
+target_link_libraries(slam_replay ${PROJECT_NAME}_slam_evaluation ${PROJECT_NAME}_slam ${PROJECT_NAME}_world ${catkin_LIBRARIES})
 
 # Heading drift along synthetic corridors (doc/grid_slam.md): rosrun stage_like_sim corridor_drift
 add_executable(corridor_drift scripts/corridor_drift.cpp test/slam/synthetic_world.cpp)
