@@ -36,5 +36,13 @@ include(cmake/grid_slam.cmake)   # occupancy mapping, scan matching, the grid_sl
 include(cmake/slam_evaluation.cmake)  # SLAM against ground truth: pose errors, map alignment, fits, report files
 include(cmake/planner.cmake)     # costmap, A*, local controller, the move_base stand-in
 
+if(CATKIN_ENABLE_TESTING)
+  # The conversions every node uses (nodes/ros_conversions.h), tested without a master.
+  catkin_add_gtest(test_stage_like_sim_ros_conversions nodes/test_ros_conversions.cpp)
+  if(TARGET test_stage_like_sim_ros_conversions)
+    target_link_libraries(test_stage_like_sim_ros_conversions ${catkin_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
+  endif()
+endif()
+
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})

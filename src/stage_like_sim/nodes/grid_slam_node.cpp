@@ -21,16 +21,14 @@
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
-#include <tf2/LinearMath/Quaternion.h>
-#include <tf2/utils.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
 
 #include "grid_slam_params.h"
 #include "lockstep_consumer.h"
+#include "ros_conversions.h"
 #include "stage_like_sim/lockstep/lockstep_barrier.h"
-#include "slam_msg_conversions.h"
 #include "stage_like_sim/slam/grid_slam.h"
 #include "stage_like_sim/slam/occupancy_export.h"
 
@@ -38,7 +36,7 @@ namespace slam = stage_like_sim::slam;
 
 namespace {
 
-using slam_msg_conversions::poseFromTransform;
+using ros_conversions::pose2DOf;
 
 class GridSlamNode {
  public:
@@ -140,7 +138,7 @@ class GridSlamNode {
         lockstep_consumer::waitForTransform(tf_buffer_, base_frame_, frame, ros::Time(0), lockstep_input_timeout_, nullptr);
       const auto t = tf_buffer_.lookupTransform(base_frame_, frame, ros::Time(0),
                                                 ros::Duration(lockstep_ ? 0.0 : tf_timeout_));
-      *pose = poseFromTransform(t.transform);
+      *pose = pose2DOf(t.transform);
       laser_poses_[frame] = *pose;
       return true;
     } catch (const tf2::TransformException& e) {
@@ -246,11 +244,11 @@ class GridSlamNode {
       return;
     }
 
-    const slam::LaserScan2D scan = slam_msg_conversions::laserScanFromMsg(*msg);
+    const slam::LaserScan2D scan = ros_conversions::laserScanFromMsg(*msg);
 
     std::lock_guard<std::mutex> lock(mutex_);
     slam_->setLaserPose(laser);
-    const slam::SlamUpdate u = slam_->addScan(scan, poseFromTransform(odom_tf.transform), msg->header.stamp.toSec());
+    const slam::SlamUpdate u = slam_->addScan(scan, pose2DOf(odom_tf.transform), msg->header.stamp.toSec());
     logLoopEventsLocked();
     if (!u.processed) return;
     if (slam_->processedScans() > 1 && !u.matched)
@@ -280,14 +278,7 @@ class GridSlamNode {
     last_tf_stamp_ = t.header.stamp;
     t.header.frame_id = map_frame_;
     t.child_frame_id = odom_frame_;
-    t.transform.translation.x = m2o.x;
-    t.transform.translation.y = m2o.y;
-    tf2::Quaternion q;
-    q.setRPY(0.0, 0.0, m2o.yaw);
-    t.transform.rotation.x = q.x();
-    t.transform.rotation.y = q.y();
-    t.transform.rotation.z = q.z();
-    t.transform.rotation.w = q.w();
+    t.transform = ros_conversions::transformMsg(m2o);
     tf_broadcaster_.sendTransform(t);
   }
 

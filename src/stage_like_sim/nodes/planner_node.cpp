@@ -11,8 +11,6 @@
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
-#include <tf2/LinearMath/Quaternion.h>
-#include <tf2/utils.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 #include <tf2_ros/transform_listener.h>
 
@@ -24,6 +22,7 @@
 #include <string>
 
 #include "lockstep_consumer.h"
+#include "ros_conversions.h"
 #include "stage_like_sim/lockstep/lockstep_barrier.h"
 
 #include "stage_like_sim/planning/costmap_inflation.h"
@@ -138,7 +137,7 @@ class PlannerNode {
                          global_frame_.c_str());
       return;
     }
-    const double yaw = tf2::getYaw(msg->info.origin.orientation);
+    const double yaw = ros_conversions::yawOf(msg->info.origin.orientation);
     if (std::abs(yaw) > 1e-6)
       ROS_WARN_THROTTLE(10.0, "/map origin is rotated by %.3f rad; the planner ignores the rotation", yaw);
     sp::OccupancyGrid grid;
@@ -185,7 +184,7 @@ class PlannerNode {
       if (!stamp.isZero())
         lockstep_consumer::waitForTransform(tf_buffer_, global_frame_, base_frame_, stamp, lockstep_input_timeout_, nullptr);
       const geometry_msgs::TransformStamped t = tf_buffer_.lookupTransform(global_frame_, base_frame_, stamp);
-      pose = {t.transform.translation.x, t.transform.translation.y, tf2::getYaw(t.transform.rotation)};
+      pose = ros_conversions::pose2DOf(t.transform);
       last_tf_ok_ = ros::WallTime::now();
       return true;
     } catch (const tf2::TransformException& e) {
@@ -218,7 +217,7 @@ class PlannerNode {
       error = "cannot transform the pose from '" + frame + "' to '" + global_frame_ + "': " + e.what();
       return false;
     }
-    out = {p.pose.position.x, p.pose.position.y, tf2::getYaw(p.pose.orientation)};
+    out = ros_conversions::pose2DOf(p.pose);
     return true;
   }
 
@@ -332,9 +331,7 @@ class PlannerNode {
     fb.base_position.header.stamp = ros::Time::now();
     fb.base_position.pose.position.x = robot.x;
     fb.base_position.pose.position.y = robot.y;
-    tf2::Quaternion q;
-    q.setRPY(0, 0, robot.yaw);
-    fb.base_position.pose.orientation = tf2::toMsg(q);
+    fb.base_position.pose.orientation = ros_conversions::quaternionOfYaw(robot.yaw);
     server_.publishFeedback(fb);
   }
 
@@ -380,9 +377,7 @@ class PlannerNode {
       if (i + 1 < points.size()) yaw = std::atan2(points[i + 1].y - points[i].y, points[i + 1].x - points[i].x);
       else if (final_yaw) yaw = *final_yaw;
       else if (i > 0) yaw = std::atan2(points[i].y - points[i - 1].y, points[i].x - points[i - 1].x);
-      tf2::Quaternion q;
-      q.setRPY(0, 0, yaw);
-      ps.pose.orientation = tf2::toMsg(q);
+      ps.pose.orientation = ros_conversions::quaternionOfYaw(yaw);
       path.poses.push_back(ps);
     }
     return path;

@@ -15,7 +15,6 @@
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/Bool.h>
 #include <std_srvs/Empty.h>
-#include <tf2/LinearMath/Quaternion.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
@@ -30,92 +29,58 @@
 #include <cmath>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <set>
-#include <sstream>
 
+#include "ros_conversions.h"
 #include "stage_like_sim/lockstep/lockstep_barrier.h"
+#include "stage_like_sim/world/ground_truth_raster.h"
 #include "stage_like_sim/world/laser_selection.h"
+#include "stage_like_sim/world/pose_text.h"
+#include "stage_like_sim/world/real_time_pacer.h"
 #include "stage_like_sim/world/simulation.h"
 #include "stage_like_sim/world/world_loader.h"
+#include "stage_like_sim/world/world_simulation_config.h"
 
 namespace sls = stage_like_sim;
 
 namespace {
 
-geometry_msgs::Quaternion yawQuaternion(double yaw) {
-  tf2::Quaternion q;
-  q.setRPY(0, 0, yaw);
-  geometry_msgs::Quaternion m;
-  m.x = q.x();
-  m.y = q.y();
-  m.z = q.z();
-  m.w = q.w();
-  return m;
-}
-
-geometry_msgs::Pose toPose(const sls::Pose2D& p) {
-  geometry_msgs::Pose m;
-  m.position.x = p.x;
-  m.position.y = p.y;
-  m.orientation = yawQuaternion(p.yaw);
-  return m;
-}
-
 // ~start_pose: [x, y, yaw] or "x,y,yaw" (yaw in radians); empty or absent = the world's.
 bool readStartPose(const ros::NodeHandle& pnh, sls::Pose2D& out) {
   XmlRpc::XmlRpcValue v;
   if (!pnh.getParam("start_pose", v)) return false;
-  std::vector<double> vals;
-  if (v.getType() == XmlRpc::XmlRpcValue::TypeArray) {
-    for (int i = 0; i < v.size(); ++i) {
-      if (v[i].getType() == XmlRpc::XmlRpcValue::TypeInt) vals.push_back(static_cast<int>(v[i]));
-      else if (v[i].getType() == XmlRpc::XmlRpcValue::TypeDouble) vals.push_back(static_cast<double>(v[i]));
-      else throw std::runtime_error("~start_pose must contain numbers");
+  try {
+    if (v.getType() == XmlRpc::XmlRpcValue::TypeArray) {
+      std::vector<double> vals;
+      for (int i = 0; i < v.size(); ++i) {
+        if (v[i].getType() == XmlRpc::XmlRpcValue::TypeInt) vals.push_back(static_cast<int>(v[i]));
+        else if (v[i].getType() == XmlRpc::XmlRpcValue::TypeDouble) vals.push_back(static_cast<double>(v[i]));
+        else throw std::runtime_error("~start_pose must contain numbers");
+      }
+      out = sls::poseFromValues(vals);
+      return true;
     }
-  } else if (v.getType() == XmlRpc::XmlRpcValue::TypeString) {
-    std::string s = static_cast<std::string>(v);
-    for (char& c : s)
-      if (c == ',') c = ' ';
-    std::istringstream in(s);
-    double d;
-    while (in >> d) vals.push_back(d);
-    if (!in.eof()) throw std::runtime_error("~start_pose '" + static_cast<std::string>(v) + "' is not x,y,yaw");
-    if (vals.empty()) return false;
-  } else {
-    throw std::runtime_error("~start_pose must be [x, y, yaw] or \"x,y,yaw\"");
+    if (v.getType() != XmlRpc::XmlRpcValue::TypeString)
+      throw std::runtime_error("~start_pose must be [x, y, yaw] or \"x,y,yaw\"");
+    const std::optional<sls::Pose2D> p = sls::parsePoseText(static_cast<std::string>(v));
+    if (p) out = *p;
+    return p.has_value();
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string("~start_pose ") + e.what());
   }
-  if (vals.size() != 3 && vals.size() != 2) throw std::runtime_error("~start_pose needs x, y and yaw");
-  out = {vals[0], vals[1], vals.size() == 3 ? vals[2] : 0.0};
-  return true;
 }
 
-// Majority class of each block of k x k cells (ties: reachable, then obstacle).
-nav_msgs::OccupancyGrid groundTruthGrid(const sls::GridMap& g, const sls::ReachableArea& ra, double want_res) {
-  const int k = want_res > g.resolution() ? std::max(1, static_cast<int>(std::lround(want_res / g.resolution()))) : 1;
+nav_msgs::OccupancyGrid groundTruthMsg(const sls::GroundTruthRaster& r) {
   nav_msgs::OccupancyGrid m;
   m.header.frame_id = "world";
-  m.info.resolution = static_cast<float>(g.resolution() * k);
-  m.info.width = (g.width() + k - 1) / k;
-  m.info.height = (g.height() + k - 1) / k;
-  m.info.origin.position.x = g.origin().x;
-  m.info.origin.position.y = g.origin().y;
+  m.info.resolution = static_cast<float>(r.resolution);
+  m.info.width = static_cast<unsigned>(r.width);
+  m.info.height = static_cast<unsigned>(r.height);
+  m.info.origin.position.x = r.origin.x;
+  m.info.origin.position.y = r.origin.y;
   m.info.origin.orientation.w = 1.0;
-  m.data.assign(static_cast<size_t>(m.info.width) * m.info.height, -1);
-  for (unsigned cy = 0; cy < m.info.height; ++cy)
-    for (unsigned cx = 0; cx < m.info.width; ++cx) {
-      int count[3] = {0, 0, 0};
-      for (int y = cy * k; y < std::min<int>(g.height(), (cy + 1) * k); ++y)
-        for (int x = cx * k; x < std::min<int>(g.width(), (cx + 1) * k); ++x) ++count[ra.cells[g.index(x, y)]];
-      int8_t v;
-      if (count[sls::ReachableArea::Reachable] >= count[sls::ReachableArea::Obstacle] &&
-          count[sls::ReachableArea::Reachable] >= count[sls::ReachableArea::Unreachable])
-        v = 0;
-      else if (count[sls::ReachableArea::Obstacle] >= count[sls::ReachableArea::Unreachable])
-        v = 100;
-      else
-        v = -1;
-      m.data[static_cast<size_t>(cy) * m.info.width + cx] = v;
-    }
+  m.data = r.data;
   return m;
 }
 
@@ -197,10 +162,7 @@ int main(int argc, char** argv) {
   }
   for (const auto& w : world.description.warnings) ROS_WARN("simulator: %s", w.c_str());
 
-  // Laser: the named ranger, else the one with the most samples; params override.
-  sls::SimulationConfig cfg;
-  cfg.seed = static_cast<uint64_t>(seed);
-  cfg.robot_radius = lo.robot_radius;
+  // Laser: the named ranger, else the one with the most samples; the world's settings, then params override.
   const auto& rangers = world.description.robot.rangers;
   const std::string laser_name = param<std::string>(pnh, "laser_name", "");
   const sls::RangerSpec* chosen = sls::selectLaser(rangers, laser_name);
@@ -209,13 +171,10 @@ int main(int argc, char** argv) {
               world.description.robot.name.c_str());
     return 1;
   }
+  sls::SimulationConfig cfg = sls::worldSimulationConfig(world.description, chosen);
+  cfg.seed = static_cast<uint64_t>(seed);
+  cfg.robot_radius = lo.robot_radius;
   if (chosen) {
-    cfg.laser.range_min = chosen->range_min;
-    cfg.laser.range_max = chosen->range_max;
-    cfg.laser.fov = chosen->fov;
-    cfg.laser.samples = chosen->samples;
-    cfg.laser.mount = chosen->pose;
-    if (chosen->noise_sigma >= 0) cfg.laser.noise_sigma = chosen->noise_sigma;
     ROS_INFO("simulator: /scan from ranger '%s' (%s): %d samples, fov %.1f deg, range [%.2f, %.2f] m",
              chosen->name.c_str(), chosen->where.str().c_str(), chosen->samples, chosen->fov * 180 / M_PI,
              chosen->range_min, chosen->range_max);
@@ -227,28 +186,23 @@ int main(int argc, char** argv) {
   cfg.laser.fov = param(pnh, "laser_fov_deg", cfg.laser.fov * 180.0 / M_PI) * M_PI / 180.0;
   cfg.laser.samples = param(pnh, "laser_samples", cfg.laser.samples);
   cfg.laser.noise_sigma = param(pnh, "laser_noise_sigma", cfg.laser.noise_sigma);
-  const double default_laser_rate = 1.0 / world.description.interval_sim;
-  cfg.laser_rate = param(pnh, "laser_rate", default_laser_rate);
+  cfg.laser_rate = param(pnh, "laser_rate", cfg.laser_rate);
   cfg.odom_rate = param(pnh, "odom_rate", 20.0);
   cfg.physics_dt = 1.0 / param(pnh, "physics_rate", 100.0);
   cfg.cmd_vel_timeout = param(pnh, "cmd_vel_timeout", 1.0);
-
-  const auto& rs = world.description.robot;
-  cfg.limits.max_linear_speed = param(pnh, "max_linear_speed", rs.max_linear_speed > 0 ? rs.max_linear_speed : 1.0);
-  cfg.limits.max_angular_speed = param(pnh, "max_angular_speed", rs.max_angular_speed > 0 ? rs.max_angular_speed : M_PI / 2);
-  cfg.limits.max_linear_accel = param(pnh, "max_linear_accel", rs.max_linear_accel > 0 ? rs.max_linear_accel : 1.0);
-  cfg.limits.max_angular_accel = param(pnh, "max_angular_accel", rs.max_angular_accel > 0 ? rs.max_angular_accel : M_PI);
-  std::vector<double> oe = rs.odom_error.size() == 3 ? rs.odom_error : std::vector<double>{0.01, 0.01, 0.02};
-  oe = param(pnh, "odom_error", oe);
+  cfg.limits.max_linear_speed = param(pnh, "max_linear_speed", cfg.limits.max_linear_speed);
+  cfg.limits.max_angular_speed = param(pnh, "max_angular_speed", cfg.limits.max_angular_speed);
+  cfg.limits.max_linear_accel = param(pnh, "max_linear_accel", cfg.limits.max_linear_accel);
+  cfg.limits.max_angular_accel = param(pnh, "max_angular_accel", cfg.limits.max_angular_accel);
+  const std::vector<double> oe = param(
+      pnh, "odom_error", std::vector<double>{cfg.odom_noise.error_x, cfg.odom_noise.error_y, cfg.odom_noise.error_yaw});
   cfg.odom_noise.sigma_trans = param(pnh, "odom_sigma_trans", cfg.odom_noise.sigma_trans);
   cfg.odom_noise.sigma_rot = param(pnh, "odom_sigma_rot", cfg.odom_noise.sigma_rot);
   const double gt_res = param(pnh, "ground_truth_resolution", 0.1);
   const double clock_rate = param(pnh, "clock_max_wall_rate", 500.0);
-  bool ok = cfg.laser.samples >= 1 && cfg.laser.range_max > cfg.laser.range_min && cfg.laser.range_min >= 0 &&
-            cfg.laser.fov > 0 && cfg.laser.fov <= 2 * M_PI + 1e-9 && cfg.laser_rate > 0 && cfg.odom_rate > 0 &&
-            cfg.physics_dt > 0 && oe.size() == 3 && cfg.limits.max_linear_speed > 0 && cfg.limits.max_angular_speed > 0;
-  if (!ok) {
-    ROS_FATAL("simulator: invalid laser/rate/limit/odom_error parameters (see doc/simulator.md)");
+  const std::string problem = oe.size() == 3 ? sls::simulationConfigProblem(cfg) : "~odom_error needs 3 values";
+  if (!problem.empty()) {
+    ROS_FATAL("simulator: invalid parameters: %s (see doc/simulator.md)", problem.c_str());
     return 1;
   }
   cfg.odom_noise.error_x = oe[0];
@@ -266,8 +220,8 @@ int main(int argc, char** argv) {
       std::async(std::launch::async, [&sim, &world, gt_res]() {
         const auto& reach = sim.reachable();
         explore_msgs::GetGroundTruth::Response r;
-        r.reachable = groundTruthGrid(sim.grid(), reach, gt_res);
-        r.start_pose = toPose(world.start);
+        r.reachable = groundTruthMsg(sls::groundTruthRaster(sim.grid(), reach, gt_res));
+        r.start_pose = ros_conversions::poseMsg(world.start);
         r.reachable_area_m2 = reach.area_m2;
         ROS_INFO("simulator: reachable free area %.2f m^2", reach.area_m2);
         return r;
@@ -362,14 +316,12 @@ int main(int argc, char** argv) {
     geometry_msgs::PoseStamped sp;
     sp.header.frame_id = "world";
     sp.header.stamp = ros::Time(0.0);
-    sp.pose = toPose(world.start);
+    sp.pose = ros_conversions::poseMsg(world.start);
     start_pub.publish(sp);
     geometry_msgs::TransformStamped laser_tf;
     laser_tf.header.frame_id = "base_link";
     laser_tf.child_frame_id = "base_laser";
-    laser_tf.transform.translation.x = cfg.laser.mount.x;
-    laser_tf.transform.translation.y = cfg.laser.mount.y;
-    laser_tf.transform.rotation = yawQuaternion(cfg.laser.mount.yaw);
+    laser_tf.transform = ros_conversions::transformMsg(cfg.laser.mount);
     static_tf.sendTransform(laser_tf);
   }
 
@@ -386,9 +338,9 @@ int main(int argc, char** argv) {
   scan.range_min = static_cast<float>(cfg.laser.range_min);
   scan.range_max = static_cast<float>(cfg.laser.range_max);
 
-  ros::WallTime wall_anchor = ros::WallTime::now(), last_clock(0, 0);
-  double sim_anchor = sim.time();
-  const double max_lag = 0.5;  // wall seconds of backlog before the simulator gives up catching up
+  ros::WallTime last_clock(0, 0);
+  sls::RealTimePacer pacer(rtf, 0.5);  // 0.5 wall s of backlog before the simulator gives up catching up
+  pacer.anchor(steadySeconds(), sim.time());
   auto publishClock = [&](double t) {
     rosgraph_msgs::Clock c;
     c.clock = ros::Time(t);
@@ -411,22 +363,20 @@ int main(int argc, char** argv) {
       o.header.stamp = stamp;
       o.header.frame_id = "odom";
       o.child_frame_id = "base_link";
-      o.pose.pose = toPose(s.odom);
+      o.pose.pose = ros_conversions::poseMsg(s.odom);
       o.twist.twist.linear.x = s.v;  // the wheel velocities, as Stage reports them
       o.twist.twist.angular.z = s.w;
       odom_pub.publish(o);
       geometry_msgs::TransformStamped tf;
       tf.header = o.header;
       tf.child_frame_id = "base_link";
-      tf.transform.translation.x = s.odom.x;
-      tf.transform.translation.y = s.odom.y;
-      tf.transform.rotation = o.pose.pose.orientation;
+      tf.transform = ros_conversions::transformMsg(s.odom);
       tf_pub.sendTransform(tf);
       nav_msgs::Odometry g;
       g.header.stamp = stamp;
       g.header.frame_id = "world";
       g.child_frame_id = "base_link";
-      g.pose.pose = toPose(s.truth);
+      g.pose.pose = ros_conversions::poseMsg(s.truth);
       g.twist.twist.linear.x = s.v;
       g.twist.twist.angular.z = s.w;
       gt_pub.publish(g);
@@ -445,24 +395,15 @@ int main(int argc, char** argv) {
   // are released for, so no node ever sees a time in between; with hold_data the step's sensor
   // messages wait for publishData (the first step: published once every consumer has joined).
   auto stepOnce = [&](StepOutput* out, bool hold_data) {
-    if (reanchor.exchange(false)) {
-      wall_anchor = ros::WallTime::now();
-      sim_anchor = sim.time();
+    if (reanchor.exchange(false)) pacer.anchor(steadySeconds(), sim.time());
+    const sls::RealTimePacer::Decision pace = pacer.check(steadySeconds(), sim.time(), cfg.physics_dt);
+    if (pace.wait > 0) {
+      ros::WallDuration(std::min(pace.wait, 0.01)).sleep();
+      return false;
     }
-    if (rtf > 0) {
-      const double due = (sim.time() + cfg.physics_dt - sim_anchor) / rtf;  // wall s after the anchor
-      const double now = (ros::WallTime::now() - wall_anchor).toSec();
-      if (due > now) {
-        ros::WallDuration(std::min(due - now, 0.01)).sleep();
-        return false;
-      }
-      if (now - due > max_lag) {
-        // In lockstep waiting for the consumers is the point; only the free-running mode warns.
-        if (!lockstep) ROS_WARN_THROTTLE(10.0, "simulator: cannot keep real_time_factor %.1f; running slower", rtf);
-        wall_anchor = ros::WallTime::now();
-        sim_anchor = sim.time();
-      }
-    }
+    // In lockstep waiting for the consumers is the point; only the free-running mode warns.
+    if (pace.fell_behind && !lockstep)
+      ROS_WARN_THROTTLE(10.0, "simulator: cannot keep real_time_factor %.1f; running slower", rtf);
     StepOutput o;
     std::lock_guard<std::mutex> lock(mtx);
     if (paused) return false;

@@ -1,0 +1,46 @@
+// The nodes' message conversions (ros_conversions.h), without a master.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ros_conversions.h"
+
+using namespace ros_conversions;
+
+TEST(RosConversions, YawRoundTripsThroughAQuaternionAboutZ) {
+  for (double yaw : {0.0, 0.3, -1.2, M_PI - 1e-9, -M_PI + 1e-9}) {
+    const geometry_msgs::Quaternion q = quaternionOfYaw(yaw);
+    EXPECT_DOUBLE_EQ(q.x, 0.0);
+    EXPECT_DOUBLE_EQ(q.y, 0.0);
+    EXPECT_NEAR(q.z, std::sin(yaw / 2), 1e-15);
+    EXPECT_NEAR(q.w, std::cos(yaw / 2), 1e-15);
+    EXPECT_NEAR(yawOf(q), yaw, 1e-9);
+  }
+}
+
+TEST(RosConversions, PosesAndTransformsBothWays) {
+  const stage_like_sim::Pose2D p{1.5, -2.0, 0.7};
+  const stage_like_sim::Pose2D from_pose = pose2DOf(poseMsg(p));
+  const stage_like_sim::Pose2D from_transform = pose2DOf(transformMsg(p));
+  for (const auto& q : {from_pose, from_transform}) {
+    EXPECT_DOUBLE_EQ(q.x, 1.5);
+    EXPECT_DOUBLE_EQ(q.y, -2.0);
+    EXPECT_NEAR(q.yaw, 0.7, 1e-12);
+  }
+  EXPECT_DOUBLE_EQ(poseMsg(p).position.z, 0.0);
+  EXPECT_DOUBLE_EQ(transformMsg(p).translation.z, 0.0);
+}
+
+TEST(RosConversions, LaserScanKeepsGeometryAndRanges) {
+  sensor_msgs::LaserScan m;
+  m.angle_min = -1.0f;
+  m.angle_increment = 0.5f;
+  m.range_min = 0.1f;
+  m.range_max = 8.0f;
+  m.ranges = {1.0f, 2.0f, 3.0f, 4.0f, 5.0f};
+  const stage_like_sim::slam::LaserScan2D s = laserScanFromMsg(m);
+  EXPECT_DOUBLE_EQ(s.angle_min, -1.0);
+  EXPECT_DOUBLE_EQ(s.angle_increment, 0.5);
+  EXPECT_DOUBLE_EQ(s.range_max, 8.0);
+  EXPECT_EQ(s.ranges, m.ranges);
+}
