@@ -2,6 +2,11 @@
 // true walls"), measured at the end of every episode like stage_like_sim's evaluate_slam: an
 // occupied map cell is aligned when its centre, taken into the world frame, is within one map
 // cell of a ground-truth obstacle cell (centre to centre).
+// The same definition as stage_like_sim's slam_evaluation::measureMapAlignment (slam_replay's report),
+// written again here on purpose: the exploration library and nodes depend on no simulator package (they
+// run on any stack that provides /map, move_base and the ground-truth service, doc/interfaces.md), and
+// they measure partial_map's own GridMap. Using stage_like_sim's function would make partial_map
+// build-depend on the Stage stand-in for thirty lines; a change to the rule has to be made in both.
 #pragma once
 #include <cstddef>
 #include <vector>
