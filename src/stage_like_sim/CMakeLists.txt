@@ -38,9 +38,9 @@ include(cmake/planner.cmake)     # costmap, A*, local controller, the move_base 
 
 if(CATKIN_ENABLE_TESTING)
   # The conversions every node uses (nodes/ros_conversions.h), tested without a master.
-  catkin_add_gtest(test_stage_like_sim_ros_conversions nodes/test_ros_conversions.cpp)
-  if(TARGET test_stage_like_sim_ros_conversions)
-    target_link_libraries(test_stage_like_sim_ros_conversions ${catkin_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
+  catkin_add_gtest(test_${PROJECT_NAME}_ros_conversions nodes/test_ros_conversions.cpp)
+  if(TARGET test_${PROJECT_NAME}_ros_conversions)
+    target_link_libraries(test_${PROJECT_NAME}_ros_conversions ${catkin_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
   endif()
 endif()
 

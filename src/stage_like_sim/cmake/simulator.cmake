@@ -14,8 +14,8 @@ add_library(${PROJECT_NAME}_world
   src/world/map_server_loader.cpp
   src/world/odometry_model.cpp
   src/world/pose_text.cpp
-  src/world/real_time_pacer.cpp
   src/world/reachable_area.cpp
+  src/world/real_time_pacer.cpp
   src/world/simulation.cpp
   src/world/stage_world_loader.cpp
   src/world/world_loader.cpp
@@ -50,8 +50,8 @@ if(CATKIN_ENABLE_TESTING)
     test/world/test_map_server_loader.cpp
     test/world/test_pose_text.cpp
     test/world/test_ray_casting.cpp
-    test/world/test_real_time_pacer.cpp
     test/world/test_reachable_area.cpp
+    test/world/test_real_time_pacer.cpp
     test/world/test_sensor_schedule.cpp
     test/world/test_simulation.cpp
     test/world/test_stage_features.cpp
