@@ -14,9 +14,9 @@ import pytest
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", ".."))
 RESULTS = os.path.join(ROOT, "results")
 FOLDERS = sorted(os.path.dirname(p) for p in glob.glob(os.path.join(RESULTS, "**", "comparison.csv"), recursive=True))
-# A sweep folder of 20 episodes (summaries, timeseries, goals, figures) is 1-3 MB; the bound keeps a
-# clone small and catches snapshots, logs or bags committed by mistake.
-MAX_TREE_BYTES = 20 * 1024 * 1024
+# A sweep folder of 20 episodes (summaries, timeseries, goals, figures) is 1-3 MB (60 long lockstep
+# episodes: 6 MB); the bound keeps a clone small and catches snapshots, logs or bags committed by mistake.
+MAX_TREE_BYTES = 24 * 1024 * 1024
 
 
 def episodes(folder):
