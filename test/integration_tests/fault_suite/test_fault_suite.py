@@ -109,10 +109,11 @@ def test_planner_killed_fails_current_goal_and_goes_on(tmp_path):
 
 def test_planner_killed_without_lockstep_fails_current_goal_and_goes_on(tmp_path):
     """sync:=false (free-running, the simulator at explore.launch's real_time_factor 10): the planner
-    SIGKILLed while a goal is out; explore.launch respawns it, and the goal it had ends failed with a
-    reason in goals.csv: actionlib's LOST once the new planner's status lacks it (FAULT_SUITE_SEED=7),
-    or the navigator's progress timeout for a goal the old planner had not acknowledged yet (seed 3);
-    then the run goes on with goals driven to by the new planner (not crashed)."""
+    SIGKILLed while a goal is out; explore.launch respawns it. The goal it had ends without succeeding:
+    failed with a reason in goals.csv (actionlib's LOST once the new planner's status lacks it, seed 7,
+    or the navigator's progress timeout for a goal the old planner had not acknowledged, seed 3), or
+    preempted when the navigator's frontier check cancels it first (its frontier mapped meanwhile, seen
+    in a fresh-clone CI run). Then the run goes on with goals driven to by the new planner (not crashed)."""
     at = kill_time("planner_free_running", 10.0, 25.0)
     episode = FaultEpisode(tmp_path, time_limit=at + 150.0, died_grace_s=SHORT_GRACE_S, sync=False).start()
     killed = episode.kill("move_base", at, state="exploring")
@@ -121,13 +122,20 @@ def test_planner_killed_without_lockstep_fails_current_goal_and_goes_on(tmp_path
         "planner killed (sync:=false): expected the navigator to go on after the respawn, got crashed (%s)"
         % summary.get("crash_reason"))
     goals = episode.goals()
-    failed_after = [g for g in goals if g["outcome"] == "failed" and float(g["sim_time_s"]) >= killed["sim_time_s"] - 1.0]
-    assert failed_after, "planner killed at %.1f s with a goal out: that goal must end failed (goals.csv: %s)" % (
-        killed["sim_time_s"], [(g["sim_time_s"], g["outcome"], g["reason"]) for g in goals])
-    print("fault suite: free-running, the lost goal failed at %s s: %s" % (failed_after[0]["sim_time_s"],
-                                                                         failed_after[0]["reason"]))
-    assert failed_after[0]["reason"], "the failed goal must say why (goals.csv reason)"
-    lost_at = float(failed_after[0]["sim_time_s"])
+    table = [(g["sim_time_s"], g["outcome"], g["reason"]) for g in goals]
+    # The goal out at the kill is the first one to end after it.
+    ended_after = [g for g in goals if float(g["sim_time_s"]) >= killed["sim_time_s"] - 1.0]
+    assert ended_after, "planner killed at %.1f s with a goal out: no goal ended after it (goals.csv: %s)" % (
+        killed["sim_time_s"], table)
+    lost = ended_after[0]
+    print("fault suite: free-running, the goal out at the kill ended %s at %s s: %s" % (
+        lost["outcome"], lost["sim_time_s"], lost["reason"]))
+    assert lost["outcome"] in ("failed", "preempted"), (
+        "planner killed at %.1f s: the goal it had must end failed or preempted (goals.csv: %s)"
+        % (killed["sim_time_s"], table))
+    if lost["outcome"] == "failed":
+        assert lost["reason"], "the failed goal must say why (goals.csv reason)"
+    lost_at = float(lost["sim_time_s"])
     later = [g for g in goals if float(g["sim_time_s"]) > lost_at]
     assert later and any(g["outcome"] == "succeeded" for g in later), (
         "planner respawned: later goals must be driven to by the new planner (goals.csv after %.1f s: %s)"
