@@ -102,7 +102,7 @@ def main(argv=None):
     totals = collections.defaultdict(lambda: collections.Counter())
     bins = [0.0, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0, float("inf")]
     by_visible = collections.defaultdict(lambda: collections.Counter())
-    all_requests = [e for e in requests]
+    all_requests = []   # every goal request, same_target ones too: an offer is an offer
     if args.first_seen and os.path.exists(path):
         all_requests = [e for e in map(json.loads, open(path)) if e["type"] == "goal_request"]
     if not args.quiet:
