@@ -71,6 +71,10 @@ slam::GridSlamParams readSlamParams(ros::NodeHandle& pnh) {
       probabilityParam(pnh, "loop_ambiguity_ratio", lc.detector.matcher.ambiguity_ratio, 0.0, 1.0 + 1e-9);
   lc.detector.matcher.ambiguity_radius =
       pnh.param("loop_ambiguity_radius", lc.detector.matcher.ambiguity_radius);
+  // Scan thinning (doc/grid_slam.md, "Loop closure", 1): 0 keeps every scan.
+  lc.thin_distance = pnh.param("loop_thin_distance", lc.thin_distance);
+  lc.thin_angle = positiveParam(pnh, "loop_thin_angle", lc.thin_angle);
+  lc.thin_age = positiveParam(pnh, "loop_thin_age", lc.thin_age);
   lc.detector.matcher.sigma = p.matcher.sigma;
   lc.detector.matcher.coarse_block = p.matcher.coarse_block;
   lc.detector.matcher.refine = p.matcher.refine;

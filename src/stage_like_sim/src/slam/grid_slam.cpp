@@ -110,6 +110,39 @@ void GridSlam::storeKeyframe(const LaserScan2D& scan, const Pose2D& pose, double
   kf->stamp = stamp;
   graph_.addNode(pose);
   keyframes_.push_back(kf);
+  thinOldKeyframes();
+}
+
+void GridSlam::thinOldKeyframes() {
+  const LoopClosureParams& lp = params_.loop;
+  if (lp.thin_distance <= 0.0) return;
+  const double d2 = lp.thin_distance * lp.thin_distance;
+  const std::vector<Pose2D>& poses = graph_.poses();
+  const int n = static_cast<int>(keyframes_.size());
+  // Poses are read as they are now (after any closure), so "the same view" is judged in the corrected map.
+  for (; thin_next_ < n && path_ - keyframes_[thin_next_]->path >= lp.thin_age; ++thin_next_) {
+    const int k = thin_next_;
+    if (!keyframes_[k]->scan) continue;
+    const Pose2D& p = poses[k];
+    bool seen = false;
+    for (int j : scan_keepers_) {
+      const Pose2D& q = poses[j];
+      if ((q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y) <= d2 &&
+          std::abs(normalizeAngle(q.yaw - p.yaw)) <= lp.thin_angle) {
+        seen = true;
+        break;
+      }
+    }
+    if (!seen) {
+      scan_keepers_.push_back(k);
+      continue;
+    }
+    // A copy without the scan: a running loop attempt keeps its snapshot of the old one.
+    auto thin = std::make_shared<Keyframe>(*keyframes_[k]);
+    thin->scan.reset();
+    keyframes_[k] = thin;
+    ++loop_stats_.thinned_scans;
+  }
 }
 
 void GridSlam::maybeStartLoopJob(double stamp) {

@@ -50,7 +50,7 @@ LoopDetection LoopDetector::detect(const std::vector<KeyframePtr>& keyframes, co
   const double apath = keyframes[out.anchor]->path;
   std::vector<int> submap;
   for (int i = 0; i < query; ++i) {
-    if (!keyframes[i] || qpath - keyframes[i]->path < params_.min_path_gap) continue;
+    if (!keyframes[i] || !keyframes[i]->scan || qpath - keyframes[i]->path < params_.min_path_gap) continue;
     if (std::abs(keyframes[i]->path - apath) > params_.submap_path) continue;
     if (std::hypot(poses[i].x - ap.x, poses[i].y - ap.y) > params_.submap_radius) continue;
     submap.push_back(i);

@@ -136,6 +136,9 @@ GridSlamParams deadReckoningParams(bool loop, bool async) {
   p.matcher.min_score = 2.0;  // never accepted: the front end keeps odometry
   p.loop.enabled = loop;
   p.loop.async = async;
+  // Every scan kept, so the map can be compared cell for cell with the keyframes re-rendered
+  // (GridSlamClosesLoopsWithScanThinning drives the same tour with thinning on).
+  p.loop.thin_distance = 0.0;
   // Dead reckoning this bad changes the drift by more than the verification tolerance between two
   // attempts 1 m apart; verification has its own test (LoopJobAppliesOnlyVerifiedCorrections).
   p.loop.verify = false;
@@ -152,6 +155,7 @@ TEST(LoopClosure, RenderingStoredScansEqualsIncrementalIntegration) {
   params.loop.enabled = true;
   params.loop.async = false;
   params.loop.detector.min_path_gap = 1e9;  // no loop is ever tried
+  params.loop.thin_distance = 0.0;          // every scan kept (thinning has its own tests)
   GridSlam slam(params);
   slam.setLaserPose(Pose2D{0.1, 0.02, 0.01});  // an off-centre laser must be replayed as such
   std::mt19937 rng(2);
@@ -311,6 +315,63 @@ TEST(LoopClosure, GridSlamClosesLoopsAndCorrectsDrift) {
   RecordProperty("final_error_without_m", std::to_string(off.final_error));
   RecordProperty("final_error_with_m", std::to_string(on.final_error));
   RecordProperty("closures_applied", std::to_string(on.stats.applied));
+}
+
+// Scan thinning on (the node's default): the second passes drop most of their scans, the drift
+// is corrected as well as with every scan kept, and the map differs from the keyframes
+// re-rendered only where a dropped scan had added to what the kept one saw.
+TEST(LoopClosure, GridSlamClosesLoopsWithScanThinning) {
+  const SyntheticWorld world = makeOfficeWorld();
+  const auto truth = trajectory(kLoopTour, 0.5, 0.8);
+  GridSlamParams all = deadReckoningParams(true, false);
+  GridSlamParams thin = all;
+  thin.loop.thin_distance = LoopClosureParams().thin_distance;
+  const DriveResult kept = drive(world, truth, all);
+  const DriveResult thinned = drive(world, truth, thin);
+  EXPECT_EQ(kept.stats.thinned_scans, 0);
+  EXPECT_GT(thinned.stats.thinned_scans, 20);
+  EXPECT_GE(thinned.stats.applied, 5);
+  const double kept_mean = std::accumulate(kept.errors.begin(), kept.errors.end(), 0.0) / kept.errors.size();
+  const double thin_mean = std::accumulate(thinned.errors.begin(), thinned.errors.end(), 0.0) / thinned.errors.size();
+  EXPECT_LT(thin_mean, 1.2 * kept_mean + 0.02);
+  EXPECT_GT(thinned.aligned, kept.aligned - 0.05);
+  RecordProperty("thinned_scans", std::to_string(thinned.stats.thinned_scans));
+  RecordProperty("mean_error_all_scans_m", std::to_string(kept_mean));
+  RecordProperty("mean_error_thinned_m", std::to_string(thin_mean));
+}
+
+// Thinning bounds the stored scans by the places seen: three laps of the same tour keep about
+// as many scans as one lap has keyframes, the last thin_age metres keep every scan (loop queries
+// and verification use them), and every keyframe stays a node of the graph.
+TEST(LoopClosure, ScanThinningKeepsOneScanPerView) {
+  const SyntheticWorld world = makeOfficeWorld();
+  GridSlamParams params;
+  params.loop.enabled = true;
+  params.loop.async = false;
+  params.loop.detector.min_path_gap = 1e9;  // thinning alone
+  GridSlam slam(params);
+  std::mt19937 rng(4);
+  LaserConfig laser;
+  const auto lap = trajectory(kLoopTour, 0.5, 0.8);
+  std::size_t lap_keyframes = 0;
+  for (int l = 0; l < 3; ++l) {
+    for (std::size_t i = 0; i < lap.size(); ++i)
+      slam.addScan(world.scan(lap[i], laser, &rng), lap[i], 0.1 * (l * lap.size() + i));
+    if (l == 0) lap_keyframes = slam.keyframes().size();
+  }
+  const auto& kfs = slam.keyframes();
+  ASSERT_GT(lap_keyframes, 100u);
+  EXPECT_EQ(static_cast<long long>(kfs.size()), slam.processedScans());
+  EXPECT_EQ(slam.graph().nodeCount(), static_cast<int>(kfs.size()));
+  const long long with_scan = std::count_if(kfs.begin(), kfs.end(), [](const KeyframePtr& k) { return k->scan != nullptr; });
+  EXPECT_EQ(with_scan + slam.loopStats().thinned_scans, static_cast<long long>(kfs.size()));
+  EXPECT_LT(with_scan, static_cast<long long>(1.15 * lap_keyframes));
+  EXPECT_GT(slam.loopStats().thinned_scans, static_cast<long long>(1.5 * lap_keyframes));
+  const double newest = kfs.back()->path;
+  for (const KeyframePtr& k : kfs)
+    if (newest - k->path < params.loop.thin_age) EXPECT_TRUE(k->scan != nullptr) << "at " << k->path << " m";
+  RecordProperty("lap_keyframes", std::to_string(lap_keyframes));
+  RecordProperty("scans_kept_after_three_laps", std::to_string(with_scan));
 }
 
 // The same with the worker thread: results arrive some scans late (how many depends on the

@@ -1,7 +1,8 @@
 // A keyframe: one integrated scan as it was received (ranges, not endpoints: 4 bytes per
 // beam, ~2 KB a scan, ~35 MB for the ~15 000 scans of a whole env03 exploration), with what
 // is needed to integrate it again exactly as it was: the laser's mounting on the robot and
-// the usable range. Its pose lives in the pose graph (node i = keyframe i).
+// the usable range. Its pose lives in the pose graph (node i = keyframe i). `scan` is null once
+// the keyframe was thinned (LoopClosureParams::thin_*): an older keyframe saw the same view.
 #pragma once
 
 #include <memory>

@@ -47,6 +47,13 @@ struct LoopClosureParams {
   double loop_sigma_xy = 0.05;     // standard deviation of a loop constraint [m]
   double loop_sigma_yaw = 0.01;    // [rad]
   MotionNoise chain_noise;         // consecutive keyframes (scan matching / odometry)
+  // Scan thinning (keyframe.h): once a keyframe is thin_age metres of travel old, its scan is dropped
+  // when an older keyframe that keeps its scan lies within thin_distance and thin_angle of it (the
+  // same view, seen before); its pose stays in the graph. Memory then grows with the places seen,
+  // not with the distance driven. thin_distance <= 0: every scan is kept.
+  double thin_distance = 0.3;      // [m]
+  double thin_angle = 0.5;         // [rad]
+  double thin_age = 15.0;          // [m of travel]; at least loop_min_path_gap keeps queries and submaps whole
   LoopDetectorParams detector;
   PoseGraphOptions graph;
 };
