@@ -10,10 +10,14 @@ import pytest
 
 WS = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", ".."))
 LIBRARY = os.path.join(WS, "devel", "lib", "libloopback_bind.so")
+# "6:HOST" binds an IPv6 socket, "6only:HOST" one with IPV6_V6ONLY set, anything else an IPv4 one.
 PROBE = ("import json, socket, sys\n"
          "out = []\n"
          "for host in sys.argv[1:]:\n"
-         "    s = socket.socket(); s.bind((host, 0)); out.append(s.getsockname()[0]); s.close()\n"
+         "    kind, _, name = host.partition(':') if host.startswith('6') else ('', '', host)\n"
+         "    s = socket.socket(socket.AF_INET6 if kind else socket.AF_INET)\n"
+         "    if kind: s.setsockopt(socket.IPPROTO_IPV6, socket.IPV6_V6ONLY, int(kind == '6only'))\n"
+         "    s.bind((name, 0)); out.append(s.getsockname()[0]); s.close()\n"
          "print(json.dumps(out))\n")
 
 
@@ -56,3 +60,21 @@ def test_a_networked_graph_keeps_the_wildcard():
     assert bound(["0.0.0.0"], ROS_HOSTNAME="somehost.example") == ["0.0.0.0"]
     assert bound(["0.0.0.0"], ROS_IP="10.1.2.3") == ["0.0.0.0"]
     assert bound(["0.0.0.0"]) == ["0.0.0.0"]
+
+
+def test_ipv6_wildcard_and_loopback_binds_move_to_the_mapped_ipv4_graph_address():
+    assert bound(["6:::", "6:::1"], ROS_HOSTNAME="127.31.4.5") == ["::ffff:127.31.4.5"] * 2
+
+
+def test_a_v6_only_socket_gets_ipv6_loopback():
+    assert bound(["6only:::"], ROS_HOSTNAME="127.31.4.5") == ["::1"]
+
+
+def test_an_ipv6_loopback_graph_keeps_both_families_on_loopback():
+    assert bound(["6:::", "0.0.0.0"], ROS_HOSTNAME="::1") == ["::1", "127.0.0.1"]
+    assert bound(["6:::"], ROS_HOSTNAME="ip6-localhost") == ["::1"]
+
+
+def test_a_networked_graph_keeps_the_ipv6_wildcard():
+    assert bound(["6:::"], ROS_HOSTNAME="somehost.example") == ["::"]
+    assert bound(["6:::"], ROS_IP="fe80::1") == ["::"]
