@@ -14,6 +14,7 @@ import uuid
 from dataclasses import dataclass, field
 
 from exploration_experiments.episodes import episode_results as results
+from exploration_experiments.episodes.exploration_profile import gain_floor
 from exploration_experiments.episodes.loopback_bind import preload_environment
 from exploration_experiments.episodes.loopback_port import free_loopback_address, free_loopback_port
 from exploration_experiments.reports.decision_table import write_decision_table
@@ -276,8 +277,9 @@ class EpisodeRun:
             reason = _died_suffix(_read_tail(os.path.join(self.directory, "logs", LAUNCH_LOG)))
             final["crash_reason"] = "the navigator was stopped before the run ended" + reason
         results.write_json_atomic(results.summary_path(self.directory), final)
-        # Eq. 4.3's floor of the profile the episode ran (config/profiles of partial_map).
-        floor = 0.0 if "profile:=thesis" in self.config.launch_args else 10.0
+        # Eq. 4.3's floor of the profile the episode ran (config/profiles of partial_map); the episode
+        # could not have started with a profile that does not exist.
+        floor = gain_floor(self.config.launch_args)
         write_decision_table(self.directory, self.episode.world_path, float(self.episode.alpha), floor)
         self._recorded()
         return final
