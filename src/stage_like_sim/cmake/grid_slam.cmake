@@ -16,6 +16,7 @@ add_library(${PROJECT_NAME}_slam
   src/slam/observed_endpoints.cpp
   src/slam/occupancy_export.cpp
   src/slam/pose_graph.cpp
+  src/slam/pose_graph_compaction.cpp
   src/slam/wall_surfels.cpp)
 
 find_package(Threads REQUIRED)
@@ -54,6 +55,7 @@ if(CATKIN_ENABLE_TESTING)
     test/slam/test_main.cpp
     test/slam/test_observed_endpoints.cpp
     test/slam/test_pose_graph.cpp
+    test/slam/test_pose_graph_compaction.cpp
     test/slam/test_scan_matcher.cpp
     test/slam/test_wall_surfels.cpp)
   if(TARGET test_slam_library)

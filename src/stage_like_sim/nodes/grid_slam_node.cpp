@@ -94,10 +94,10 @@ class GridSlamNode {
              n > 0 ? 1e3 * slam_->totalSeconds() / n : 0.0, 1e3 * slam_->maxSeconds());
     if (slam_->params().loop.enabled) {
       const slam::LoopClosureStats& s = slam_->loopStats();
-      ROS_INFO("grid_slam: loop closure: %zu keyframes (%lld scans thinned), %lld tried, %lld accepted (%lld applied, %lld constraint "
+      ROS_INFO("grid_slam: loop closure: %zu keyframes (%lld scans thinned, %lld keyframes and %lld confirming constraints taken out of the graph), %lld tried, %lld accepted (%lld applied, %lld constraint "
                "only, %lld awaiting verification, %lld rejected by the graph, %lld earlier switched off); worker "
                "%.1f s detect, %.1f s optimise (max %.2f), %.1f s re-render (max %.2f); swap-in max %.1f ms",
-               slam_->keyframes().size(), s.thinned_scans, s.attempts, s.accepted, s.applied, s.constraints_only, s.unverified,
+               slam_->keyframes().size(), s.thinned_scans, s.removed_keyframes, s.dropped_confirming, s.attempts, s.accepted, s.applied, s.constraints_only, s.unverified,
                s.rejected_by_graph, s.disabled_edges, s.detect_seconds, s.optimise_seconds, s.optimise_max,
                s.render_seconds, s.render_max, 1e3 * s.apply_max);
     }

@@ -75,6 +75,7 @@ slam::GridSlamParams readSlamParams(ros::NodeHandle& pnh) {
   lc.thin_distance = pnh.param("loop_thin_distance", lc.thin_distance);
   lc.thin_angle = positiveParam(pnh, "loop_thin_angle", lc.thin_angle);
   lc.thin_age = positiveParam(pnh, "loop_thin_age", lc.thin_age);
+  lc.compact_batch = pnh.param("loop_compact_batch", lc.compact_batch);
   lc.detector.matcher.sigma = p.matcher.sigma;
   lc.detector.matcher.coarse_block = p.matcher.coarse_block;
   lc.detector.matcher.refine = p.matcher.refine;

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "stage_like_sim/slam/observed_endpoints.h"
+#include "stage_like_sim/slam/pose_graph_compaction.h"
 
 namespace stage_like_sim {
 namespace slam {
@@ -111,6 +112,34 @@ void GridSlam::storeKeyframe(const LaserScan2D& scan, const Pose2D& pose, double
   graph_.addNode(pose);
   keyframes_.push_back(kf);
   thinOldKeyframes();
+  // Indices change: only while no attempt holds a snapshot of them.
+  if (params_.loop.compact_batch > 0 && thinned_since_compaction_ >= params_.loop.compact_batch && !job_.valid())
+    compactKeyframes();
+}
+
+void GridSlam::compactKeyframes() {
+  thinned_since_compaction_ = 0;
+  std::vector<char> removable(keyframes_.size(), 0);
+  for (std::size_t i = 0; i < keyframes_.size(); ++i) removable[i] = keyframes_[i]->scan ? 0 : 1;
+  const ChainCompaction c = compactChain(&graph_, removable);
+  if (c.removed_nodes == 0) return;
+  std::vector<KeyframePtr> kept;
+  kept.reserve(keyframes_.size() - c.removed_nodes);
+  for (std::size_t i = 0; i < keyframes_.size(); ++i)
+    if (c.old_to_new[i] >= 0) kept.push_back(keyframes_[i]);
+  const int n = static_cast<int>(keyframes_.size());
+  keyframes_.swap(kept);
+  keyframes_.shrink_to_fit();
+  for (int& j : scan_keepers_) j = c.old_to_new[j];  // they hold scans: never removed
+  int next = static_cast<int>(keyframes_.size());
+  for (int i = thin_next_; i < n; ++i)
+    if (c.old_to_new[i] >= 0) {
+      next = c.old_to_new[i];
+      break;
+    }
+  thin_next_ = next;
+  loop_stats_.removed_keyframes += c.removed_nodes;
+  loop_stats_.dropped_confirming += c.dropped_confirming_edges;
 }
 
 void GridSlam::thinOldKeyframes() {
@@ -142,6 +171,7 @@ void GridSlam::thinOldKeyframes() {
     thin->scan.reset();
     keyframes_[k] = thin;
     ++loop_stats_.thinned_scans;
+    ++thinned_since_compaction_;
   }
 }
 
@@ -253,6 +283,7 @@ void GridSlam::applyLoopResult(LoopJobResult* r) {
   if (same_visit) has_pending_ = false;
   if (r->edge_only) {
     ++st.constraints_only;
+    r->edge.confirming = true;  // may leave with its node once that node's scan is thinned
     graph_.addEdge(r->edge);
     return;
   }

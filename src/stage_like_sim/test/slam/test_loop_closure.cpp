@@ -342,7 +342,7 @@ TEST(LoopClosure, GridSlamClosesLoopsWithScanThinning) {
 
 // Thinning bounds the stored scans by the places seen: three laps of the same tour keep about
 // as many scans as one lap has keyframes, the last thin_age metres keep every scan (loop queries
-// and verification use them), and every keyframe stays a node of the graph.
+// and verification use them), and the thinned keyframes leave the graph in batches.
 TEST(LoopClosure, ScanThinningKeepsOneScanPerView) {
   const SyntheticWorld world = makeOfficeWorld();
   GridSlamParams params;
@@ -360,13 +360,19 @@ TEST(LoopClosure, ScanThinningKeepsOneScanPerView) {
     if (l == 0) lap_keyframes = slam.keyframes().size();
   }
   const auto& kfs = slam.keyframes();
+  const LoopClosureStats& st = slam.loopStats();
   ASSERT_GT(lap_keyframes, 100u);
-  EXPECT_EQ(static_cast<long long>(kfs.size()), slam.processedScans());
+  EXPECT_EQ(static_cast<long long>(kfs.size()) + st.removed_keyframes, slam.processedScans());
   EXPECT_EQ(slam.graph().nodeCount(), static_cast<int>(kfs.size()));
   const long long with_scan = std::count_if(kfs.begin(), kfs.end(), [](const KeyframePtr& k) { return k->scan != nullptr; });
-  EXPECT_EQ(with_scan + slam.loopStats().thinned_scans, static_cast<long long>(kfs.size()));
+  EXPECT_EQ(with_scan + st.thinned_scans - st.removed_keyframes, static_cast<long long>(kfs.size()));
   EXPECT_LT(with_scan, static_cast<long long>(1.15 * lap_keyframes));
-  EXPECT_GT(slam.loopStats().thinned_scans, static_cast<long long>(1.5 * lap_keyframes));
+  EXPECT_GT(st.thinned_scans, static_cast<long long>(1.5 * lap_keyframes));
+  // The thinned keyframes left the graph: it holds about one lap, not three.
+  EXPECT_GT(st.removed_keyframes, static_cast<long long>(1.4 * lap_keyframes));
+  EXPECT_LT(kfs.size(), static_cast<std::size_t>(1.3 * lap_keyframes));
+  for (std::size_t i = 1; i < kfs.size(); ++i) EXPECT_LT(kfs[i - 1]->path, kfs[i]->path);
+  RecordProperty("graph_nodes_after_three_laps", std::to_string(kfs.size()));
   const double newest = kfs.back()->path;
   for (const KeyframePtr& k : kfs)
     if (newest - k->path < params.loop.thin_age) EXPECT_TRUE(k->scan != nullptr) << "at " << k->path << " m";

@@ -6,7 +6,8 @@
 // and update the map -> odom transform that carries the correction.
 // With loop closure on, every integrated scan is also kept as a keyframe, a node of an SE(2) pose
 // graph chained to the previous one (an old keyframe's scan is dropped when an older one saw the
-// same view, so memory follows the places seen, not the distance driven); every search_interval metres, if the estimate is near a place
+// same view, and such a keyframe later leaves the graph, so memory follows the places seen, not
+// the distance driven); every search_interval metres, if the estimate is near a place
 // mapped long before, a worker thread matches the recent scans against a submap of that old
 // place with a wide window, optimises the graph with the loop constraint and re-renders the grid
 // from the keyframes at the optimised poses (loop_closure.h). The front end goes on meanwhile on
@@ -69,6 +70,8 @@ struct LoopClosureStats {
   double apply_max = 0.0;          // front-end stall to swap a result in (catching up included)
   double last_correction = 0.0;    // translation of the current pose by the last applied closure [m]
   long long thinned_scans = 0;     // keyframes whose scan was dropped as a repeat view (LoopClosureParams::thin_*)
+  long long removed_keyframes = 0; // thinned keyframes taken out of the graph (LoopClosureParams::compact_batch)
+  long long dropped_confirming = 0; // confirming loop constraints dropped with them
 };
 
 // One finished loop closure attempt, for the node's log.
@@ -140,6 +143,7 @@ class GridSlam {
  private:
   void storeKeyframe(const LaserScan2D& scan, const Pose2D& pose, double stamp);
   void thinOldKeyframes();
+  void compactKeyframes();
   void maybeStartLoopJob(double stamp);
   void pollLoopJob(bool wait);
   void applyLoopResult(LoopJobResult* result);
@@ -163,6 +167,7 @@ class GridSlam {
   std::vector<KeyframePtr> keyframes_;
   std::vector<int> scan_keepers_;    // thinning: keyframes before thin_next_ that kept their scan
   int thin_next_ = 0;                // thinning: the next keyframe to consider
+  int thinned_since_compaction_ = 0;
   PoseGraph graph_;
   double path_ = 0.0;                // travel along the keyframes [m]
   double last_attempt_path_ = -1e9;

@@ -54,6 +54,10 @@ struct LoopClosureParams {
   double thin_distance = 0.3;      // [m]
   double thin_angle = 0.5;         // [rad]
   double thin_age = 15.0;          // [m of travel]; at least loop_min_path_gap keeps queries and submaps whole
+  // Once this many keyframes were thinned, those whose only edges are the chain and confirming loop
+  // constraints leave the graph (pose_graph_compaction.h): the graph then grows with the places seen
+  // and the closures that moved the map, not with the distance driven. 0: every node stays.
+  int compact_batch = 200;
   LoopDetectorParams detector;
   PoseGraphOptions graph;
 };

@@ -25,6 +25,7 @@ struct PoseGraphEdge {
   Eigen::Matrix3d information = Eigen::Matrix3d::Identity();  // inverse covariance of (x, y, yaw)
   bool robust = false;   // Huber kernel + outlier gate (loop closures)
   bool enabled = true;   // false: switched off as an outlier, ignored
+  bool confirming = false;  // a loop constraint that only agreed with the map (pose_graph_compaction.h)
 };
 
 struct PoseGraphOptions {
