@@ -1,7 +1,8 @@
 # simulator component: targets, install rules and tests (owned by the simulator work).
 
 # ROS-free library: Stage world parsing, bitmaps, ground-truth grid, ray casting,
-# robot, odometry and laser models, reachable area, the simulation loop, and what the node used to
+# robot, odometry and laser models, reachable area, the simulation loop and its stepper (pacing, pauses,
+# the lockstep handshake on ${PROJECT_NAME}_lockstep's barrier), and what the node used to
 # work out itself: the world's simulation settings, the start pose text, the served ground truth.
 add_library(${PROJECT_NAME}_world
   src/world/bitmap_image.cpp
@@ -17,13 +18,14 @@ add_library(${PROJECT_NAME}_world
   src/world/reachable_area.cpp
   src/world/real_time_pacer.cpp
   src/world/simulation.cpp
+  src/world/simulation_stepper.cpp
   src/world/stage_world_loader.cpp
   src/world/world_loader.cpp
   src/world/world_rasterizer.cpp
   src/world/world_simulation_config.cpp
   src/world/worldfile_parser.cpp
   src/world/worldfile_tokenizer.cpp)
-target_link_libraries(${PROJECT_NAME}_world ${PROJECT_NAME}_geometry ${YAML_CPP_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_world ${PROJECT_NAME}_geometry ${PROJECT_NAME}_lockstep ${YAML_CPP_LIBRARIES})
 
 # The node: a thin adapter between ROS messages and the library.
 add_executable(simulator nodes/simulator_node.cpp)
@@ -54,6 +56,7 @@ if(CATKIN_ENABLE_TESTING)
     test/world/test_real_time_pacer.cpp
     test/world/test_sensor_schedule.cpp
     test/world/test_simulation.cpp
+    test/world/test_simulation_stepper.cpp
     test/world/test_stage_features.cpp
     test/world/test_stage_simple_world.cpp
     test/world/test_stage_world_loader.cpp

@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 
 #include "ros_conversions.h"
+#include "stage_like_sim/world/simulation_stepper.h"
 
 using namespace ros_conversions;
 
@@ -43,4 +45,18 @@ TEST(RosConversions, LaserScanKeepsGeometryAndRanges) {
   EXPECT_DOUBLE_EQ(s.angle_increment, 0.5);
   EXPECT_DOUBLE_EQ(s.range_max, 8.0);
   EXPECT_EQ(s.ranges, m.ranges);
+}
+
+// The simulator compares consumers' answers (ros::Time::toNSec) with its own step stamps
+// (simulation_stepper.h, stepStamp): they must be the same integers for every step time.
+TEST(RosConversions, StepStampsAreRosTimeNanoseconds) {
+  for (double dt : {0.01, 0.005, 0.02}) {
+    for (std::uint64_t k = 0; k < 1000000; ++k) {
+      const double t = static_cast<double>(k) * dt;  // Simulation::time()
+      ASSERT_EQ(stage_like_sim::stepStamp(t), static_cast<stage_like_sim::lockstep::Stamp>(ros::Time(t).toNSec()))
+          << "t = " << t;
+    }
+  }
+  for (double t : {0.9999999999, 1.0000000004, 2684.51, 4e9})
+    EXPECT_EQ(stage_like_sim::stepStamp(t), static_cast<stage_like_sim::lockstep::Stamp>(ros::Time(t).toNSec()));
 }
