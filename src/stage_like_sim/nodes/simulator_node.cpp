@@ -1,9 +1,8 @@
 // ROS adapter for the stage_like_sim simulation (the Stage stand-in, thesis §5.1.2):
-// parameters -> SimulationConfig, the simulation loop paced by wall time with
-// /clock published by this node, messages out, /cmd_vel and services in.
-// With ~lockstep (what sync:=true means, doc/interfaces.md) the clock moves to the next step only when every
-// consumer has answered for the previous one (README "Lockstep"; the handshake is the ROS-free
-// LockstepBarrier, this file only translates messages).
+// parameters -> SimulationConfig, /cmd_vel, the lockstep answers and the services in, /clock and the
+// sensor messages out. When a step runs and what it publishes (the real-time factor, pauses and, with
+// ~lockstep, what sync:=true means, every consumer's answer for the previous step: doc/lockstep.md)
+// is decided by the ROS-free SimulationStepper; this file only translates messages.
 // All algorithms live in the stage_like_sim_world and stage_like_sim_lockstep libraries.
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
@@ -22,7 +21,6 @@
 #include <explore_msgs/LockstepDone.h>
 #include <explore_msgs/LockstepStep.h>
 
-#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <future>
@@ -30,15 +28,13 @@
 #include <iostream>
 #include <mutex>
 #include <optional>
-#include <set>
 
 #include "ros_conversions.h"
-#include "stage_like_sim/lockstep/lockstep_barrier.h"
 #include "stage_like_sim/world/ground_truth_raster.h"
 #include "stage_like_sim/world/laser_selection.h"
 #include "stage_like_sim/world/pose_text.h"
-#include "stage_like_sim/world/real_time_pacer.h"
 #include "stage_like_sim/world/simulation.h"
+#include "stage_like_sim/world/simulation_stepper.h"
 #include "stage_like_sim/world/world_loader.h"
 #include "stage_like_sim/world/world_simulation_config.h"
 
@@ -109,10 +105,52 @@ double steadySeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-std::string joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
+// The /scan message without its stamp and ranges, which change with each scan.
+sensor_msgs::LaserScan scanTemplate(const sls::SimulationConfig& cfg) {
+  sensor_msgs::LaserScan scan;
+  scan.header.frame_id = "base_laser";
+  scan.angle_min = static_cast<float>(cfg.laser.angleMin());
+  scan.angle_max = static_cast<float>(-cfg.laser.angleMin());
+  scan.angle_increment = static_cast<float>(cfg.laser.angleIncrement());
+  scan.time_increment = 0.0f;
+  scan.scan_time = static_cast<float>(1.0 / cfg.laser_rate);
+  scan.range_min = static_cast<float>(cfg.laser.range_min);
+  scan.range_max = static_cast<float>(cfg.laser.range_max);
+  return scan;
+}
+
+// /odom (frame odom) and /base_pose_ground_truth (frame world); the twist is the wheel velocities, as
+// Stage reports them.
+nav_msgs::Odometry odometryMsg(const ros::Time& stamp, const char* frame, const sls::Pose2D& pose, double v, double w) {
+  nav_msgs::Odometry o;
+  o.header.stamp = stamp;
+  o.header.frame_id = frame;
+  o.child_frame_id = "base_link";
+  o.pose.pose = ros_conversions::poseMsg(pose);
+  o.twist.twist.linear.x = v;
+  o.twist.twist.angular.z = w;
+  return o;
+}
+
+explore_msgs::LockstepStep stepMsg(const sls::StepRelease& r) {
+  explore_msgs::LockstepStep m;
+  m.stamp = ros::Time(r.t);
+  m.stage = static_cast<std::uint8_t>(r.stage);
+  m.consumers = r.consumers;
+  m.scan = r.scan;
+  m.odom = r.odom;
+  m.timeouts = r.timeouts;
+  for (const auto& a : r.done) {
+    explore_msgs::LockstepDone d;
+    d.consumer = a.name;
+    d.stamp.fromNSec(a.stamp < 0 ? 0 : static_cast<std::uint64_t>(a.stamp));
+    for (const auto& kv : a.counters) {
+      d.keys.push_back(kv.first);
+      d.values.push_back(kv.second);
+    }
+    m.done.push_back(d);
+  }
+  return m;
 }
 
 }  // namespace
@@ -227,6 +265,19 @@ int main(int argc, char** argv) {
         return r;
       }).share();
 
+  sls::StepperParams stepper_params;
+  stepper_params.real_time_factor = rtf;
+  stepper_params.clock_max_wall_rate = clock_rate;
+  stepper_params.lockstep = lockstep;
+  stepper_params.consumers = consumers;
+  stepper_params.lockstep_timeout = lockstep_timeout;
+  stepper_params.lockstep_start_timeout = lockstep_start_timeout;
+  sls::SimulationStepper stepper(sim, stepper_params);
+  // Everything the spinner threads and the loop below share is the stepper (and sim through it): one
+  // mutex, held by the loop while it steps and publishes; the loop waits on cv for the next event.
+  std::mutex mtx;
+  std::condition_variable cv;
+
   // Latched in lockstep: a node that subscribes while the clock stands at a step still learns the time.
   ros::Publisher clock_pub = nh.advertise<rosgraph_msgs::Clock>("/clock", 10, lockstep);
   ros::Publisher scan_pub = nh.advertise<sensor_msgs::LaserScan>("/scan", 10);
@@ -237,40 +288,17 @@ int main(int argc, char** argv) {
   tf2_ros::TransformBroadcaster tf_pub;
   tf2_ros::StaticTransformBroadcaster static_tf;
 
-  std::mutex mtx;
-  std::atomic<bool> paused{false}, reanchor{false};
-
-  // Lockstep state: the barrier and the simulator's own count of /cmd_vel messages, under lock_mtx
-  // (the spinner threads fill them in, the loop below waits on lock_cv).
-  std::mutex lock_mtx;
-  std::condition_variable lock_cv;
-  sls::lockstep::LockstepBarrier barrier(consumers);
-  std::uint64_t cmd_received = 0;
-  barrier.received("cmd_vel", 0);
-
   ros::Subscriber cmd_sub = nh.subscribe<geometry_msgs::Twist>("/cmd_vel", 10, [&](const geometry_msgs::TwistConstPtr& m) {
-    if (lockstep) {  // counted before it is used, so the barrier never lets a step start without it
-      std::lock_guard<std::mutex> lock(mtx);
-      if (std::isfinite(m->linear.x) && std::isfinite(m->angular.z)) sim.setCommand(m->linear.x, m->angular.z);
-      std::lock_guard<std::mutex> l(lock_mtx);
-      barrier.received("cmd_vel", ++cmd_received);
-      lock_cv.notify_all();
-    }
-    if (!std::isfinite(m->linear.x) || !std::isfinite(m->angular.z)) {
-      ROS_WARN_THROTTLE(5.0, "simulator: ignoring a non-finite /cmd_vel");
-      return;
-    }
-    if (lockstep) return;
     std::lock_guard<std::mutex> lock(mtx);
-    sim.setCommand(m->linear.x, m->angular.z);
+    if (!stepper.onCommand(m->linear.x, m->angular.z))
+      ROS_WARN_THROTTLE(5.0, "simulator: ignoring a non-finite /cmd_vel");
+    cv.notify_all();
   });
   ros::Subscriber done_sub;
   ros::Publisher step_pub;
-  // Consumers that said when joining (key kOwnStepTopic) that they listen on /simulator/step/<name>
-  // get their stage's messages there only; /simulator/step carries the stages of the others. Each
-  // consumer then receives just its own stage's message instead of every stage's.
+  // Consumers that joined with own_step_topic get their stage's messages on /simulator/step/<name> only
+  // (doc/lockstep.md); /simulator/step carries the stages of the others.
   std::map<std::string, ros::Publisher> own_step_pubs;
-  std::set<std::string> own_topic;  // under lock_mtx
   if (lockstep) {
     // Latched, so a consumer that subscribes late still gets the step it is waited for.
     step_pub = nh.advertise<explore_msgs::LockstepStep>("/simulator/step", 10, true);
@@ -280,28 +308,27 @@ int main(int argc, char** argv) {
         "/simulator/step_done", 100, [&](const explore_msgs::LockstepDone::ConstPtr& m) {
           sls::lockstep::Counters c;
           for (std::size_t i = 0; i < m->keys.size() && i < m->values.size(); ++i) c[m->keys[i]] = m->values[i];
-          std::lock_guard<std::mutex> l(lock_mtx);
-          if (c.count(sls::lockstep::LockstepBarrier::kOwnStepTopic) && own_step_pubs.count(m->consumer))
-            own_topic.insert(m->consumer);
-          const bool was_lost = barrier.lost(m->consumer);
-          if (!barrier.done(m->consumer, static_cast<sls::lockstep::Stamp>(m->stamp.toNSec()), c))
+          std::lock_guard<std::mutex> lock(mtx);
+          const auto a = stepper.onDone(m->consumer, static_cast<sls::lockstep::Stamp>(m->stamp.toNSec()), c);
+          if (a == sls::SimulationStepper::Answer::kUnknownConsumer)
             ROS_WARN_THROTTLE(30.0, "simulator: lockstep answer from '%s', which is not in ~lockstep_consumers",
                               m->consumer.c_str());
-          else if (was_lost && !barrier.lost(m->consumer))
+          else if (a == sls::SimulationStepper::Answer::kRejoined)
             ROS_WARN("simulator: lockstep consumer '%s' answers again; waiting for it from now on", m->consumer.c_str());
-          lock_cv.notify_all();
+          cv.notify_all();
         });
   }
   ros::ServiceServer pause_srv = nh.advertiseService<std_srvs::Empty::Request, std_srvs::Empty::Response>(
       "/simulator/pause", [&](std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
         std::lock_guard<std::mutex> lock(mtx);  // a step in progress finishes first
-        paused = true;
+        stepper.pause();
         return true;
       });
   ros::ServiceServer resume_srv = nh.advertiseService<std_srvs::Empty::Request, std_srvs::Empty::Response>(
       "/simulator/resume", [&](std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
-        if (paused.exchange(false)) reanchor = true;
-        lock_cv.notify_all();
+        std::lock_guard<std::mutex> lock(mtx);
+        stepper.resume();
+        cv.notify_all();
         return true;
       });
   ros::ServiceServer gt_srv = nh.advertiseService<explore_msgs::GetGroundTruth::Request, explore_msgs::GetGroundTruth::Response>(
@@ -328,257 +355,66 @@ int main(int argc, char** argv) {
   ros::AsyncSpinner spinner(2);
   spinner.start();
 
-  sensor_msgs::LaserScan scan;
-  scan.header.frame_id = "base_laser";
-  scan.angle_min = static_cast<float>(cfg.laser.angleMin());
-  scan.angle_max = static_cast<float>(-cfg.laser.angleMin());
-  scan.angle_increment = static_cast<float>(cfg.laser.angleIncrement());
-  scan.time_increment = 0.0f;
-  scan.scan_time = static_cast<float>(1.0 / cfg.laser_rate);
-  scan.range_min = static_cast<float>(cfg.laser.range_min);
-  scan.range_max = static_cast<float>(cfg.laser.range_max);
-
-  ros::WallTime last_clock(0, 0);
-  sls::RealTimePacer pacer(rtf, 0.5);  // 0.5 wall s of backlog before the simulator gives up catching up
-  pacer.anchor(steadySeconds(), sim.time());
-  auto publishClock = [&](double t) {
-    rosgraph_msgs::Clock c;
-    c.clock = ros::Time(t);
-    clock_pub.publish(c);
-    last_clock = ros::WallTime::now();
-  };
-  // What one physics step produced, for its publications.
-  struct StepOutput {
-    sls::Simulation::Events ev;
-    double t = 0.0, v = 0.0, w = 0.0;
-    sls::Pose2D truth, odom;
-    bool stall = false;
-    bool release = false;  // lockstep: the consumers are released for this step
-  };
-  // The step's sensor messages (not /clock), all stamped with its time; caller holds mtx.
-  auto publishData = [&](const StepOutput& s) {
+  sensor_msgs::LaserScan scan = scanTemplate(cfg);
+  // A step's publications: /clock, then its sensor messages, all stamped with its time.
+  auto publishStep = [&](sls::StepOutputs& s) {
     const ros::Time stamp(s.t);
+    if (s.clock) {
+      rosgraph_msgs::Clock c;
+      c.clock = stamp;
+      clock_pub.publish(c);
+    }
+    if (!s.data) return;
     if (s.ev.odom) {
-      nav_msgs::Odometry o;
-      o.header.stamp = stamp;
-      o.header.frame_id = "odom";
-      o.child_frame_id = "base_link";
-      o.pose.pose = ros_conversions::poseMsg(s.odom);
-      o.twist.twist.linear.x = s.v;  // the wheel velocities, as Stage reports them
-      o.twist.twist.angular.z = s.w;
+      const nav_msgs::Odometry o = odometryMsg(stamp, "odom", s.odom, s.v, s.w);
       odom_pub.publish(o);
       geometry_msgs::TransformStamped tf;
       tf.header = o.header;
       tf.child_frame_id = "base_link";
       tf.transform = ros_conversions::transformMsg(s.odom);
       tf_pub.sendTransform(tf);
-      nav_msgs::Odometry g;
-      g.header.stamp = stamp;
-      g.header.frame_id = "world";
-      g.child_frame_id = "base_link";
-      g.pose.pose = ros_conversions::poseMsg(s.truth);
-      g.twist.twist.linear.x = s.v;
-      g.twist.twist.angular.z = s.w;
-      gt_pub.publish(g);
+      gt_pub.publish(odometryMsg(stamp, "world", s.truth, s.v, s.w));
       std_msgs::Bool b;
       b.data = s.stall;
       stall_pub.publish(b);
     }
     if (s.ev.scan) {
       scan.header.stamp = stamp;
+      scan.ranges = std::move(s.ranges);
       scan_pub.publish(scan);
     }
   };
-  // One physics step with its publications. False when the step has to wait (real-time factor, pause).
-  // The lock covers the step and its publications, so once /simulator/pause has returned no message
-  // of a later step can appear. In lockstep the clock is published only with the steps the consumers
-  // are released for, so no node ever sees a time in between; with hold_data the step's sensor
-  // messages wait for publishData (the first step: published once every consumer has joined).
-  auto stepOnce = [&](StepOutput* out, bool hold_data) {
-    if (reanchor.exchange(false)) pacer.anchor(steadySeconds(), sim.time());
-    const sls::RealTimePacer::Decision pace = pacer.check(steadySeconds(), sim.time(), cfg.physics_dt);
-    if (pace.wait > 0) {
-      ros::WallDuration(std::min(pace.wait, 0.01)).sleep();
-      return false;
-    }
-    // In lockstep waiting for the consumers is the point; only the free-running mode warns.
-    if (pace.fell_behind && !lockstep)
-      ROS_WARN_THROTTLE(10.0, "simulator: cannot keep real_time_factor %.1f; running slower", rtf);
-    StepOutput o;
-    std::lock_guard<std::mutex> lock(mtx);
-    if (paused) return false;
-    o.ev = sim.step();
-    o.t = sim.time();
-    o.truth = sim.truePose();
-    o.odom = sim.odomPose();
-    o.v = sim.linearVelocity();
-    o.w = sim.angularVelocity();
-    o.stall = sim.stalledSinceLastOdom();
-    if (o.ev.scan) scan.ranges = sim.ranges();
-    // In lockstep the clock moves only to the steps the consumers are released for (the first one,
-    // then scans and the steps someone announced): no node handles a step in between, and each
-    // /clock message reaches every node of the stack, so the passed steps' clock was pure cost.
-    if (lockstep && (o.ev.scan || o.ev.odom)) {
-      std::lock_guard<std::mutex> l(lock_mtx);
-      o.release = hold_data || barrier.needsRelease(static_cast<sls::lockstep::Stamp>(ros::Time(o.t).toNSec()), o.ev.scan);
-    }
-    if (lockstep ? o.release
-                 : (o.ev.scan || o.ev.odom || (ros::WallTime::now() - last_clock).toSec() >= 1.0 / clock_rate))
-      publishClock(o.t);
-    if (!hold_data) publishData(o);
-    *out = o;
-    return true;
+  auto publishRelease = [&](const sls::StepRelease& r) {
+    const explore_msgs::LockstepStep m = stepMsg(r);
+    for (const auto& c : r.own_topic) own_step_pubs[c].publish(m);
+    if (r.shared) step_pub.publish(m);
   };
 
-  if (!lockstep) {
-    while (ros::ok()) {
-      if (paused) {
-        ros::WallDuration(0.001).sleep();
-        continue;
-      }
-      StepOutput o;
-      stepOnce(&o, false);
-    }
-    spinner.stop();
-    return 0;
-  }
-
-  // Lockstep (README "Lockstep"): run physics to the next step that publishes something (odometry
-  // or a scan) and some consumer needs (a scan, or the next step one of them announced), release the
-  // consumers stage by stage, wait for all their answers and for every /cmd_vel they announced, then
-  // go on. Joining waits ~lockstep_start_timeout for the consumers to come up; a stage
-  // ~lockstep_timeout, after which the missing consumers are marked lost (logged loudly, counted in
-  // every step message) and the simulation goes on.
-  const std::vector<int>& stages = barrier.stages();
-  ROS_INFO("simulator: lockstep with %zu consumer(s) in %zu stage(s), watchdog %.0f s (%.0f s to join)",
-           consumers.size(), stages.size(), lockstep_timeout, lockstep_start_timeout);
-  sls::lockstep::StepWatchdog watchdog(lockstep_start_timeout);
-  std::uint32_t timeouts = 0;
-  ros::Time step_stamp;
-  sls::Simulation::Events step_ev;
-  std::size_t stage_index = 0;
-  bool waiting = false;
-  long long steps = 0;
-  auto release = [&](std::size_t index) {  // lock_mtx held
-    explore_msgs::LockstepStep m;
-    m.stamp = step_stamp;
-    m.stage = static_cast<std::uint8_t>(stages[index]);
-    m.consumers = barrier.consumersOf(stages[index]);
-    m.scan = step_ev.scan;
-    m.odom = step_ev.odom;
-    m.timeouts = timeouts;
-    for (const auto& a : barrier.answers()) {
-      explore_msgs::LockstepDone d;
-      d.consumer = a.name;
-      d.stamp.fromNSec(a.stamp < 0 ? 0 : static_cast<std::uint64_t>(a.stamp));
-      for (const auto& kv : a.counters) {
-        d.keys.push_back(kv.first);
-        d.values.push_back(kv.second);
-      }
-      m.done.push_back(d);
-    }
-    bool shared = false;
-    for (const auto& c : m.consumers) {
-      if (own_topic.count(c)) own_step_pubs[c].publish(m);
-      else shared = true;
-    }
-    if (shared) step_pub.publish(m);
-    stage_index = index;
-    watchdog.setTimeout(lockstep_timeout);
-    watchdog.arm(steadySeconds());
-  };
-  // Every consumer joins (answers for stamp 0 once its inputs are connected) before the first step's
-  // messages go out, so no node misses them and every run starts from the same state. The clock
-  // already stands at the first step (latched): nodes that wait for a valid time before they can
-  // come up (actionlib's client does) need it.
-  StepOutput first;
+  if (lockstep)
+    ROS_INFO("simulator: lockstep with %zu consumer(s) in %zu stage(s), watchdog %.0f s (%.0f s to join)",
+             consumers.size(), stepper.stages().size(), lockstep_timeout, lockstep_start_timeout);
+  // The loop (doc/lockstep.md; free-running: doc/simulator.md, Time): the stepper decides, this only
+  // carries it out.
   while (ros::ok()) {
-    if (stepOnce(&first, true) && (first.ev.scan || first.ev.odom)) break;
-    if (paused) ros::WallDuration(0.001).sleep();
-  }
-  watchdog.arm(steadySeconds());
-  while (ros::ok()) {
-    std::unique_lock<std::mutex> l(lock_mtx);
-    std::vector<std::string> owed;
-    for (int s : stages)
-      for (const auto& n : barrier.missing(s, 0)) owed.push_back(n);
-    if (owed.empty()) break;
-    if (watchdog.expired(steadySeconds())) {
-      ++timeouts;
-      ROS_ERROR("simulator: LOCKSTEP WATCHDOG: %s did not join within %.0f s; starting without them (this run is no "
-                "longer reproducible)", joined(owed).c_str(), watchdog.timeout());
-      barrier.markLost(owed, 0);
-      break;
-    }
-    lock_cv.wait_for(l, std::chrono::milliseconds(5));
-  }
-  ROS_INFO("simulator: lockstep: every consumer has joined; starting the clock");
-  {
-    std::lock_guard<std::mutex> lock(mtx);
-    publishData(first);
-    std::lock_guard<std::mutex> l(lock_mtx);
-    step_stamp = ros::Time(first.t);
-    step_ev = first.ev;
-    waiting = true;
-    ++steps;
-    release(0);
-  }
-  while (ros::ok()) {
-    if (waiting) {
-      std::unique_lock<std::mutex> l(lock_mtx);
-      const double now = steadySeconds();
-      if (paused) {  // the navigator's pause (doc/thesis_choices.md item 7): no step, and no watchdog either
-        watchdog.suspend(now);
-        lock_cv.wait_for(l, std::chrono::milliseconds(2));
-        continue;
+    double sleep = 0.0;
+    {
+      std::unique_lock<std::mutex> lock(mtx);
+      sls::StepperActions a = stepper.next(steadySeconds());
+      for (const auto& l : a.logs) {
+        if (l.level == sls::StepperLog::kError) ROS_ERROR("simulator: %s", l.text.c_str());
+        else ROS_INFO("simulator: %s", l.text.c_str());
       }
-      watchdog.resume(now);
-      const sls::lockstep::Stamp k = static_cast<sls::lockstep::Stamp>(step_stamp.toNSec());
-      const std::vector<std::string> owed = barrier.missing(stages[stage_index], k);
-      const auto in_flight = barrier.inFlight();
-      if (!owed.empty() || (stage_index + 1 == stages.size() && !in_flight.empty())) {
-        if (!watchdog.expired(now)) {
-          lock_cv.wait_for(l, std::chrono::milliseconds(2));
-          continue;
-        }
-        ++timeouts;
-        if (!owed.empty()) {
-          ROS_ERROR("simulator: LOCKSTEP WATCHDOG: no answer from %s for the step at %.3f s after %.0f s; going on "
-                    "without them (this run is no longer reproducible)", joined(owed).c_str(), step_stamp.toSec(),
-                    watchdog.timeout());
-          barrier.markLost(owed, k);
-        } else {
-          ROS_ERROR("simulator: LOCKSTEP WATCHDOG: %llu announced /cmd_vel message(s) did not arrive within %.0f s; "
-                    "going on without them (this run is no longer reproducible)",
-                    static_cast<unsigned long long>(in_flight.begin()->second), watchdog.timeout());
-          barrier.received("cmd_vel", cmd_received + in_flight.begin()->second);
-          cmd_received += in_flight.begin()->second;
-        }
-        watchdog.arm(now);
-        continue;
-      }
-      if (stage_index + 1 < stages.size()) {
-        release(stage_index + 1);
-        continue;
-      }
-      waiting = false;  // every stage answered: the clock may move
+      if (a.fell_behind) ROS_WARN_THROTTLE(10.0, "simulator: cannot keep real_time_factor %.1f; running slower", rtf);
+      if (a.step) publishStep(*a.step);
+      if (a.release) publishRelease(*a.release);
+      if (a.wait > 0) cv.wait_for(lock, std::chrono::duration<double>(a.wait));
+      sleep = a.sleep;
     }
-    StepOutput o;
-    if (paused || !stepOnce(&o, false) || !(o.ev.scan || o.ev.odom)) {
-      if (paused) ros::WallDuration(0.001).sleep();
-      continue;
-    }
-    std::lock_guard<std::mutex> l(lock_mtx);
-    // A step no consumer needs (no scan, before everyone's announced next step) is published and
-    // passed: they read its messages with the next release.
-    if (!o.release) continue;
-    step_stamp = ros::Time(o.t);
-    step_ev = o.ev;
-    waiting = true;
-    ++steps;
-    release(0);
+    if (sleep > 0) ros::WallDuration(sleep).sleep();
   }
-  ROS_INFO("simulator: lockstep: %lld steps released, %u watchdog expiries", steps, timeouts);
+  if (lockstep)
+    ROS_INFO("simulator: lockstep: %lld steps released, %u watchdog expiries", stepper.stepsReleased(),
+             stepper.timeouts());
   spinner.stop();
   return 0;
 }
