@@ -28,7 +28,7 @@ add_library(${PROJECT_NAME}_world
 target_link_libraries(${PROJECT_NAME}_world ${PROJECT_NAME}_geometry ${PROJECT_NAME}_lockstep ${YAML_CPP_LIBRARIES})
 
 # The node: a thin adapter between ROS messages and the library.
-add_executable(simulator nodes/simulator_node.cpp)
+add_executable(simulator nodes/simulator_node.cpp nodes/simulator_params.cpp)
 add_dependencies(simulator ${catkin_EXPORTED_TARGETS})
 target_link_libraries(simulator ${PROJECT_NAME}_world ${PROJECT_NAME}_lockstep ${catkin_LIBRARIES})
 
