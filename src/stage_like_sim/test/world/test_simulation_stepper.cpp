@@ -41,6 +41,17 @@ StepperActions untilRelease(SimulationStepper& s, double wall, int turns = 1000)
   return a;
 }
 
+// Free-running turns until the simulated time reaches `t`; the last turn that stepped. Bounded, so a
+// stepper that never steps fails the test instead of hanging it.
+StepperActions runTo(SimulationStepper& s, const Simulation& sim, double t) {
+  StepperActions last;
+  for (int i = 0; i < 100000 && sim.time() < t - 1e-9; ++i) {
+    StepperActions a = s.next(0.0);
+    if (a.step) last = std::move(a);
+  }
+  return last;
+}
+
 // Lockstep up to the first release: the first step, every consumer's join answer.
 Stamp joinAll(SimulationStepper& s, const std::vector<std::string>& names) {
   for (int i = 0; i < 1000 && !s.next(0.0).step.value_or(StepOutputs()).clock; ++i) {
@@ -141,15 +152,18 @@ TEST(SimulationStepper, APauseHoldsTheClockAndTheWatchdog) {
   const Stamp k = joinAll(s, {"navigator"});
   ASSERT_NE(k, lockstep::kNoStamp);
   const double t0 = sim->time();
-  s.pause();  // the navigator computes a goal: the clock stands, for far longer than the watchdog's 30 s
-  s.onDone("navigator", k, {});
+  // The navigator computes a goal before it answers: the clock stands, for far longer than the
+  // watchdog's 30 s, and the navigator is not given up on.
+  s.pause();
   for (double wall = 0.0; wall < 100.0; wall += 1.0) {
     const StepperActions a = s.next(wall);
     EXPECT_FALSE(a.step || a.release);
     EXPECT_TRUE(a.logs.empty());
   }
-  EXPECT_EQ(sim->time(), t0);
   EXPECT_EQ(s.timeouts(), 0u);
+  s.onDone("navigator", k, {});
+  for (int i = 0; i < 10; ++i) EXPECT_FALSE(s.next(100.0).step);  // answered, but still paused
+  EXPECT_EQ(sim->time(), t0);
   s.resume();
   const StepperActions a = untilRelease(s, 100.0);
   ASSERT_TRUE(a.release);
@@ -179,17 +193,18 @@ TEST(SimulationStepper, TheCommandTimeoutStopsTheRobot) {
   p.real_time_factor = 0.0;
   SimulationStepper s(*sim, p);
   EXPECT_TRUE(s.onCommand(0.3, 0.0));
-  StepperActions a;
-  while (sim->time() < 0.45 - 1e-9) a = s.next(0.0);
+  StepperActions a = runTo(s, *sim, 0.45);
   ASSERT_TRUE(a.step);
   EXPECT_NEAR(a.step->v, 0.3, 1e-9);
   // A non-finite command is refused and does not renew the last one.
   EXPECT_FALSE(s.onCommand(std::numeric_limits<double>::quiet_NaN(), 0.0));
-  while (sim->time() < 1.5 - 1e-9) a = s.next(0.0);
+  a = runTo(s, *sim, 1.5);
+  ASSERT_TRUE(a.step);
   EXPECT_EQ(a.step->v, 0.0);
   const double x = a.step->truth.x;
   EXPECT_GT(x, 2.1);
-  while (sim->time() < 2.5 - 1e-9) a = s.next(0.0);
+  a = runTo(s, *sim, 2.5);
+  ASSERT_TRUE(a.step);
   EXPECT_EQ(a.step->truth.x, x);
 }
 
