@@ -1,6 +1,7 @@
 # Lockstep (doc/interfaces.md; README "Lockstep"): the ROS-free handshake library ${PROJECT_NAME}_lockstep
 # (the simulator's barrier and watchdog, the consumers' step schedule) and its gtests. The ROS side
-# is in the nodes (simulator_node.cpp; nodes/lockstep_consumer.h for grid_slam and the planner).
+# is in the nodes (simulator_node.cpp over the world library's SimulationStepper; nodes/lockstep_consumer.h
+# for grid_slam and the planner).
 
 add_library(${PROJECT_NAME}_lockstep src/lockstep/lockstep_barrier.cpp)
 
