@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+
+#include <malloc.h>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -100,6 +102,19 @@ class GridSlamNode {
                slam_->keyframes().size(), s.thinned_scans, s.removed_keyframes, s.dropped_confirming, s.attempts, s.accepted, s.applied, s.constraints_only, s.unverified,
                s.rejected_by_graph, s.disabled_edges, s.detect_seconds, s.optimise_seconds, s.optimise_max,
                s.render_seconds, s.render_max, 1e3 * s.apply_max);
+      std::size_t scans = 0, range_bytes = 0;
+      for (const slam::KeyframePtr& k : slam_->keyframes())
+        if (k->scan) {
+          ++scans;
+          range_bytes += k->scan->ranges.capacity() * sizeof(float);
+        }
+      // glibc keeps the pages the loop worker freed (snapshots, submaps: each attempt allocates and frees
+      // them, often in another thread's arena); handing them back once a simulated minute makes the
+      // node's RSS what the map, the scans and the graph hold (the soak measures it, doc/grid_slam.md).
+      malloc_trim(0);
+      const struct mallinfo2 heap = mallinfo2();
+      ROS_INFO("grid_slam: %zu scans held (%.1f MB of ranges); heap %.1f MB in use, %.1f MB free in the allocator",
+               scans, range_bytes / 1e6, heap.uordblks / 1e6, heap.fordblks / 1e6);
     }
     std::fflush(stdout);
   }
