@@ -9,6 +9,7 @@ catkin_package()
 
 # test/fake_navigator: a rospy node standing in for the navigator in the runner test with the real roslaunch.
 catkin_install_python(PROGRAMS scripts/experiment scripts/report scripts/map_snapshots scripts/tail_breakdown scripts/decision_table scripts/compare_runs
+  scripts/layout_accuracy
   scripts/benchmark_stack.py scripts/soak test/fake_navigator
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
