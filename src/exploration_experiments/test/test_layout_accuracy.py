@@ -275,3 +275,9 @@ def test_the_cli_refuses_an_output_folder_inside_the_sweep(tmp_path):
     (sweep / "episodes").mkdir(parents=True)
     assert cli.main([str(sweep), "--out", str(sweep / "acc")]) == 1
     assert cli.main([str(tmp_path / "nowhere"), "--out", str(tmp_path / "acc")]) == 1
+
+
+def test_known_share_bins_are_closed_at_the_top():
+    labels = [tables.known_bin({"gt_known_share": v}) for v in (0.0, 0.249, 0.25, 0.8, 0.95, 1.0)]
+    assert labels == ["0-25 %", "0-25 %", "25-50 %", "75-90 %", "90-100 %", "90-100 %"]
+    assert tables.known_bin({"gt_known_share": ""}) == ""

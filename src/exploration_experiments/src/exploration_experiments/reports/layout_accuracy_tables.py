@@ -10,6 +10,7 @@ import math
 import numpy as np
 
 WITHIN = 0.2          # "right area": |ratio - 1| <= 20 %
+KNOWN_BINS = (0.25, 0.5, 0.75, 0.9)   # the true room's known share in the snapshot
 GAIN_MIN_UNKNOWN_M2 = 1.0
 
 
@@ -67,6 +68,18 @@ def summarise(rows):
     }
 
 
+def known_bin(row):
+    """Label of the known-share bin of a matched row's true room ('' when unmatched or not measured)."""
+    share = _num(row.get("gt_known_share"))
+    if share is None:
+        return ""
+    edges = (0.0,) + KNOWN_BINS + (1.0,)
+    for k in range(len(edges) - 1):
+        if share < edges[k + 1] or k == len(edges) - 2:
+            return "%d-%d %%" % (100 * edges[k], 100 * edges[k + 1])
+    return ""
+
+
 def group(rows, key):
     """{key value: rows} in sorted key order."""
     out = {}
@@ -122,6 +135,8 @@ def markdown(rows, header_lines=(), problems=()):
     by_strategy = [(k, summarise(v)) for k, v in group(rows, lambda r: r["strategy"]).items()]
     by_predicted = [("extended by §4.3.4" if k else "not extended", summarise(v))
                     for k, v in group([r for r in rows if int(r["partial"])], lambda r: int(r["predicted"])).items()]
+    by_known = [(k, summarise(v)) for k, v in group([r for r in rows if int(r["partial"]) and known_bin(r)],
+                                                    known_bin).items()]
     lines = ["# Layout accuracy: predicted rooms against the ground-truth rooms", ""]
     lines += list(header_lines)
     lines += ["", "P = a room's polygon (rooms.geojson, the prediction included), G = the true room it overlaps most. "
@@ -138,6 +153,9 @@ def markdown(rows, header_lines=(), problems=()):
     lines += share_table(by_level + [("all", everything)], "level") + [""]
     lines += ["## By world (all levels)", ""] + table(by_world, "world") + [""]
     lines += share_table(by_world, "world") + [""]
+    lines += ["## Partial rooms by how much of their true room the snapshot knows", "",
+              "The known share of G: its cells that are free or occupied in the snapshot (all worlds and levels).", ""]
+    lines += table(by_known, "G known") + [""] + share_table(by_known, "G known") + [""]
     lines += ["## By strategy (all worlds and levels)", ""] + table(by_strategy, "strategy") + [""]
     lines += ["## Partial rooms extended by the geometric prediction or not", ""]
     lines += table(by_predicted, "partial rooms") + [""]
