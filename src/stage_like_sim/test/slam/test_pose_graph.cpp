@@ -6,54 +6,17 @@
 #include <vector>
 
 #include "stage_like_sim/slam/pose_graph.h"
+#include "drifting_chain.h"
 
 using namespace stage_like_sim;
 using namespace stage_like_sim::slam;
 
 namespace {
 
-// Ground truth: two laps of a 10 m x 6 m rectangle in 0.5 m steps (turning 90 degrees at the corners).
-std::vector<Pose2D> rectangleLaps(int laps) {
-  std::vector<Pose2D> out{Pose2D{0.0, 0.0, 0.0}};
-  const int sides[4] = {20, 12, 20, 12};
-  for (int lap = 0; lap < laps; ++lap)
-    for (int side = 0; side < 4; ++side) {
-      for (int k = 0; k < sides[side]; ++k) out.push_back(compose(out.back(), Pose2D{0.5, 0.0, 0.0}));
-      out.push_back(compose(out.back(), Pose2D{0.0, 0.0, M_PI / 2}));
-    }
-  return out;
-}
+using stage_like_sim::slam::testing::rectangleLaps;
+using Problem = stage_like_sim::slam::testing::DriftingChain;
 
-struct Problem {
-  std::vector<Pose2D> truth;
-  PoseGraph graph;
-};
-
-// Odometry edges with a systematic turn error (0.03 rad per 90 degree turn) plus white noise;
-// initial poses by dead reckoning, as a front end would give them. (A pure scale error would
-// close every loop exactly: loop constraints cannot observe it, so it is not simulated here.)
-Problem makeProblem(int laps, unsigned seed) {
-  Problem p;
-  p.truth = rectangleLaps(laps);
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> noise(0.0, 1.0);
-  MotionNoise motion;
-  p.graph.addNode(p.truth[0]);
-  for (std::size_t i = 1; i < p.truth.size(); ++i) {
-    Pose2D z = between(p.truth[i - 1], p.truth[i]);
-    z.x += 0.01 * noise(rng);
-    z.y += 0.01 * noise(rng);
-    z.yaw += (std::abs(z.yaw) > 0.1 ? 0.03 : 0.0) + 0.002 * noise(rng);
-    PoseGraphEdge e;
-    e.from = static_cast<int>(i) - 1;
-    e.to = static_cast<int>(i);
-    e.measurement = z;
-    e.information = motionInformation(z, motion);
-    p.graph.addNode(compose(p.graph.poses().back(), z));
-    p.graph.addEdge(e);
-  }
-  return p;
-}
+Problem makeProblem(int laps, unsigned seed) { return stage_like_sim::slam::testing::driftingChain(laps, seed); }
 
 PoseGraphEdge loopEdge(const std::vector<Pose2D>& truth, int from, int to, const Pose2D& error = Pose2D{}) {
   PoseGraphEdge e;

@@ -1,13 +1,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 #include <vector>
 
 #include <Eigen/LU>
 
 #include "stage_like_sim/slam/pose_graph.h"
 #include "stage_like_sim/slam/pose_graph_compaction.h"
+#include "drifting_chain.h"
 
 using namespace stage_like_sim;
 using namespace stage_like_sim::slam;
@@ -24,39 +24,16 @@ PoseGraphEdge edge(int from, int to, const Pose2D& z, const Eigen::Vector3d& sig
   return e;
 }
 
-// A drifting chain around a 10 m x 6 m rectangle, twice, 0.5 m steps, with loop edges from the second
-// lap to the first every 10 nodes (as test_pose_graph.cpp's recovery test).
+// The drifting chain of drifting_chain.h, twice around, with loop edges from the second lap to the
+// first every 10 nodes (as test_pose_graph.cpp's recovery test).
 struct Laps {
   std::vector<Pose2D> truth;
   PoseGraph graph;
   std::vector<char> has_loop;
 };
 Laps twoLaps(double turn_error) {
-  Laps p;
-  p.truth.push_back(Pose2D{0.0, 0.0, 0.0});
-  const int sides[4] = {20, 12, 20, 12};
-  for (int lap = 0; lap < 2; ++lap)
-    for (int side = 0; side < 4; ++side) {
-      for (int k = 0; k < sides[side]; ++k) p.truth.push_back(compose(p.truth.back(), Pose2D{0.5, 0.0, 0.0}));
-      p.truth.push_back(compose(p.truth.back(), Pose2D{0.0, 0.0, M_PI / 2}));
-    }
-  std::mt19937 rng(7);
-  std::normal_distribution<double> noise(0.0, 1.0);
-  MotionNoise motion;
-  p.graph.addNode(p.truth[0]);
-  for (std::size_t i = 1; i < p.truth.size(); ++i) {
-    Pose2D z = between(p.truth[i - 1], p.truth[i]);
-    z.x += 0.01 * noise(rng);
-    z.y += 0.01 * noise(rng);
-    z.yaw += (std::abs(z.yaw) > 0.1 ? turn_error : 0.0) + 0.002 * noise(rng);
-    PoseGraphEdge e;
-    e.from = static_cast<int>(i) - 1;
-    e.to = static_cast<int>(i);
-    e.measurement = z;
-    e.information = motionInformation(z, motion);
-    p.graph.addNode(compose(p.graph.poses().back(), z));
-    p.graph.addEdge(e);
-  }
+  slam::testing::DriftingChain chain = slam::testing::driftingChain(2, 7, turn_error);
+  Laps p{chain.truth, chain.graph, {}};
   const int n = static_cast<int>(p.truth.size()), lap = n / 2;
   p.has_loop.assign(n, 0);
   for (int k = 0; k < lap; k += 10) {
