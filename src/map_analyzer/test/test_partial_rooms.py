@@ -108,3 +108,34 @@ def test_frontier_face_next_to_observed_room_joins_it():
     assert r.partial and r.frontier >= 0
     truth = rooms[0]
     assert r.polygon.intersection(truth).area / r.polygon.union(truth).area > 0.95
+
+
+class _PointCounts:
+    """Frontier points per (face, frontier), as frontier_assignment's counts hold them."""
+
+    def __init__(self, points, n_frontiers):
+        self.points, self.n = points, n_frontiers
+
+    def totals_in(self, faces):
+        out = np.zeros(self.n)
+        for (face, frontier), count in self.points.items():
+            if face in faces:
+                out[frontier] += count
+        return out
+
+
+def test_a_room_with_two_frontiers_is_tied_to_the_one_with_most_points_inside_it():
+    # §4.3.2: one frontier per partial room, the one with most points in the room's partial faces.
+    # Faces 1 and 2 belong to the room; frontier 0 has 3 points in face 1, frontier 2 has 2 + 2 in
+    # faces 1 and 2 (more in all, fewer in any one face); face 3, outside the room, does not count.
+    from map_analyzer.partial_rooms import identify_partial_rooms
+    from map_analyzer.room import Room
+    face_front = np.array([-1, 0, 2, 1])
+    counts = _PointCounts({(1, 0): 3, (1, 2): 2, (2, 2): 2, (3, 1): 50}, 3)
+    room, closed = Room(faces={1, 2}), Room(faces={0})
+    identify_partial_rooms([room, closed], face_front, counts)
+    assert room.partial and room.frontier == 2
+    assert not closed.partial and closed.frontier == -1
+    counts.points[(1, 0)] = 5
+    identify_partial_rooms([room], face_front, counts)
+    assert room.frontier == 0
