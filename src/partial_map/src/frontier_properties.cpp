@@ -60,6 +60,10 @@ FootprintReach::FootprintReach(const GridMap& grid, const Cell& start, double ro
         if (dx != 0 && dy != 0 && (!passable(Cell{c.x + dx, c.y}) || !passable(Cell{c.x, c.y + dy}))) continue;
         centre_[grid.index(n)] = 1;
         queue.push_back(n);
+        if (confined_) {
+          const Point2 p = grid.cellCenter(n);
+          confined_ = std::hypot(p.x - s.x, p.y - s.y) <= escape_radius;
+        }
       }
   }
   // The disc itself: free cells whose centre lies within robot_radius + half a cell of a centre it

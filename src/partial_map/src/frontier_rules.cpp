@@ -15,6 +15,9 @@ void applyFrontierRules(const GridMap& grid, const Cell& start, const FrontierRu
   if (!rules.any() || frontiers->empty()) return;
   std::unique_ptr<FootprintReach> reach;
   if (rules.drop_unreachable) reach = std::make_unique<FootprintReach>(grid, start, rules.robot_radius);
+  // The robot cannot be where the map says its disc cannot move: the test is wrong about its
+  // surroundings here (a passage mapped narrower than it is), so it decides nothing this time.
+  if (reach && reach->confined()) reach.reset();
   VisibleAreaParams view;
   view.range = rules.laser_range;
   view.num_samples = 1;  // where the robot will stand: the goal

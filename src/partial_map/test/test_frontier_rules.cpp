@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "ascii_grid.h"
+#include "partial_map/frontier_properties.h"
 #include "partial_map/goal_monitor.h"
 #include "partial_map/next_goal_selection.h"
 #include "partial_map/strategies/nearest_frontier_strategy.h"
@@ -124,6 +125,42 @@ TEST(FrontierRules, GapTheRobotCannotPassIsUnreachable) {
   const ExplorableFrontiers open = explorableFrontiers(asciiGrid(door), robot, GoalBlacklist{}, withRules());
   EXPECT_FALSE(open.frontiers.empty());
   for (const DroppedFrontier& d : open.dropped) EXPECT_NE(d.reason, kDropUnreachable);
+}
+
+// The robot stands in a passage the map shows 0.3 m wide, narrower than its 0.4 m disc (SLAM noise
+// on both walls, or a tight door it drove through): from there the disc reaches nothing beyond the
+// 0.3 m escape radius, so the footprint test would call every frontier unreachable and end the
+// run (seen: an env08 run ended "no_frontiers" at 73 % explored). It waives itself there; from the
+// room at the passage's west end, where the disc moves, the rule still drops the frontier behind it.
+TEST(FrontierRules, RobotInAPassageNarrowerThanItsDiscKeepsTheFrontiers) {
+  // A 1.5 m x 1.2 m room (columns 1-15), a 2.5 m passage three cells (0.3 m) wide (columns 16-40),
+  // then free space opening into 2.3 m of unknown (columns 41-45 free, 46-68 unknown).
+  std::vector<std::string> grid_rows(14, std::string(70, '#'));
+  for (int r = 1; r <= 12; ++r) {
+    for (int c = 1; c <= 15; ++c) grid_rows[r][c] = '.';
+    for (int c = 41; c <= 45; ++c) grid_rows[r][c] = '.';
+    for (int c = 46; c <= 68; ++c) grid_rows[r][c] = '?';
+  }
+  for (int r = 6; r <= 8; ++r)
+    for (int c = 16; c <= 40; ++c) grid_rows[r][c] = '.';
+  const GridMap g = asciiGrid(grid_rows);
+  const Cell in_passage = at(grid_rows, 28, 7);
+  const FootprintReach reach(g, in_passage, 0.2);
+  EXPECT_TRUE(reach.confined());
+  const ExplorableFrontiers set = explorableFrontiers(g, in_passage, GoalBlacklist{}, withRules());
+  EXPECT_FALSE(set.frontiers.empty());
+  for (const DroppedFrontier& d : set.dropped) EXPECT_NE(d.reason, kDropUnreachable);
+  NearestFrontierStrategy nearest;
+  EXPECT_EQ(selectNextGoal(g, in_passage, nearest, GoalBlacklist{}, withRules()).status, GoalStatus::kGoal);
+  // From the room at the west end the disc moves (not confined) and the rule applies: the far frontier
+  // is behind the 0.3 m passage, unreachable for the disc.
+  const Cell in_room = at(grid_rows, 8, 7);
+  EXPECT_FALSE(FootprintReach(g, in_room, 0.2).confined());
+  const ExplorableFrontiers from_room = explorableFrontiers(g, in_room, GoalBlacklist{}, withRules());
+  EXPECT_TRUE(from_room.frontiers.empty());
+  bool unreachable = false;
+  for (const DroppedFrontier& d : from_room.dropped) unreachable = unreachable || d.reason == kDropUnreachable;
+  EXPECT_TRUE(unreachable);
 }
 
 // The check's cheaper field (reachability and clearance only) places the same candidates and keeps

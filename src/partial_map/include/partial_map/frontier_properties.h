@@ -39,10 +39,15 @@ class FootprintReach {
   FootprintReach(const GridMap& grid, const Cell& start, double robot_radius, double escape_radius = 0.3);
   bool standable(const Cell& c) const;  // the disc's centre can get to c
   bool touches(const Cell& c) const;    // the disc covers c
+  // The disc got nowhere beyond escape_radius of the start: the map says the robot cannot move from
+  // where it stands, which it contradicts by standing there (it drove in through a passage the map
+  // shows narrower than the disc); a reachability test from here would wrongly drop every frontier.
+  bool confined() const { return confined_; }
 
  private:
   int width_ = 0, height_ = 0;
   std::vector<uint8_t> centre_, edge_;
+  bool confined_ = true;
 };
 
 // Properties of every frontier (same order). `visible` receives the candidate's visible unknown
