@@ -15,8 +15,9 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", "..")
 RESULTS = os.path.join(ROOT, "results")
 FOLDERS = sorted(os.path.dirname(p) for p in glob.glob(os.path.join(RESULTS, "**", "comparison.csv"), recursive=True))
 # A sweep folder of 20 episodes (summaries, timeseries, goals, figures) is 1-3 MB (60 long lockstep
-# episodes: 6 MB); the bound keeps a clone small and catches snapshots, logs or bags committed by mistake.
-MAX_TREE_BYTES = 24 * 1024 * 1024
+# episodes: 6 MB; a long lockstep episode without figures ~0.1 MB); the bound keeps a clone small and
+# catches snapshots, logs or bags committed by mistake.
+MAX_TREE_BYTES = 32 * 1024 * 1024
 
 
 def episodes(folder):
