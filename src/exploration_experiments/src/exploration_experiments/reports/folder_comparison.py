@@ -7,7 +7,6 @@ folder's code revisions (its invocations.jsonl) are printed beside the table: a 
 revisions is only as good as the check that the revisions behave the same, which the reader must see.
 """
 import argparse
-import csv
 import json
 import math
 import os
@@ -78,21 +77,9 @@ def load(text, levels):
 
 def compare_runs(rows_a, rows_b, levels, measures=levels_mod.MEASURES):
     """Comparison rows per world and pooled ("all"), for each measure and level."""
-    out = []
-    name_a, name_b = rows_a[0]["strategy"], rows_b[0]["strategy"]
     worlds = sorted({r["world"] for r in rows_a} & {r["world"] for r in rows_b})
-    for measure in measures:
-        for level in levels:
-            pooled = []
-            for world in worlds:
-                pairs = paired.make_pairs([r for r in rows_a if r["world"] == world],
-                                          [r for r in rows_b if r["world"] == world], measure, level)
-                if pairs:
-                    out.append(paired.compare(pairs, world, level, measure, name_a, name_b))
-                    pooled += pairs
-            if pooled:
-                out.append(paired.compare(pooled, "all", level, measure, name_a, name_b))
-    return out
+    return paired.per_world_and_pooled(rows_a, rows_b, worlds, levels, measures, rows_a[0]["strategy"],
+                                       rows_b[0]["strategy"])
 
 
 def _ratio(value):

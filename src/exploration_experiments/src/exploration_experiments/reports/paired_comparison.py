@@ -184,17 +184,25 @@ def comparisons(rows, levels, contrasts=None, measures=levels_mod.MEASURES):
         for a, b in (contrasts or default_contrasts(strategies)):
             rows_a = [r for r in at_alpha if r["strategy"] == a]
             rows_b = [r for r in at_alpha if r["strategy"] == b]
-            for measure in measures:
-                for level in levels:
-                    pooled = []
-                    for world in worlds:
-                        pairs = make_pairs([r for r in rows_a if r["world"] == world],
-                                           [r for r in rows_b if r["world"] == world], measure, level)
-                        if pairs:
-                            out.append(compare(pairs, world, level, measure, a, b, alpha))
-                            pooled += pairs
-                    if pooled:
-                        out.append(compare(pooled, "all", level, measure, a, b, alpha))
+            out += per_world_and_pooled(rows_a, rows_b, worlds, levels, measures, a, b, alpha)
+    return out
+
+
+def per_world_and_pooled(rows_a, rows_b, worlds, levels, measures, strategy_a, strategy_b, alpha=0.5):
+    """Comparisons of runs a against runs b per world and pooled over `worlds` ("all"), for each
+    measure and level; rows pair by (world, seed)."""
+    out = []
+    for measure in measures:
+        for level in levels:
+            pooled = []
+            for world in worlds:
+                pairs = make_pairs([r for r in rows_a if r["world"] == world],
+                                   [r for r in rows_b if r["world"] == world], measure, level)
+                if pairs:
+                    out.append(compare(pairs, world, level, measure, strategy_a, strategy_b, alpha))
+                    pooled += pairs
+            if pooled:
+                out.append(compare(pooled, "all", level, measure, strategy_a, strategy_b, alpha))
     return out
 
 
