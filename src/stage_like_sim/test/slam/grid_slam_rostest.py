@@ -10,6 +10,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 import rosgraph
@@ -70,9 +71,11 @@ class GridSlamAccuracy(unittest.TestCase):
     def test_5_map_contract_and_no_republishing_when_still(self):
         maps = []
         sub = rospy.Subscriber('/map', OccupancyGrid, maps.append)
-        deadline = rospy.Time.now() + rospy.Duration(5.0)
-        while not maps and rospy.Time.now() < deadline:
-            rospy.sleep(0.1)
+        # A latched message arrives when the connection is up: a wall-clock wait (5 simulated s are
+        # 0.17 s of wall time at 30x, too short for a TCP handshake on a loaded machine).
+        deadline = time.monotonic() + 10.0
+        while not maps and time.monotonic() < deadline:
+            time.sleep(0.05)
         self.assertTrue(maps, '/map is not latched')
         m = maps[0]
         self.assertEqual(m.header.frame_id, 'map')
