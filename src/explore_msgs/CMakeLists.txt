@@ -15,6 +15,7 @@ add_message_files(FILES
 add_service_files(FILES
   GetGroundTruth.srv
   GetNextGoal.srv
+  MeasureMapAlignment.srv
   PredictLayout.srv
 )
 generate_messages(DEPENDENCIES geometry_msgs nav_msgs std_msgs)

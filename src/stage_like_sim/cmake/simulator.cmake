@@ -30,7 +30,8 @@ target_link_libraries(${PROJECT_NAME}_world ${PROJECT_NAME}_geometry ${PROJECT_N
 # The node: a thin adapter between ROS messages and the library.
 add_executable(simulator nodes/simulator_node.cpp nodes/simulator_params.cpp)
 add_dependencies(simulator ${catkin_EXPORTED_TARGETS})
-target_link_libraries(simulator ${PROJECT_NAME}_world ${PROJECT_NAME}_lockstep ${catkin_LIBRARIES})
+target_link_libraries(simulator ${PROJECT_NAME}_world ${PROJECT_NAME}_lockstep ${PROJECT_NAME}_slam_evaluation
+  ${catkin_LIBRARIES})
 
 catkin_install_python(PROGRAMS scripts/benchmark_simulator test/simulator_test_node.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

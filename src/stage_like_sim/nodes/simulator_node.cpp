@@ -20,6 +20,7 @@
 #include <explore_msgs/GetGroundTruth.h>
 #include <explore_msgs/LockstepDone.h>
 #include <explore_msgs/LockstepStep.h>
+#include <explore_msgs/MeasureMapAlignment.h>
 
 #include <chrono>
 #include <cmath>
@@ -31,6 +32,7 @@
 
 #include "ros_conversions.h"
 #include "simulator_params.h"
+#include "stage_like_sim/slam_evaluation/map_alignment.h"
 #include "stage_like_sim/world/ground_truth_raster.h"
 #include "stage_like_sim/world/simulation.h"
 #include "stage_like_sim/world/simulation_stepper.h"
@@ -177,18 +179,24 @@ int main(int argc, char** argv) {
            sim.grid().width(), sim.grid().height(), sim.grid().resolution(), world.start.x, world.start.y,
            world.start.yaw * 180 / M_PI);
   // The ground truth (a flood fill and a distance transform over the whole grid) is
-  // computed in the background so the simulation starts at once; the service waits
+  // computed in the background so the simulation starts at once; the services wait
   // for it. Only this task calls sim.reachable(), which reads the immutable grid.
-  std::shared_future<explore_msgs::GetGroundTruth::Response> gt_future =
-      std::async(std::launch::async, [&sim, &world, gt_res]() {
-        const auto& reach = sim.reachable();
-        explore_msgs::GetGroundTruth::Response r;
-        r.reachable = groundTruthMsg(sls::groundTruthRaster(sim.grid(), reach, gt_res));
-        r.start_pose = ros_conversions::poseMsg(world.start);
-        r.reachable_area_m2 = reach.area_m2;
-        ROS_INFO("simulator: reachable free area %.2f m^2", reach.area_m2);
-        return r;
-      }).share();
+  struct GroundTruth {
+    explore_msgs::GetGroundTruth::Response served;
+    sls::GridMap walls;  // the served grid's obstacle cells, what /simulator/map_alignment measures against
+  };
+  std::shared_future<GroundTruth> gt_future = std::async(std::launch::async, [&sim, &world, gt_res]() {
+                                                const auto& reach = sim.reachable();
+                                                const sls::GroundTruthRaster raster =
+                                                    sls::groundTruthRaster(sim.grid(), reach, gt_res);
+                                                GroundTruth g;
+                                                g.served.reachable = groundTruthMsg(raster);
+                                                g.served.start_pose = ros_conversions::poseMsg(world.start);
+                                                g.served.reachable_area_m2 = reach.area_m2;
+                                                g.walls = sls::obstacleGrid(raster);
+                                                ROS_INFO("simulator: reachable free area %.2f m^2", reach.area_m2);
+                                                return g;
+                                              }).share();
 
   sls::SimulationStepper stepper(sim, setup.stepper);
   // Everything the spinner threads and the loop below share is the stepper (and sim through it): one
@@ -237,11 +245,26 @@ int main(int argc, char** argv) {
       });
   ros::ServiceServer gt_srv = nh.advertiseService<explore_msgs::GetGroundTruth::Request, explore_msgs::GetGroundTruth::Response>(
       "/simulator/ground_truth", [&](explore_msgs::GetGroundTruth::Request&, explore_msgs::GetGroundTruth::Response& res) {
-        res = gt_future.get();
+        res = gt_future.get().served;
         std::lock_guard<std::mutex> lock(mtx);
         res.reachable.header.stamp = ros::Time(sim.time());
         return true;
       });
+  // The map frame starts at the robot's start pose (REP 105 here: map = odom = start at t = 0).
+  ros::ServiceServer alignment_srv =
+      nh.advertiseService<explore_msgs::MeasureMapAlignment::Request, explore_msgs::MeasureMapAlignment::Response>(
+          "/simulator/map_alignment",
+          [&](explore_msgs::MeasureMapAlignment::Request& req, explore_msgs::MeasureMapAlignment::Response& res) {
+            sls::slam::OccupancyGridData map;
+            res.success = ros_conversions::occupancyGridDataOf(req.map, &map, &res.message);
+            if (!res.success) return true;
+            const auto a = sls::slam_evaluation::measureMapAlignment(map, gt_future.get().walls, world.start);
+            res.occupied_cells = a.occupied;
+            res.outside_truth = a.outside;
+            res.within_1_cell = a.occupied ? static_cast<double>(a.within1) / a.occupied : 0.0;
+            res.within_2_cells = a.occupied ? static_cast<double>(a.within2) / a.occupied : 0.0;
+            return true;
+          });
 
   {
     geometry_msgs::PoseStamped sp;

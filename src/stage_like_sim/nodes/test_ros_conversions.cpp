@@ -47,6 +47,33 @@ TEST(RosConversions, LaserScanKeepsGeometryAndRanges) {
   EXPECT_EQ(s.ranges, m.ranges);
 }
 
+TEST(RosConversions, OccupancyGridKeepsGeometryAndRefusesRotatedOrMisSizedMaps) {
+  nav_msgs::OccupancyGrid m;
+  m.info.width = 3;
+  m.info.height = 2;
+  m.info.resolution = 0.1f;
+  m.info.origin.position.x = -1.5;
+  m.info.origin.position.y = 2.0;
+  m.info.origin.orientation.w = 1.0;
+  m.data = {0, 100, -1, 0, 0, 100};
+  stage_like_sim::slam::OccupancyGridData d;
+  std::string error;
+  ASSERT_TRUE(occupancyGridDataOf(m, &d, &error)) << error;
+  EXPECT_EQ(d.width, 3);
+  EXPECT_EQ(d.height, 2);
+  EXPECT_NEAR(d.resolution, 0.1, 1e-7);
+  EXPECT_DOUBLE_EQ(d.origin_x, -1.5);
+  EXPECT_DOUBLE_EQ(d.origin_y, 2.0);
+  EXPECT_EQ(d.data, m.data);
+  m.data.pop_back();
+  EXPECT_FALSE(occupancyGridDataOf(m, &d, &error));
+  EXPECT_NE(error.find("5 cells for 3 x 2"), std::string::npos) << error;
+  m.data.push_back(0);
+  m.info.origin.orientation = quaternionOfYaw(0.3);
+  EXPECT_FALSE(occupancyGridDataOf(m, &d, &error));
+  EXPECT_EQ(error, "the map's origin is rotated");
+}
+
 // The simulator compares consumers' answers (ros::Time::toNSec) with its own step stamps
 // (simulation_stepper.h, stepStamp): they must be the same integers for every step time.
 TEST(RosConversions, StepStampsAreRosTimeNanoseconds) {

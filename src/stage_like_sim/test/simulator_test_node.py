@@ -23,7 +23,8 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import Bool
 from std_srvs.srv import Empty
-from explore_msgs.srv import GetGroundTruth
+from explore_msgs.srv import GetGroundTruth, MeasureMapAlignment
+from nav_msgs.msg import OccupancyGrid
 
 PKG = "stage_like_sim"
 
@@ -189,6 +190,44 @@ class SimulatorTest(unittest.TestCase):
         self.assertEqual(cell(5.0, 4.0), -1)     # the closed room: free but unreachable
         known = sum(1 for v in g.data if v == 0) * g.info.resolution ** 2
         self.assertAlmostEqual(known, gt.reachable_area_m2, delta=0.05 * gt.reachable_area_m2)
+
+    def test_7b_map_alignment_service(self):
+        """/simulator/map_alignment: a map cell on a true wall is aligned, one at the start (free, more than
+        the robot radius from any wall) is not; a rotated map is refused with a reason."""
+        rospy.wait_for_service("/simulator/map_alignment", 10.0)
+        gt = rospy.ServiceProxy("/simulator/ground_truth", GetGroundTruth)()
+        g, start = gt.reachable, gt.start_pose
+        wall = next(i for i, v in enumerate(g.data) if v == 100)
+        wx = g.info.origin.position.x + (wall % g.info.width + 0.5) * g.info.resolution
+        wy = g.info.origin.position.y + (wall // g.info.width + 0.5) * g.info.resolution
+        yaw = 2.0 * math.atan2(start.orientation.z, start.orientation.w)
+        c, s = math.cos(yaw), math.sin(yaw)
+        dx, dy = wx - start.position.x, wy - start.position.y
+        mx, my = c * dx + s * dy, -s * dx + c * dy          # the wall cell's centre in the map frame
+        # A one-cell map, moved by its origin: centred on the wall cell, then on the start, then far away.
+        res = 0.1
+        m = OccupancyGrid()
+        m.info.resolution = res
+        m.info.width, m.info.height = 1, 1
+        m.info.origin.position.x, m.info.origin.position.y = mx - res / 2, my - res / 2
+        m.info.origin.orientation.w = 1.0
+        m.data = [100]
+        call = rospy.ServiceProxy("/simulator/map_alignment", MeasureMapAlignment)
+        on_wall = call(map=m)
+        self.assertTrue(on_wall.success, on_wall.message)
+        self.assertEqual((on_wall.occupied_cells, on_wall.outside_truth), (1, 0))
+        self.assertEqual((on_wall.within_1_cell, on_wall.within_2_cells), (1.0, 1.0))
+        m.info.origin.position.x, m.info.origin.position.y = -res / 2, -res / 2   # the start, in free space
+        at_start = call(map=m)
+        self.assertTrue(at_start.success)
+        self.assertEqual((at_start.occupied_cells, at_start.within_1_cell), (1, 0.0))
+        m.info.origin.position.x = -1000.0                                        # off the ground truth
+        far = call(map=m)
+        self.assertEqual((far.occupied_cells, far.outside_truth, far.within_2_cells), (1, 1, 0.0))
+        m.info.origin.orientation.z, m.info.origin.orientation.w = math.sin(0.2), math.cos(0.2)
+        rotated = call(map=m)
+        self.assertFalse(rotated.success)
+        self.assertIn("rotated", rotated.message)
 
     def run_bad_world(self, text):
         d = tempfile.mkdtemp()

@@ -23,7 +23,10 @@ MapAlignment measureMapAlignment(const slam::OccupancyGridData& map, const GridM
       const Point2D w = transformPoint(
           map_to_world, {map.origin_x + (x + 0.5) * map.resolution, map.origin_y + (y + 0.5) * map.resolution});
       const int tx = truth.cellX(w.x), ty = truth.cellY(w.y);
-      if (!truth.inside(tx, ty)) continue;
+      if (!truth.inside(tx, ty)) {
+        ++a.outside;
+        continue;
+      }
       const double d = std::sqrt(d2[truth.index(tx, ty)]);
       a.within1 += d <= one;
       a.within2 += d <= two;

@@ -33,4 +33,10 @@ GroundTruthRaster groundTruthRaster(const GridMap& g, const ReachableArea& ra, d
   return m;
 }
 
+GridMap obstacleGrid(const GroundTruthRaster& r) {
+  GridMap g(r.width, r.height, r.resolution, r.origin);
+  for (std::size_t i = 0; i < r.data.size(); ++i) g.cells()[i] = r.data[i] == 100 ? 1 : 0;
+  return g;
+}
+
 }  // namespace stage_like_sim

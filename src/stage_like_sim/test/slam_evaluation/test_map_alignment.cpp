@@ -42,6 +42,7 @@ TEST(SlamMapAlignment, CellsOnTheTrueWallAreAlignedOthersNot) {
   EXPECT_EQ(a.occupied, 4u);
   EXPECT_EQ(a.within1, 2u);
   EXPECT_EQ(a.within2, 3u);
+  EXPECT_EQ(a.outside, 0u);
   EXPECT_EQ(mapAlignmentJson(a), "{\"occupied_cells\": 4, \"within_1_cell\": 0.5, \"within_2_cells\": 0.75}");
 }
 
@@ -64,5 +65,6 @@ TEST(SlamMapAlignment, CellsOffTheTruthAreMisalignedAndNothingOccupiedIsZero) {
   const MapAlignment off = measureMapAlignment(map, truthWithWall(), Pose2D{-4.0, -4.0, 0.0});
   EXPECT_EQ(off.occupied, 1u);
   EXPECT_EQ(off.within2, 0u);
+  EXPECT_EQ(off.outside, 1u);
   EXPECT_EQ(mapAlignmentJson(MapAlignment{}), "{\"occupied_cells\": 0, \"within_1_cell\": 0, \"within_2_cells\": 0}");
 }

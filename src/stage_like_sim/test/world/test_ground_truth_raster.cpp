@@ -53,3 +53,19 @@ TEST(GroundTruthRaster, BlocksTakeTheirMajorityWithTiesToReachableThenObstacle) 
   // Top blocks (one row): {#u} tie #/u -> 100; {u#} -> 100; {##} -> 100; {r} -> 0.
   EXPECT_EQ(r.data, (std::vector<std::int8_t>{0, 100, -1, 100, 100, 100, 100, 0}));
 }
+
+// The walls /simulator/map_alignment measures against: the obstacle cells only (unreachable free
+// space is not a wall), with the raster's geometry.
+TEST(GroundTruthRaster, ObstacleGridHoldsTheObstacleCellsOnly) {
+  GridMap g;
+  ReachableArea ra;
+  classes({"r###uu#", "r##uuu#", "#uu###r"}, &g, &ra);
+  const GroundTruthRaster r = groundTruthRaster(g, ra, 0.1);
+  const GridMap o = obstacleGrid(r);
+  EXPECT_EQ(o.width(), r.width);
+  EXPECT_EQ(o.height(), r.height);
+  EXPECT_DOUBLE_EQ(o.resolution(), 0.1);
+  EXPECT_DOUBLE_EQ(o.origin().x, 1.0);
+  EXPECT_DOUBLE_EQ(o.origin().y, -2.0);
+  EXPECT_EQ(o.cells(), (std::vector<std::uint8_t>{0, 1, 0, 1, 1, 1, 1, 0}));
+}

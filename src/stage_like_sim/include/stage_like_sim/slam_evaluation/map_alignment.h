@@ -1,7 +1,8 @@
 // How well a SLAM map's walls lie on the true walls: an occupied map cell is aligned when its centre,
 // taken into the world frame, is within one (two) map cells of the centre of a ground-truth
-// obstacle cell. The definition is the one of scripts/evaluate_slam (the live measurement) and of
-// partial_map's MapAlignmentMeter (the navigator's end-of-run figure); doc/grid_slam.md, "Offline replay".
+// obstacle cell. The one implementation of the rule: slam_replay's report calls it, and the simulator
+// serves it as /simulator/map_alignment to the navigator's end-of-run figure and to scripts/evaluate_slam
+// (doc/grid_slam.md, "Offline replay"; doc/interfaces.md, Measurements).
 #pragma once
 
 #include <cstddef>
@@ -18,6 +19,7 @@ struct MapAlignment {
   std::size_t occupied = 0;  // occupied map cells (value 100)
   std::size_t within1 = 0;   // ... within one map cell of a true wall
   std::size_t within2 = 0;   // ... within two
+  std::size_t outside = 0;   // ... whose centre is off the truth grid (counted as misaligned)
 };
 
 // `map` is in the map frame, which starts at `start` in the world; `fit` moves the map first (the

@@ -26,4 +26,8 @@ struct GroundTruthRaster {
 // coarser than the grid. Blocks at the top and right edges are the cells that are left.
 GroundTruthRaster groundTruthRaster(const GridMap& grid, const ReachableArea& reachable, double want_resolution);
 
+// The raster's obstacle cells (value 100) as a grid of the same geometry: the true walls that
+// /simulator/map_alignment measures a map against (slam_evaluation/map_alignment.h).
+GridMap obstacleGrid(const GroundTruthRaster& raster);
+
 }  // namespace stage_like_sim
