@@ -18,7 +18,6 @@ add_library(${PROJECT_NAME}_exploration
   src/grid_map.cpp
   src/localization_error.cpp
   src/lockstep_view.cpp
-  src/map_alignment.cpp
   src/next_goal_selection.cpp
   src/on_the_way_pickup.cpp
   src/path_distance.cpp
@@ -55,7 +54,7 @@ install(TARGETS exploration_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTIN
 if(CATKIN_ENABLE_TESTING)
   foreach(t test_frontier_detection test_candidate_location test_utility test_visible_area_gain
             test_goal_blacklist test_goal_clearance test_path_distance test_strategies test_exploration_metrics
-            test_localization_error test_map_alignment test_repeated_goal_detector test_lockstep_view
+            test_localization_error test_repeated_goal_detector test_lockstep_view
             test_frontier_properties test_frontier_rules test_goal_loop test_goal_answer test_run_arguments
             test_layout_gain_strategies test_on_the_way_pickup)
     catkin_add_gtest(${t} test/${t}.cpp)

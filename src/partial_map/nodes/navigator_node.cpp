@@ -183,7 +183,7 @@ class NavigatorNode {
     RunSummary summary = loop_.summary();
     summary.wall_time_s = wallNow() - start_wall_;
     summary.localization = measurements_.localization();
-    summary.map_alignment = measurements_.mapAlignment();
+    summary.map_alignment = measurements_.mapAlignment(s_.map_alignment_service);
     if (summary.map_alignment)
       ROS_INFO("navigator: %zu occupied map cells, %.1f %% within one cell of a true wall",
                summary.map_alignment->occupied_cells, 100.0 * summary.map_alignment->within_1_cell);

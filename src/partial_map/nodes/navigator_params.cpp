@@ -48,6 +48,7 @@ NavigatorSettings loadNavigatorSettings(ros::NodeHandle& pnh) {
   pnh.param<std::string>("next_goal_service", s.next_goal_service, "/exploration/next_goal");
   pnh.param<std::string>("ground_truth_service", s.ground_truth_service, "/simulator/ground_truth");
   pnh.param("ground_truth_wait", s.ground_truth_wait, 20.0);
+  pnh.param<std::string>("map_alignment_service", s.map_alignment_service, "/simulator/map_alignment");
   pnh.param<std::string>("layout_service", s.layout_service, "/map_analyzer/predict_layout");
   pnh.param("layout_service_wait", s.layout_service_wait, 60.0);
   pnh.param("lockstep_input_timeout", s.lockstep_input_timeout, 10.0);

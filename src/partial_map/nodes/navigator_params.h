@@ -14,7 +14,7 @@ struct NavigatorSettings {
   GoalLoopParams loop;
   RunSummary identity;  // world, strategy, alpha, seed
   std::string results_dir, plan_topic, map_frame, robot_frame;
-  std::string next_goal_service, ground_truth_service, layout_service, lockstep_name;
+  std::string next_goal_service, ground_truth_service, map_alignment_service, layout_service, lockstep_name;
   double ground_truth_wait = 20.0, layout_service_wait = 60.0, lockstep_input_timeout = 10.0;
   double next_goal_wait = 30.0;  // wall s a request waits for a gone exploration node to come back
   bool shutdown_when_done = true;

@@ -1,6 +1,7 @@
 #include "run_measurements.h"
 
 #include <explore_msgs/GetGroundTruth.h>
+#include <explore_msgs/MeasureMapAlignment.h>
 #include <ros/ros.h>
 
 #include "ros_conversions.h"
@@ -51,7 +52,6 @@ bool RunMeasurements::loadGroundTruth(const std::string& service) {
   }
   start_in_world_ = toPose2(gt.response.start_pose);
   meter_.emplace(reachable, *start_in_world_);
-  alignment_.emplace(reachable, *start_in_world_);
   ROS_INFO("navigator: ground truth has %zu reachable cells (%.1f m^2)", meter_->reachableCells(),
            gt.response.reachable_area_m2);
   return true;
@@ -97,14 +97,19 @@ void RunMeasurements::sampleLocalization(const tf2_ros::Buffer& tf, const std::s
   }
 }
 
-std::optional<MapAlignment> RunMeasurements::mapAlignment() const {
+std::optional<MapAlignment> RunMeasurements::mapAlignment(const std::string& service) const {
   const nav_msgs::OccupancyGrid::ConstPtr m = map();
-  GridMap grid;
-  std::string error;
-  if (!alignment_ || !m || !toGridMap(*m, &grid, &error)) return std::nullopt;
-  const MapAlignment a = alignment_->measure(grid);
-  if (a.occupied_cells == 0) return std::nullopt;  // no wall mapped: nothing to align (stays null)
-  return a;
+  if (!m || !ros::service::exists(service, false)) return std::nullopt;
+  explore_msgs::MeasureMapAlignment call;
+  call.request.map = *m;
+  if (!ros::service::call(service, call) || !call.response.success) {
+    ROS_WARN("navigator: no map alignment from %s: %s", service.c_str(),
+             call.response.message.empty() ? "the call failed" : call.response.message.c_str());
+    return std::nullopt;
+  }
+  if (call.response.occupied_cells == 0) return std::nullopt;  // no wall mapped: nothing to align (stays null)
+  return MapAlignment{static_cast<std::size_t>(call.response.occupied_cells), call.response.within_1_cell,
+                      call.response.within_2_cells};
 }
 
 }  // namespace partial_map

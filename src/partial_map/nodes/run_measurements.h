@@ -1,7 +1,7 @@
 // The navigator's measurements against the ground truth (thesis §6.1.2, doc/interfaces.md, Measurements), a ROS adapter
 // over exploration_metrics.h: it keeps the newest /map and ground-truth pose, loads the simulator's
-// reachable area, and measures the explored %, the distance driven, the SLAM pose error and the
-// final map's alignment with the true walls.
+// reachable area, and measures the explored %, the distance driven and the SLAM pose error; the final
+// map's alignment with the true walls is the simulator's measurement (/simulator/map_alignment).
 #pragma once
 #include <mutex>
 #include <optional>
@@ -36,8 +36,9 @@ class RunMeasurements {
   void sampleLocalization(const tf2_ros::Buffer& tf, const std::string& map_frame, const std::string& robot_frame,
                           double wait_s);
   std::optional<LocalizationErrorSummary> localization() const { return localization_.summary(); }
-  // The newest map's walls against the true walls; none without ground truth or mapped walls.
-  std::optional<MapAlignment> mapAlignment() const;
+  // The newest map's walls against the true walls, measured by `service`
+  // (explore_msgs/MeasureMapAlignment); none when the service is not there or fails, or nothing is mapped.
+  std::optional<MapAlignment> mapAlignment(const std::string& service) const;
 
  private:
   mutable std::mutex mutex_;
@@ -48,7 +49,6 @@ class RunMeasurements {
   DistanceMeter distance_;
   double last_pct_ = 0.0;
   std::optional<ExploredAreaMeter> meter_;
-  std::optional<MapAlignmentMeter> alignment_;
   std::optional<Pose2> start_in_world_;
   LocalizationErrorStats localization_;
 };

@@ -8,7 +8,6 @@
 
 #include "partial_map/grid_map.h"
 #include "partial_map/localization_error.h"
-#include "partial_map/map_alignment.h"
 
 namespace partial_map {
 
@@ -24,6 +23,14 @@ class ExploredAreaMeter {
 
  private:
   std::vector<Point2> points_;  // reachable cell centres in the map frame
+};
+
+// How well the final map's walls lie on the true walls (summary.json "map_alignment"), as the simulator
+// measures it (explore_msgs/MeasureMapAlignment; the rule is stage_like_sim's slam_evaluation/map_alignment.h).
+struct MapAlignment {
+  std::size_t occupied_cells = 0;
+  double within_1_cell = 0.0;   // fraction of occupied map cells within one map cell of a true wall
+  double within_2_cells = 0.0;
 };
 
 // Ground-truth path length, ignoring sub-millimetre jitter.

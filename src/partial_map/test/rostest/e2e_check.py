@@ -54,6 +54,16 @@ class EndToEnd(unittest.TestCase):
         self.check_goal_counts(summary, results_dir)
         self.check_layout_early_stop_first(summary)
         self.check_frontiers_dropped(summary)
+        self.check_map_alignment(summary)
+
+    def check_map_alignment(self, summary):
+        """map_alignment: the simulator's measurement of the final map (grid_slam on a noisy laser, so most
+        but not all walls within one cell)."""
+        a = summary["map_alignment"]
+        self.assertIsNotNone(a, "no map_alignment from /simulator/map_alignment")
+        self.assertGreater(a["occupied_cells"], 100)
+        self.assertGreater(a["within_1_cell"], 0.8)
+        self.assertGreaterEqual(a["within_2_cells"], a["within_1_cell"])
 
     def check_frontiers_dropped(self, summary):
         """frontiers_dropped: the frontier rules' drops by reason (an object, possibly empty)."""
