@@ -12,6 +12,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <exec_depend>map_formats</exec_depend>
+  <exec_depend>grid_tours</exec_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>explore_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>

@@ -32,6 +32,7 @@
   <build_depend>rosbag</build_depend>
   <build_depend>tf2_msgs</build_depend>
   <!-- scripts/benchmark_simulator and the simulator rostest node -->
+  <exec_depend>grid_tours</exec_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>tf2_msgs</exec_depend>

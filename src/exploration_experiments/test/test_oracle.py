@@ -1,13 +1,12 @@
-"""Oracle bound on small synthetic grids with hand-checked answers: ray casting, set cover, tour, paths."""
+"""Oracle bound on small synthetic grids with hand-checked answers: ray casting, set cover, the bound itself
+(its shortest paths and tour: grid_tours' tests)."""
 import math
 
 import numpy as np
 import pytest
 
 from exploration_experiments.oracle.ground_truth_grid import GroundTruthGrid
-from exploration_experiments.oracle.grid_shortest_paths import GridGraph, UnreachableStart, reachable_from
 from exploration_experiments.oracle.oracle_bound import compute_oracle
-from exploration_experiments.oracle.tour_heuristic import nearest_neighbour, path_length, short_tour, two_opt
 from exploration_experiments.oracle.viewpoint_set_cover import greedy_cover
 from exploration_experiments.oracle.viewpoint_visibility import VisibilityCaster
 
@@ -44,50 +43,6 @@ def test_greedy_cover_picks_the_hand_computed_sets():
     assert picked == [0, 2] and covered.all()
     picked, covered = greedy_cover(sets, 5, initially_covered=np.array([3, 4]))
     assert picked == [0]
-
-
-def test_tour_heuristics_on_a_line():
-    xs = [0.0, 1.0, -2.0, 3.5]
-    d = [[abs(a - b) for b in xs] for a in xs]
-    nn = nearest_neighbour(d)
-    assert nn == [0, 1, 3, 2] and path_length(d, nn) == pytest.approx(9.0)   # 1 + 2.5 + 5.5
-    # 2-opt cannot reach the optimum 0 -> -2 -> 1 -> 3.5 (7.5) from there: it is a local search.
-    order, length = short_tour(d)
-    assert order[0] == 0 and sorted(order) == [0, 1, 2, 3] and length == pytest.approx(9.0)
-
-
-def test_two_opt_fixes_a_crossing_left_by_nearest_neighbour():
-    points = np.array([[3.0, 1.0], [0.0, 0.0], [3.0, 4.0], [2.0, 3.0], [2.0, 4.0]])
-    d = np.linalg.norm(points[:, None] - points[None], axis=2)
-    nn = nearest_neighbour(d)
-    assert nn == [0, 3, 4, 2, 1] and path_length(d, nn) == pytest.approx(math.sqrt(5) + 1 + 1 + 5)
-    order, length = short_tour(d)
-    assert order == [0, 2, 4, 3, 1]                 # the optimum (checked over all 24 orders)
-    assert length == pytest.approx(3 + 1 + 1 + math.sqrt(13))
-
-
-def test_two_opt_never_lengthens_and_keeps_the_start():
-    rng = np.random.default_rng(4)
-    points = rng.uniform(0, 10, size=(12, 2))
-    d = np.linalg.norm(points[:, None] - points[None], axis=2)
-    nn = nearest_neighbour(d, 0)
-    better = two_opt(d, nn)
-    assert better[0] == 0 and sorted(better) == list(range(12))
-    assert path_length(d, better) <= path_length(d, nn) + 1e-9
-
-
-def test_grid_paths_do_not_cut_corners():
-    reachable = np.ones((3, 4), dtype=bool)
-    assert GridGraph(reachable, 1.0).pairwise([(0, 0), (2, 3)])[0, 1] == pytest.approx(1 + 2 * math.sqrt(2))
-    reachable[1, 1] = False
-    assert GridGraph(reachable, 1.0).pairwise([(0, 0), (2, 2)])[0, 1] == pytest.approx(4.0)
-
-
-def test_start_inside_a_wall_is_a_clear_error():
-    free = walled(30, 30)
-    free[5:25, 5:25] = False
-    with pytest.raises(UnreachableStart):
-        reachable_from(free, (15, 15), snap_cells=3)
 
 
 def test_oracle_in_a_single_room_is_the_start_alone():

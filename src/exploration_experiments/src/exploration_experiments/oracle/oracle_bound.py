@@ -5,7 +5,7 @@ for the strategies' times (ratio strategy / oracle).
 Viewpoints: reachable cells on a lattice (plus the start); each sees what a 360° laser of the
 world's range sees from it (viewpoint_visibility); a greedy set cover picks viewpoints until
 every coverable cell is seen (viewpoint_set_cover); nearest neighbour + 2-opt orders them from
-the start (tour_heuristic) on shortest-path lengths of the robot-inflated grid (grid_shortest_paths).
+the start (grid_tours.tour) on shortest-path lengths of the robot-inflated grid (grid_tours.grid_graph).
 
 It is a reference, not a proven lower bound: it ignores what is seen while driving and rotation
 time (both make it longer than needed) and knows the map, sees 360° and drives at full speed
@@ -19,8 +19,8 @@ import time
 import numpy as np
 from scipy import ndimage
 
-from exploration_experiments.oracle.grid_shortest_paths import GridGraph, reachable_from, traversable_cells
-from exploration_experiments.oracle.tour_heuristic import short_tour
+from grid_tours.grid_graph import GridGraph, reachable_from, traversable_cells
+from grid_tours.tour import short_tour
 from exploration_experiments.oracle.viewpoint_set_cover import greedy_cover
 from exploration_experiments.oracle.viewpoint_visibility import VisibilityCaster
 

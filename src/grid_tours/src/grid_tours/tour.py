@@ -1,4 +1,4 @@
-"""Short open tour through viewpoints from a fixed start: nearest neighbour, then 2-opt (TSP heuristics)."""
+"""Short open tour through waypoints from a fixed start: nearest neighbour, then 2-opt (TSP heuristics)."""
 import numpy as np
 
 

@@ -1,9 +1,11 @@
-"""Shortest path lengths on the robot-inflated ground-truth grid (for the oracle tour).
+"""Shortest paths on the robot-inflated ground-truth grid (the oracle tour, evaluate_slam's coverage drive).
 
 Cells closer than the robot radius to an obstacle are blocked (the planner's lethal zone);
-moves are 8-connected without cutting corners. Lengths from one source to every cell come
-from Dijkstra (scipy.sparse.csgraph): the same optimal lengths an A* search returns for each
-pair, in one search per source instead of one per pair.
+moves are 8-connected without cutting corners. A move costs its length times the mean of its two
+cells' costs (1 by default: plain lengths in metres; evaluate_slam makes cells near walls dearer so
+its paths keep to the middle of doors). Lengths from one source to every cell come from Dijkstra
+(scipy.sparse.csgraph): the same optimal lengths an A* search returns for each pair, in one search
+per source instead of one per pair.
 """
 import numpy as np
 from scipy import ndimage
@@ -44,13 +46,15 @@ def reachable_from(traversable, start_cell, snap_cells=5):
 
 
 class GridGraph:
-    """The reachable cells as a weighted graph (metres), for repeated shortest-path queries."""
+    """The reachable cells as a weighted graph, for repeated shortest-path queries. Cells are (row, col)."""
 
-    def __init__(self, reachable, resolution):
+    def __init__(self, reachable, resolution, cell_cost=None):
         self.shape = reachable.shape
         self.index = -np.ones(reachable.shape, dtype=np.int64)
         cells = np.argwhere(reachable)
+        self.cells = cells
         self.index[cells[:, 0], cells[:, 1]] = np.arange(len(cells))
+        cost = np.ones(reachable.shape) if cell_cost is None else np.asarray(cell_cost, dtype=float)
         sources, targets, weights = [], [], []
         rows, cols = reachable.shape
         for dr, dc in ((0, 1), (1, 0), (1, 1), (1, -1)):
@@ -63,7 +67,8 @@ class GridGraph:
             rr, cc = r_a[rr], c_a[cc]
             sources.append(self.index[rr, cc])
             targets.append(self.index[rr + dr, cc + dc])
-            weights.append(np.full(len(rr), resolution * (np.sqrt(2.0) if dr and dc else 1.0)))
+            length = resolution * (np.sqrt(2.0) if dr and dc else 1.0)
+            weights.append(length * 0.5 * (cost[rr, cc] + cost[rr + dr, cc + dc]))
         n = len(cells)
         s, t, w = np.concatenate(sources), np.concatenate(targets), np.concatenate(weights)
         self.matrix = coo_matrix((np.concatenate([w, w]), (np.concatenate([s, t]), np.concatenate([t, s]))),
@@ -75,8 +80,30 @@ class GridGraph:
             raise ValueError("cell %s is not reachable" % (cell,))
         return int(node)
 
+    def nearest_node(self, cell):
+        """The node of `cell`, or of the reachable cell nearest to it (e.g. a start rounded onto a wall)."""
+        r, c = cell
+        if 0 <= r < self.shape[0] and 0 <= c < self.shape[1] and self.index[r, c] >= 0:
+            return int(self.index[r, c])
+        return int(np.argmin((self.cells[:, 0] - r) ** 2 + (self.cells[:, 1] - c) ** 2))
+
+    def cell(self, node):
+        return int(self.cells[node, 0]), int(self.cells[node, 1])
+
     def pairwise(self, cells):
         """Matrix of shortest path lengths [m] between the given cells (inf when disconnected)."""
         nodes = [self.node(cell) for cell in cells]
         distances = dijkstra(self.matrix, directed=False, indices=nodes)
         return distances[:, nodes]
+
+    def from_node(self, source):
+        """(cost to every node, predecessor of every node) from one source node; inf / -9999 when unreachable."""
+        return dijkstra(self.matrix, directed=False, indices=source, return_predecessors=True)
+
+    @staticmethod
+    def path(predecessors, source, target):
+        """Nodes from source to target along `from_node(source)`'s predecessors."""
+        nodes = [target]
+        while nodes[-1] != source and predecessors[nodes[-1]] >= 0:
+            nodes.append(int(predecessors[nodes[-1]]))
+        return nodes[::-1]

@@ -1,0 +1,5 @@
+# Installs the ROS-free grid_tours module for catkin (catkin_python_setup).
+from catkin_pkg.python_setup import generate_distutils_setup
+from setuptools import setup
+
+setup(**generate_distutils_setup(packages=["grid_tours"], package_dir={"": "src"}))
