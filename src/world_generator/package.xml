@@ -22,6 +22,7 @@
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>explore_msgs</test_depend>
+  <test_depend>grid_tours</test_depend>
   <test_depend>sensor_msgs</test_depend>
   <test_depend>stage_like_sim</test_depend>
 </package>

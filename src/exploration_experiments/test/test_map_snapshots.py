@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from exploration_experiments.oracle.ground_truth_grid import load_ground_truth
+from grid_tours.ground_truth_grid import load_ground_truth
 from exploration_experiments.reports.layout_snapshots import pick_episode, snapshot_maps
 from exploration_experiments.episodes.map_snapshots import SnapshotSchedule, snapshot_name, write_map
 

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from exploration_experiments.oracle.ground_truth_grid import GroundTruthGrid
+from grid_tours.ground_truth_grid import GroundTruthGrid
 from exploration_experiments.oracle.oracle_bound import compute_oracle
 from exploration_experiments.oracle.viewpoint_set_cover import greedy_cover
 from exploration_experiments.oracle.viewpoint_visibility import VisibilityCaster

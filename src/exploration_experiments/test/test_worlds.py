@@ -6,7 +6,7 @@ import cv2
 import numpy as np
 import pytest
 
-from exploration_experiments.oracle.ground_truth_grid import load_ground_truth
+from grid_tours.ground_truth_grid import load_ground_truth
 from map_formats.stage_world import WorldFormatError, load_stage_world
 from exploration_experiments.episodes.world_resolution import resolve_world, resolve_worlds
 

@@ -211,9 +211,9 @@ def test_start_skips_a_room_the_robot_does_not_fit(tmp_path):
 
 @pytest.mark.parametrize("kind", ["drawn", "scan", "white", "alpha"])
 def test_written_world_loads_with_the_project_readers(tmp_path, kind):
-    """The .world and .yaml through the readers the tools use (map_formats, via exploration_experiments'
-    ground truth and map_analyzer): the same free mask."""
-    ground_truth_grid = pytest.importorskip("exploration_experiments.oracle.ground_truth_grid")
+    """The .world and .yaml through the readers the tools use (map_formats, via grid_tours' ground truth
+    and map_analyzer): the same free mask."""
+    ground_truth_grid = pytest.importorskip("grid_tours.ground_truth_grid")
     stage_world = pytest.importorskip("map_formats.stage_world")
     map_io = pytest.importorskip("map_analyzer.map_io")
     plan, gt = write_plan(tmp_path, kind)

@@ -22,7 +22,7 @@ from exploration_experiments.episodes.dask_backend import BackendError, DaskBack
 from exploration_experiments.episodes.episode_matrix import build_matrix
 from exploration_experiments.episodes.episode_runner import COMMAND_OVERRIDE_VARIABLE, RunnerConfig
 from exploration_experiments.episodes.episode_scheduler import run_all, split_finished
-from exploration_experiments.oracle.ground_truth_grid import load_ground_truth
+from grid_tours.ground_truth_grid import load_ground_truth
 from exploration_experiments.reports.report_outputs import build_outputs, episode_revisions, git_revision, sweep_history
 from exploration_experiments.episodes.process_cleanup import end_leftovers_under
 from exploration_experiments.episodes.results_lock import FolderBusy, ResultsLock

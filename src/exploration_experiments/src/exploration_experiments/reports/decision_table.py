@@ -160,7 +160,7 @@ def read_requests(episode):
 def reachable_free_area_m2(world_path):
     """Free area reachable from the start: the denominator of the runs' explored_pct."""
     from scipy import ndimage
-    from exploration_experiments.oracle.ground_truth_grid import load_ground_truth
+    from grid_tours.ground_truth_grid import load_ground_truth
     truth = load_ground_truth(world_path)
     labels, _ = ndimage.label(truth.free)
     if truth.start is None:

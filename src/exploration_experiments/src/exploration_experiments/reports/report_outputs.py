@@ -9,7 +9,7 @@ import sys
 from exploration_experiments.reports import coverage_levels
 from exploration_experiments.reports import summary_table
 from exploration_experiments.reports.experiment_report import write_report
-from exploration_experiments.oracle.ground_truth_grid import load_ground_truth
+from grid_tours.ground_truth_grid import load_ground_truth
 from exploration_experiments.oracle.oracle_bound import cached_oracle
 from exploration_experiments.episodes.wall_time_estimate import format_duration
 from exploration_experiments.episodes.world_resolution import repository_root, resolve_world

@@ -95,7 +95,7 @@ def main(argv=None):
     by_time = {round(e["sim_time_s"], 2): e for e in requests}
     truth = None
     if args.world:
-        from exploration_experiments.oracle.ground_truth_grid import load_ground_truth
+        from grid_tours.ground_truth_grid import load_ground_truth
         truth = load_ground_truth(args.world)
     summary = json.load(open(os.path.join(args.episode, "summary.json")))
     tail = [g for g in goals if g.get("chosen_explored_pct") and float(g["chosen_explored_pct"]) >= args.level]

@@ -1,5 +1,6 @@
-"""The full map of a world (for the oracle and the wall-time estimate): a free/blocked grid in the
-world frame, y up, from a Stage .world (its floorplan bitmap) or a map_server .yaml."""
+"""The full map of a world: a free/blocked grid in the world frame, y up, from a Stage .world (its floorplan
+bitmap) or a map_server .yaml (the harness's oracle, wall-time estimate and reports), or from the grid the
+simulator serves on /simulator/ground_truth (evaluate_slam)."""
 import math
 import os
 from dataclasses import dataclass
@@ -16,6 +17,14 @@ class GroundTruthGrid:
     origin: tuple               # world (x, y) of the bottom-left corner of cell (0, 0)
     start: tuple = None         # (x, y, yaw) world frame, None when the file does not say
     laser_range: float = 10.0
+    obstacle: np.ndarray = None  # bool, the walls, when the source tells them from free-but-unreachable cells
+
+    @classmethod
+    def from_served(cls, values, resolution, origin):
+        """The simulator's /simulator/ground_truth convention (rows bottom-up): 0 free and reachable, 100
+        obstacle, -1 free but unreachable; `free` is the reachable part."""
+        values = np.asarray(values)
+        return cls(values == 0, float(resolution), (float(origin[0]), float(origin[1])), obstacle=values == 100)
 
     def cell(self, x, y):
         return (int(math.floor((y - self.origin[1]) / self.resolution)),
