@@ -7,9 +7,7 @@
 // any load.
 #include <atomic>
 #include <memory>
-#include <mutex>
 
-#include <nav_msgs/Path.h>
 #include <std_msgs/Bool.h>
 
 #include "goal_request_client.h"
@@ -17,6 +15,7 @@
 #include "navigator_messages.h"
 #include "navigator_params.h"
 #include "navigator_prerequisites.h"
+#include "planner_path_source.h"
 #include "partial_map/goal_loop.h"
 #include "partial_map/run_results.h"
 #include "planner_client.h"
@@ -44,7 +43,7 @@ class NavigatorNode {
     resume_sub_ = nh_.subscribe("explore/resume", 10, &NavigatorNode::onResume, this);
     frontiers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("explore/frontiers", 1, true);
     map_sub_ = nh_.subscribe("map", 1, &RunMeasurements::onMap, &measurements_);
-    if (s_.loop.progress_timeout > 0.0) plan_sub_ = nh_.subscribe(s_.plan_topic, 1, &NavigatorNode::onPlan, this);
+    if (s_.loop.progress_timeout > 0.0) plans_.subscribe(nh_, s_.plan_topic);
     gt_sub_ = nh_.subscribe("base_pose_ground_truth", 10, &RunMeasurements::onGroundTruthPose, &measurements_);
     status_pub_ = nh_.advertise<explore_msgs::ExplorationStatus>("/exploration/status", 10, true);
     if (s_.loop.lockstep) lockstep_ = std::make_unique<LockstepConsumer>(nh_, s_.lockstep_name);
@@ -98,7 +97,7 @@ class NavigatorNode {
     in.clock = clock();
     const bool counted = lockstep_ && loop_.awaitsGoalResult() && view_.goalFinished(loop_.plannerGoalNumber());
     in.planner = planner_.status(counted ? loop_.plannerGoalNumber() : 0);
-    if (loop_.progressSampleDue(in.clock.t)) in.progress = progressSample();
+    if (loop_.progressSampleDue(in.clock.t)) in.progress = plans_.sample(poses_.position(step_time_), sent_stamp_);
     if (loop_.returning()) in.robot = poses_.position(step_time_);
     if (!lockstep_ && loop_.requestInFlight() && requests_.ready()) in.answer = takeAnswer();
     execute(loop_.tick(in));
@@ -195,20 +194,6 @@ class NavigatorNode {
       ROS_ERROR("navigator: could not write the results to %s", s_.results_dir.c_str());
   }
 
-  // The planner's newest global path: its length is the distance still to drive (progress_timeout).
-  void onPlan(const nav_msgs::Path::ConstPtr& msg) {
-    std::lock_guard<std::mutex> lock(plan_mutex_);
-    plan_ = msg;
-  }
-  ProgressSample progressSample() {
-    ProgressSample s;
-    s.robot = poses_.position(step_time_);
-    std::lock_guard<std::mutex> lock(plan_mutex_);
-    if (!plan_) return s;
-    for (const auto& p : plan_->poses) s.plan.push_back(toPoint2(p.pose.position));
-    s.plan_after_goal = plan_->header.stamp >= sent_stamp_;
-    return s;
-  }
   // explore/resume (std_msgs/Bool): false pauses (the goal is cancelled, no goal is sent), true resumes.
   void onResume(const std_msgs::Bool::ConstPtr& msg) { pause_requested_ = !msg->data; }
 
@@ -221,6 +206,7 @@ class NavigatorNode {
   NavigatorSettings s_;
   RobotPoseSource poses_;
   PlannerClient planner_;
+  PlannerPathSource plans_;
   GoalRequestClient requests_;
   SimulatorClock sim_clock_;
   RunMeasurements measurements_;
@@ -229,10 +215,8 @@ class NavigatorNode {
   RunResultsAppender appender_;
   std::unique_ptr<LockstepConsumer> lockstep_;
   LockstepView view_;
-  ros::Subscriber map_sub_, gt_sub_, plan_sub_, resume_sub_;
+  ros::Subscriber map_sub_, gt_sub_, resume_sub_;
   ros::Publisher status_pub_, frontiers_pub_;
-  std::mutex plan_mutex_;
-  nav_msgs::Path::ConstPtr plan_;
   std::atomic<bool> pause_requested_{false};
   ros::Time start_time_, step_time_, sent_stamp_;
   double start_wall_ = 0.0;
