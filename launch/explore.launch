@@ -8,6 +8,7 @@
   <arg name="strategy" default="layout_es" doc="nearest | nbv | nbv_exp | layout | layout_es | nbv_es (nbv goals, layout early stop) | layout_gain (nbv gain + room area) | layout_room_first (the robot's partial room first)"/>
   <arg name="alpha" default="0.5" doc="criteria weight of Eq. 4.1"/>
   <arg name="distance_metric" default="path" doc="d of Eq. 4.1: path | euclidean (thesis §4.2.4)"/>
+  <arg name="layout_scoring" default="weighted" doc="layout_gain / layout_room_first utility: weighted (Eq. 4.1 with alpha) | exp (gain * exp(-nbv_exp_lambda * L), as nbv_exp)"/>
   <arg name="goal_clearance" default="0.3" doc="m: candidates closer to a wall move to the nearest cell this far from one; 0 = Algorithm 3's middle cell"/>
   <arg name="es_open_frontier_length" default="0" doc="m: layout_es / nbv_es do not stop while a frontier this long is tied to no partial room; 0 = doc/thesis_choices.md item 5 as written"/>
   <arg name="profile" default="default"
@@ -54,6 +55,7 @@
     <arg name="alpha" value="$(arg alpha)"/>
     <arg name="layout_timeout" value="$(arg layout_timeout_s)"/>
     <arg name="distance_metric" value="$(arg distance_metric)"/>
+    <arg name="layout_scoring" value="$(arg layout_scoring)"/>
     <arg name="goal_clearance" value="$(arg goal_clearance)"/>
     <arg name="es_open_frontier_length" value="$(arg es_open_frontier_length)"/>
     <arg name="profile" value="$(arg profile)"/>

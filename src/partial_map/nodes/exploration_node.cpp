@@ -63,6 +63,13 @@ class ExplorationNode {
                goal_params_.goal_clearance.clearance, goal_params_.costmap.inflation_radius);
       goal_params_.goal_clearance.clearance = goal_params_.costmap.inflation_radius;
     }
+    std::string layout_scoring;
+    pnh.param<std::string>("layout_scoring", layout_scoring, "weighted");
+    if (layout_scoring == "exp") {
+      strategy_params_.layout_scoring = GainScoring::kExponential;
+    } else if (layout_scoring != "weighted") {
+      ROS_ERROR("exploration: unknown ~layout_scoring '%s' (weighted | exp), using 'weighted'", layout_scoring.c_str());
+    }
     std::string distance_metric;
     pnh.param<std::string>("distance_metric", distance_metric, "path");
     if (distance_metric == "euclidean") {

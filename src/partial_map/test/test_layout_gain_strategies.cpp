@@ -232,3 +232,34 @@ TEST_F(LayoutGainTest, NeitherStopsEarly) {
     EXPECT_FALSE(r.strategy.early_stop) << name;
   }
 }
+
+// ~layout_scoring exp: the utility of every candidate is its gain (nbv visible area + its room's predicted
+// area) times exp(-lambda * L), as nbv_exp scores the visible area alone; fallbacks stay nbv's.
+TEST_F(LayoutGainTest, ExponentialScoringDiscountsTheGainWithTheDistance) {
+  twoPartialRooms(2.0, 30.0);
+  sp.layout_scoring = GainScoring::kExponential;
+  sp.nbv_exp_lambda = 0.2;
+  for (const std::string name : {"layout_gain", "layout_room_first"}) {
+    const auto r = run(name);
+    ASSERT_EQ(r.status, GoalStatus::kGoal) << name;
+    EXPECT_FALSE(r.strategy.fallback) << r.strategy.fallback_reason;
+    for (const auto& e : r.strategy.evaluations)
+      if (e.evaluated) EXPECT_NEAR(e.utility, e.gain * std::exp(-0.2 * e.distance), 1e-9) << name << " " << e.frontier_id;
+  }
+  // layout_gain: b's 30 m^2 room, 9.9 m of path away, outweighs a1's 2 m^2 room 0.5 m away at lambda 0.2
+  // (30.1 e^-1.99 = 4.1 against 2.06 e^-0.1 = 1.9) ...
+  const auto far = run("layout_gain");
+  EXPECT_EQ(far.chosen_frontier_id, b);
+  EXPECT_NEAR(eval(far, b).gain, eval(run("nbv"), b).gain + 30.0, 1e-9);
+  // ... not at lambda 3 (the distance dominates), and room-first stays in room A either way.
+  sp.nbv_exp_lambda = 3.0;
+  const auto near = run("layout_gain");
+  EXPECT_TRUE(near.chosen_frontier_id == a1 || near.chosen_frontier_id == a2) << near.chosen_frontier_id;
+  const auto first = run("layout_room_first");
+  EXPECT_TRUE(first.chosen_frontier_id == a1 || first.chosen_frontier_id == a2) << first.chosen_frontier_id;
+  // An oracle failure: the nbv fallback, scored as nbv.
+  oracle->answer.ok = false;
+  const auto fb = run("layout_gain");
+  EXPECT_TRUE(fb.strategy.fallback);
+  EXPECT_EQ(fb.chosen_frontier_id, run("nbv").chosen_frontier_id);
+}

@@ -4,6 +4,11 @@
 
 namespace partial_map {
 
+// The two ways a gain and a distance become a utility in this package: Eq. 4.1's weighted sum of the
+// normalised criteria (the thesis's), or the gain discounted by exp(-lambda * distance) (`nbv_exp`,
+// the exponential form of the thesis's related work; doc/exploration_node.md "Strategies").
+enum class GainScoring { kWeightedSum, kExponential };
+
 // d~ = (d_max - d) / d_max (Eq. 4.2) with d_max the maximum over the given candidates;
 // 1 for every candidate when d_max is 0.
 std::vector<double> normalizedDistances(const std::vector<double>& d);

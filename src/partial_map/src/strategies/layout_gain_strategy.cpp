@@ -1,5 +1,6 @@
 #include "partial_map/strategies/layout_gain_strategy.h"
 
+#include <cmath>
 #include <limits>
 
 #include "partial_map/strategies/layout_early_stop.h"
@@ -7,10 +8,13 @@
 
 namespace partial_map {
 
-namespace {
-
-// Eq. 4.1 over the evaluated entries, with the maxima of Eq. 4.2-4.3 over exactly those.
-void scoreWeighted(double alpha, double gain_floor, std::vector<FrontierEvaluation>* evals) {
+void LayoutGainStrategy::score(double gain_floor, std::vector<FrontierEvaluation>* evals) const {
+  if (scoring_ == GainScoring::kExponential) {
+    for (FrontierEvaluation& e : *evals)
+      if (e.evaluated) e.utility = e.gain * std::exp(-lambda_ * e.distance);
+    return;
+  }
+  // Eq. 4.1 over the evaluated entries, with the maxima of Eq. 4.2-4.3 over exactly those.
   std::vector<double> d, i;
   std::vector<std::size_t> which;
   for (std::size_t k = 0; k < evals->size(); ++k)
@@ -19,11 +23,9 @@ void scoreWeighted(double alpha, double gain_floor, std::vector<FrontierEvaluati
       i.push_back((*evals)[k].gain);
       which.push_back(k);
     }
-  const std::vector<double> u = weightedUtility(d, i, alpha, gain_floor);
+  const std::vector<double> u = weightedUtility(d, i, alpha_, gain_floor);
   for (std::size_t k = 0; k < which.size(); ++k) (*evals)[which[k]].utility = u[k];
 }
-
-}  // namespace
 
 bool pointInPolygon(const std::vector<Point2>& ring, const Point2& p) {
   bool inside = false;
@@ -103,7 +105,7 @@ bool LayoutGainStrategy::restrictToCurrentRoom(const StrategyContext& ctx, const
     // visible area and the distance decide among them.
     evals[k].gain = visible[k];
   }
-  scoreWeighted(alpha_, ctx.gain_floor, &evals);
+  score(ctx.gain_floor, &evals);
   return true;
 }
 
@@ -134,7 +136,7 @@ StrategyResult LayoutGainStrategy::evaluate(const StrategyContext& ctx) {
     return r;
   }
   if (room_first_ && restrictToCurrentRoom(ctx, pred, visible, &r)) return r;
-  scoreWeighted(alpha_, ctx.gain_floor, &r.evaluations);
+  score(ctx.gain_floor, &r.evaluations);
   return r;
 }
 

@@ -38,7 +38,8 @@ std::unique_ptr<ExplorationStrategy> makeStrategy(const std::string& name, const
     return s;
   }
   if (name == "layout_gain" || name == "layout_room_first") {
-    auto s = std::make_unique<LayoutGainStrategy>(p.alpha, name == "layout_room_first", std::move(oracle), p.view);
+    auto s = std::make_unique<LayoutGainStrategy>(p.alpha, name == "layout_room_first", std::move(oracle), p.view,
+                                                  p.layout_scoring, p.nbv_exp_lambda);
     s->setOpenFrontierGuard(p.es_open_frontier_length);
     return s;
   }

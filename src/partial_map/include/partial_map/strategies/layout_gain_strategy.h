@@ -9,6 +9,7 @@
 #include "partial_map/strategies/exploration_strategy.h"
 #include "partial_map/strategies/layout_oracle.h"
 #include "partial_map/strategies/nbv_strategy.h"
+#include "partial_map/utility.h"
 
 namespace partial_map {
 
@@ -22,15 +23,20 @@ std::vector<std::size_t> frontiersOfRoom(const GridMap& grid, const std::vector<
 
 class LayoutGainStrategy : public ExplorationStrategy {
  public:
-  LayoutGainStrategy(double alpha, bool room_first, std::shared_ptr<LayoutOracle> oracle, const VisibleAreaParams& view)
-      : alpha_(alpha), room_first_(room_first), oracle_(std::move(oracle)), nbv_(alpha, view) {}
+  // `scoring` with `alpha` (weighted sum) or `lambda` (exponential discount, 1/m) turns gain and distance
+  // into the utility.
+  LayoutGainStrategy(double alpha, bool room_first, std::shared_ptr<LayoutOracle> oracle, const VisibleAreaParams& view,
+                     GainScoring scoring = GainScoring::kWeightedSum, double lambda = 0.2)
+      : alpha_(alpha), lambda_(lambda), scoring_(scoring), room_first_(room_first), oracle_(std::move(oracle)),
+        nbv_(alpha, view) {}
   std::string name() const override { return room_first_ ? "layout_room_first" : "layout_gain"; }
   // layout_gain: every reachable frontier is evaluated, gain = its nbv visible area + the predicted
   // unexplored area of the partial room the analyzer tied it to (one frontier per room, §4.2.3, so a
-  // room counts once), utility the weighted sum of Eq. 4.1.
+  // room counts once), utility the weighted sum of Eq. 4.1 (or gain * exp(-lambda * L)).
+  // Fallbacks are scored as `nbv` in either case, so a fallback is the thesis's without-L decision.
   // layout_room_first: while a reachable frontier leads into the robot's partial room (or, with the
   // robot in no room polygon, into the partial room whose tied frontier is nearest), only those are
-  // evaluated, by the weighted sum with their visible area (the room's area is common to all of
+  // evaluated, by the same utility with their visible area (the room's area is common to all of
   // them); otherwise as layout_gain.
   // Both fall back to the nbv scoring, like `layout`, when the oracle fails or no reachable frontier
   // is tied to a partial room (fallback = true with its reason). They never stop early, but report
@@ -45,7 +51,12 @@ class LayoutGainStrategy : public ExplorationStrategy {
   bool restrictToCurrentRoom(const StrategyContext& ctx, const LayoutPrediction& pred,
                              const std::vector<double>& visible, StrategyResult* r) const;
 
+  // The utility of every evaluated entry, from its gain and distance (maxima of Eq. 4.2-4.3 over them).
+  void score(double gain_floor, std::vector<FrontierEvaluation>* evals) const;
+
   double alpha_;
+  double lambda_;
+  GainScoring scoring_;
   bool room_first_;
   double open_frontier_length_ = 0.0;
   std::shared_ptr<LayoutOracle> oracle_;
