@@ -125,11 +125,33 @@ FollowerOutput PathFollower::compute(const Pose2D& robot, const Costmap& cm) {
     }
   }
   if (!found) {
-    // Turning in place never moves a disc; aim at the carrot so a replanned path can be taken up.
-    out.cmd = {0.0, want.w};
+    // Turning in place never moves a disc. Aiming at the carrot lets a replanned path be taken up, but a
+    // disc that a map correction left overlapping a corner may face the carrot with every forward arc
+    // starting towards the corner, and then stand there for good: it turns to a heading it can leave by.
+    out.cmd = {0.0, escapeTurn(robot, robot.yaw + heading_error, want.w, cm)};
     out.blocked = true;
   }
   return out;
+}
+
+double PathFollower::escapeTurn(const Pose2D& robot, double carrot_heading, double towards_carrot,
+                                const Costmap& cm) const {
+  const VelocityCommand straight{params_.min_vel_x, 0.0};
+  const double horizon = params_.sim_time;
+  if (isSafe(robot, straight, horizon, cm)) return towards_carrot;  // it can leave as it faces
+  // Headings every 10 degrees, nearest to the carrot direction first.
+  constexpr int kSteps = 36;
+  for (int k = 0; k <= kSteps / 2; ++k)
+    for (int sign : {1, -1}) {
+      if (k == 0 && sign < 0) continue;
+      const double heading = normalizeAngle(carrot_heading + sign * k * 2.0 * M_PI / kSteps);
+      if (!isSafe({robot.x, robot.y, heading}, straight, horizon, cm)) continue;
+      const double err = normalizeAngle(heading - robot.yaw);
+      if (std::abs(err) < 1e-3) return towards_carrot;
+      const double wmax = params_.max_vel_theta;
+      return std::copysign(std::max(std::min(std::abs(params_.heading_gain * err), wmax), 0.3 * wmax), err);
+    }
+  return towards_carrot;
 }
 
 }  // namespace planning

@@ -107,3 +107,60 @@ TEST(PathFollower, BacksNoDeeperWhenAlreadyOverlapping) {
   const Pose2D away{2.0, 1.9, -M_PI / 2};
   EXPECT_TRUE(follower.isSafe(away, {0.3, 0.0}, 1.0, world));
 }
+
+// Recorded in env07 (nearest, seed 0, lockstep, t = 1074 s): the map around the robot, origin moved to
+// the window's corner. The robot's disc overlaps the top-left corner of a block by 1.7 cm, and the path
+// leaves straight ahead of it (the carrot lies along the heading) before it turns over the block, so
+// every forward arc starts towards the corner and the turn towards the carrot is zero. The robot stood
+// there for the remaining 6100 s of the run; it must turn away from the corner and drive on.
+TEST(PathFollower, TurnsAwayFromACornerItOverlapsWhenTheCarrotIsStraightAhead) {
+  const OccupancyGrid grid = fixtures::gridFromAscii({
+      "........................",
+      "........................",
+      "........................",
+      "........................",
+      "........................",
+      "........................",
+      "........................",
+      "........................",
+      "........................",
+      "........................",
+      "........................",
+      "........................",
+      "..............####......",
+      "..............##?#......",
+      "..............##?#......",
+      "..............##?#......",
+      "...............#?#......",
+      "################?#......",
+      "###############??#......",
+      "?????????????????#......",
+      "?????????????????#......",
+      "?????????????????#......",
+      "?????????????????#......",
+      "?????????????????.......",
+  });
+  const Costmap world = inflateOccupancyGrid(grid, InflationParams());
+  // The recorded plan, moved by the window's origin (-15.9, 1.3).
+  std::vector<Point2D> path;
+  for (const auto& p : std::vector<std::pair<double, double>>{
+           {-14.65, 2.55}, {-14.75, 2.65}, {-14.85, 2.75}, {-14.75, 2.85}, {-14.65, 2.95}, {-14.55, 2.95},
+           {-14.45, 2.95}, {-14.35, 2.95}, {-14.25, 2.95}, {-14.15, 2.95}, {-14.05, 2.95}, {-13.95, 2.95}})
+    path.push_back({p.first + 15.9, p.second - 1.3});
+  PathFollower follower;
+  follower.setPath(path);
+  fixtures::UnicycleRobot robot;
+  robot.pose = {-14.682 + 15.9, 2.519 - 1.3, 1.274};
+  const double start_clearance = segmentClearance(world, {robot.pose.x, robot.pose.y}, {robot.pose.x, robot.pose.y}, 0.4);
+  ASSERT_LT(start_clearance, 0.2);  // the disc overlaps the block
+  for (int step = 0; step < 300; ++step) {
+    const FollowerOutput out = follower.compute(robot.pose, world);
+    const double before = segmentClearance(world, {robot.pose.x, robot.pose.y}, {robot.pose.x, robot.pose.y}, 0.4);
+    robot.apply(out.cmd, 0.1, world);
+    const double after = segmentClearance(world, {robot.pose.x, robot.pose.y}, {robot.pose.x, robot.pose.y}, 0.4);
+    ASSERT_GE(after, std::min(before, 0.2) - 1e-9) << "step " << step;  // never deeper into the block
+  }
+  // It got clear of the corner and went on along the path, over the block towards its far end.
+  EXPECT_GT(segmentClearance(world, {robot.pose.x, robot.pose.y}, {robot.pose.x, robot.pose.y}, 0.4), 0.2);
+  EXPECT_GT(robot.pose.x, -14.3 + 15.9);
+}

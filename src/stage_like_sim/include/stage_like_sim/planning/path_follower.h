@@ -59,6 +59,9 @@ class PathFollower {
 
  private:
   double remainingLength(std::size_t from, const Pose2D& robot) const;
+  // The in-place turn rate when no forward command is safe: towards the heading nearest the carrot
+  // direction from which a slow straight run is safe; `towards_carrot` when there is none.
+  double escapeTurn(const Pose2D& robot, double carrot_heading, double towards_carrot, const Costmap& cm) const;
 
   FollowerParams params_;
   std::vector<Point2D> path_;
