@@ -1,5 +1,5 @@
 """Loopback only, one address per episode (doc/loopback_only.md): during a two-job run of the real
-`experiment` command (the small world, nbv, 2 seeds, 120 simulated s) every listening TCP
+`experiment` command (the small world, nbv, 2 seeds, 120 simulated s at 4x real time) every listening TCP
 socket of every process of the episodes (master, roslaunch, rosout, each node; read from /proc) is on a
 loopback address, all of an episode's on one address, and the two episodes' addresses differ."""
 import collections
@@ -47,7 +47,10 @@ def test_two_job_run_listens_on_one_loopback_address_per_episode(tmp_path):
     out = tmp_path / "exp"
     command = [sys.executable, os.path.join(WS, "src", "exploration_experiments", "scripts", "experiment"),
                "--worlds", "small", "--strategies", "nbv", "--runs", "2", "--jobs", "2", "--time-limit", "120",
-               "--out", str(out)]
+               # At most 4x real time, so every node lives at least 30 wall s: uncapped, a lockstep episode of
+               # the small world can be over in seconds, and one pass over /proc on a loaded machine missed
+               # the navigator.
+               "--launch-arg", "real_time_factor:=4", "--out", str(out)]
     env = dict(os.environ)
     env.pop("PARTIAL_MAP_EPISODE_COMMAND", None)
     log = open(str(tmp_path / "experiment.log"), "wb")
