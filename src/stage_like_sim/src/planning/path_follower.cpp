@@ -127,7 +127,8 @@ FollowerOutput PathFollower::compute(const Pose2D& robot, const Costmap& cm) {
   if (!found) {
     // Turning in place never moves a disc. Aiming at the carrot lets a replanned path be taken up, but a
     // disc that a map correction left overlapping a corner may face the carrot with every forward arc
-    // starting towards the corner, and then stand there for good: it turns to a heading it can leave by.
+    // starting towards the corner, and then stand there for good: such a disc turns to a heading it can
+    // leave by.
     out.cmd = {0.0, escapeTurn(robot, robot.yaw + heading_error, want.w, cm)};
     out.blocked = true;
   }
@@ -136,6 +137,10 @@ FollowerOutput PathFollower::compute(const Pose2D& robot, const Costmap& cm) {
 
 double PathFollower::escapeTurn(const Pose2D& robot, double carrot_heading, double towards_carrot,
                                 const Costmap& cm) const {
+  // Only a disc that already overlaps an obstacle can be held for good: any other is freed by the replan
+  // that `blocked` asks for, so its turn stays the plain one.
+  const double cap = params_.robot_radius + 2.0 * cm.geometry.resolution;
+  if (segmentClearance(cm, {robot.x, robot.y}, {robot.x, robot.y}, cap) > params_.robot_radius) return towards_carrot;
   const VelocityCommand straight{params_.min_vel_x, 0.0};
   const double horizon = params_.sim_time;
   if (isSafe(robot, straight, horizon, cm)) return towards_carrot;  // it can leave as it faces

@@ -59,8 +59,9 @@ class PathFollower {
 
  private:
   double remainingLength(std::size_t from, const Pose2D& robot) const;
-  // The in-place turn rate when no forward command is safe: towards the heading nearest the carrot
-  // direction from which a slow straight run is safe; `towards_carrot` when there is none.
+  // The in-place turn rate when no forward command is safe: for a disc that overlaps an obstacle, towards
+  // the heading nearest the carrot direction from which a slow straight run is safe; otherwise, or when
+  // there is no such heading, `towards_carrot`.
   double escapeTurn(const Pose2D& robot, double carrot_heading, double towards_carrot, const Costmap& cm) const;
 
   FollowerParams params_;
