@@ -24,5 +24,5 @@ def test_prior_then_calibration_from_finished_episodes():
     assert guess.per_episode_s["b/layout/a0.5/s0"] == 400.0
     assert guess.per_episode_s["b/nearest/a0.5/s0"] == 300.0       # any strategy, scaled by area
     assert guess.total_s == pytest.approx((50 + 200 + 400 + 300) / 2)
-    assert estimate(pending, [], areas, jobs=1, cap_s=30.0).total_s == 60.0
+    assert estimate(pending, [], areas, jobs=1, cap_s=18.0).total_s == 36.0      # both priors above the cap
     assert format_duration(3725.4) == "1:02:05"

@@ -4,13 +4,17 @@ Per episode: the mean wall time of finished episodes of the same world and strat
 else scaled by free area from finished episodes of the same strategy (layout strategies cost more
 wall time than nbv: the analyzer runs while simulated time is paused), else of the same world,
 else scaled from any finished episode by free area, else a prior:
-simulated time ≈ SIM_SECONDS_PER_M2 × free area (thesis Tables 6.1/6.12: 1.2-1.7 s/m²),
-run SIM_SPEEDUP times faster than real time, plus start-up. Episodes share `jobs` slots.
+simulated time ≈ SIM_SECONDS_PER_M2 × free area, run SIM_SPEEDUP times faster than real time, plus
+start-up. Episodes share `jobs` slots. The prior is measured, not the thesis's (its Tables 6.1/6.12 give
+1.2-1.7 s/m², and with them a first 30-episode sweep was estimated at 4:00 for 0:38 taken): the ten env
+worlds with nbv, nearest and nbv_exp, seed 0, lockstep at real_time_factor 0, 2 jobs on this 2-core machine
+(doc/measurements/2026-12-18-layout-exp.md of partial_map): 0.65 simulated s per m² (0.26-1.19), and each
+episode 11.5-12.9 simulated s per wall second.
 """
 from dataclasses import dataclass
 
-SIM_SECONDS_PER_M2 = 1.5
-SIM_SPEEDUP = 5.0           # simulated seconds per wall second of a whole episode (prior only)
+SIM_SECONDS_PER_M2 = 0.65
+SIM_SPEEDUP = 12.0          # simulated seconds per wall second of a whole episode (prior only)
 STARTUP_S = 15.0
 
 
