@@ -8,8 +8,8 @@ simulated time ≈ SIM_SECONDS_PER_M2 × free area, run SIM_SPEEDUP times faster
 start-up. Episodes share `jobs` slots. The prior is measured, not the thesis's (its Tables 6.1/6.12 give
 1.2-1.7 s/m², and with them a first 30-episode sweep was estimated at 4:00 for 0:38 taken): the ten env
 worlds with nbv, nearest and nbv_exp, seed 0, lockstep at real_time_factor 0, 2 jobs on this 2-core machine
-(doc/measurements/2026-12-18-layout-exp.md of partial_map): 0.65 simulated s per m² (0.26-1.19), and each
-episode 11.5-12.9 simulated s per wall second.
+(doc/measurements/2026-12-18-layout-exp.md of partial_map): 0.65 simulated s per m² (0.26-1.19), and
+11.5-12.9 simulated s per wall second (each strategy's total over its episodes).
 """
 from dataclasses import dataclass
 
