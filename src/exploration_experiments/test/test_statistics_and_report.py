@@ -152,3 +152,13 @@ def test_failure_reasons_are_categorized_and_unknown_texts_kept():
     assert categorize("navigator: not reached within the goal timeout") == "navigator timeout"
     assert categorize("") == "not recorded"
     assert categorize("LOST: something new") == "other: something new"
+
+
+def test_default_contrasts_pair_every_strategy_with_the_baselines_and_room_first_with_its_gain():
+    from exploration_experiments.reports.paired_comparison import default_contrasts
+    assert default_contrasts(["nbv", "nearest", "layout", "layout_es"]) == [
+        ("layout", "nbv"), ("layout_es", "nbv"), ("layout_es", "layout"), ("nbv", "nearest"),
+        ("layout", "nearest"), ("layout_es", "nearest")]
+    # Without nbv and nearest in the folder, the two layout strategies beyond the thesis are still compared.
+    assert default_contrasts(["layout_gain", "layout_room_first"]) == [("layout_room_first", "layout_gain")]
+    assert default_contrasts(["nbv"]) == []

@@ -158,10 +158,11 @@ def compare(pairs, world, level, measure, strategy_a, strategy_b, alpha=0.5):
 
 def default_contrasts(strategies):
     """(a, b) pairs to compare: the thesis's (with L, ES and nbv_es against without L), ES against
-    its own non-ES strategy, and every strategy against `nearest`, the baseline users know."""
+    its own non-ES strategy, the room-first rule against the same gain without it, and every strategy
+    against `nearest`, the baseline users know, and against `nbv`."""
     present = set(strategies)
     wanted = [("layout", "nbv"), ("layout_es", "nbv"), ("nbv_es", "nbv"), ("layout_es", "layout"),
-              ("nbv_exp", "nbv")]
+              ("nbv_exp", "nbv"), ("layout_room_first", "layout_gain")]
     wanted += [(s, "nearest") for s in strategies if s != "nearest"]
     wanted += [(s, "nbv") for s in strategies if s not in ("nbv", "nearest")]
     out = []
