@@ -1,5 +1,6 @@
 // Multi-criteria utility, thesis §4.2.4 Eq. 4.1-4.3 as resolved by doc/thesis_choices.md items 1–2.
 #pragma once
+#include <cmath>
 #include <vector>
 
 namespace partial_map {
@@ -20,5 +21,9 @@ std::vector<double> normalizedGains(const std::vector<double>& i, double floor =
 // u = alpha * d~ + (1 - alpha) * i~ (weighted sum: the printed product makes alpha meaningless).
 std::vector<double> weightedUtility(const std::vector<double>& d, const std::vector<double>& i, double alpha,
                                     double gain_floor = 0.0);
+// u = A * exp(-lambda * L) (Eq. 2.9, `nbv_exp`; lambda in 1/m, L the distance).
+inline double exponentialUtility(double gain, double distance, double lambda) {
+  return gain * std::exp(-lambda * distance);
+}
 
 }  // namespace partial_map

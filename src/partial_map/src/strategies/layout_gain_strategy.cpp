@@ -1,6 +1,5 @@
 #include "partial_map/strategies/layout_gain_strategy.h"
 
-#include <cmath>
 #include <limits>
 
 #include "partial_map/strategies/layout_early_stop.h"
@@ -11,7 +10,7 @@ namespace partial_map {
 void LayoutGainStrategy::score(double gain_floor, std::vector<FrontierEvaluation>* evals) const {
   if (scoring_ == GainScoring::kExponential) {
     for (FrontierEvaluation& e : *evals)
-      if (e.evaluated) e.utility = e.gain * std::exp(-lambda_ * e.distance);
+      if (e.evaluated) e.utility = exponentialUtility(e.gain, e.distance, lambda_);
     return;
   }
   // Eq. 4.1 over the evaluated entries, with the maxima of Eq. 4.2-4.3 over exactly those.

@@ -1,6 +1,6 @@
 #include "partial_map/strategies/nbv_exp_strategy.h"
 
-#include <cmath>
+#include "partial_map/utility.h"
 
 namespace partial_map {
 
@@ -11,7 +11,7 @@ StrategyResult NbvExpStrategy::evaluate(const StrategyContext& ctx) {
     FrontierEvaluation& e = r.evaluations[k];
     if (!e.evaluated) continue;
     e.gain = gain_(ctx.grid, ctx.frontiers[k].candidate);
-    e.utility = e.gain * std::exp(-lambda_ * e.distance);
+    e.utility = exponentialUtility(e.gain, e.distance, lambda_);
   }
   return r;
 }

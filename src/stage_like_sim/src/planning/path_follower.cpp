@@ -42,13 +42,18 @@ bool PathFollower::isSafe(const Pose2D& robot, const VelocityCommand& cmd, doubl
   const std::vector<Pose2D> poses = rollout(robot, cmd, duration);
   if (!trajectoryCollides(cm, poses, r)) return true;
   const double cap = r + 2.0 * cm.geometry.resolution;
-  const double now = segmentClearance(cm, {robot.x, robot.y}, {robot.x, robot.y}, cap);
+  const double now = clearanceAt(robot, cm);
   if (now > r) return false;
   // Already overlapping (map corrected under the robot): only motions that get no closer anywhere
   // along the rollout and end farther away.
   const Pose2D& end = poses.back();
   const double end_clearance = segmentClearance(cm, {end.x, end.y}, {end.x, end.y}, cap);
   return trajectoryClearance(cm, poses, cap) >= now - 1e-9 && end_clearance > now;
+}
+
+double PathFollower::clearanceAt(const Pose2D& robot, const Costmap& cm) const {
+  return segmentClearance(cm, {robot.x, robot.y}, {robot.x, robot.y},
+                          params_.robot_radius + 2.0 * cm.geometry.resolution);
 }
 
 double PathFollower::remainingLength(std::size_t from, const Pose2D& robot) const {
@@ -139,8 +144,7 @@ double PathFollower::escapeTurn(const Pose2D& robot, double carrot_heading, doub
                                 const Costmap& cm) const {
   // Only a disc that already overlaps an obstacle can be held for good: any other is freed by the replan
   // that `blocked` asks for, so its turn stays the plain one.
-  const double cap = params_.robot_radius + 2.0 * cm.geometry.resolution;
-  if (segmentClearance(cm, {robot.x, robot.y}, {robot.x, robot.y}, cap) > params_.robot_radius) return towards_carrot;
+  if (clearanceAt(robot, cm) > params_.robot_radius) return towards_carrot;
   const VelocityCommand straight{params_.min_vel_x, 0.0};
   const double horizon = params_.sim_time;
   if (isSafe(robot, straight, horizon, cm)) return towards_carrot;  // it can leave as it faces
@@ -148,7 +152,7 @@ double PathFollower::escapeTurn(const Pose2D& robot, double carrot_heading, doub
   constexpr int kSteps = 36;
   for (int k = 0; k <= kSteps / 2; ++k)
     for (int sign : {1, -1}) {
-      if (k == 0 && sign < 0) continue;
+      if ((k == 0 || k == kSteps / 2) && sign < 0) continue;  // straight ahead and behind once
       const double heading = normalizeAngle(carrot_heading + sign * k * 2.0 * M_PI / kSteps);
       if (!isSafe({robot.x, robot.y, heading}, straight, horizon, cm)) continue;
       const double err = normalizeAngle(heading - robot.yaw);

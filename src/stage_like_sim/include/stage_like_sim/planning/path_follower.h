@@ -59,6 +59,9 @@ class PathFollower {
 
  private:
   double remainingLength(std::size_t from, const Pose2D& robot) const;
+  // Distance from the robot's centre to the nearest known obstacle, looked for up to two cells beyond
+  // the radius (the footprint checks' cap).
+  double clearanceAt(const Pose2D& robot, const Costmap& cm) const;
   // The in-place turn rate when no forward command is safe: for a disc that overlaps an obstacle, towards
   // the heading nearest the carrot direction from which a slow straight run is safe; otherwise, or when
   // there is no such heading, `towards_carrot`.
